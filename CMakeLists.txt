@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(hxtube VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(doctest REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+
+# The physics kernel: no I/O, no MPI, no JSON.
+file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS engine/src/*.cpp)
+add_library(hxtube_engine STATIC ${ENGINE_SOURCES})
+target_include_directories(hxtube_engine PUBLIC engine/include)
+target_link_libraries(hxtube_engine PUBLIC Eigen3::Eigen)
+
+# Configuration, HDF5 files, sweeps: everything around the kernel.
+file(GLOB IO_SOURCES CONFIGURE_DEPENDS io/*.cpp sweeps/*.cpp)
+add_library(hxtube_io STATIC ${IO_SOURCES})
+target_include_directories(hxtube_io PUBLIC io sweeps ${HDF5_INCLUDE_DIRS})
+target_link_libraries(hxtube_io PUBLIC hxtube_engine nlohmann_json::nlohmann_json fmt::fmt
+                      ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX MPI::MPI_CXX PkgConfig::MUPARSER)
+target_compile_definitions(hxtube_io PUBLIC HXTUBE_VERSION="${PROJECT_VERSION}")
+
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
+add_executable(hxtube ${CLI_SOURCES})
+target_link_libraries(hxtube PRIVATE hxtube_io CLI11::CLI11)
+
+enable_testing()
+include(doctest)
+file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
+add_executable(hxtube_tests tests/main.cpp ${TEST_SOURCES})
+target_link_libraries(hxtube_tests PRIVATE hxtube_io doctest::doctest)
+target_compile_definitions(hxtube_tests PRIVATE HXTUBE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           HXTUBE_BINARY="$<TARGET_FILE:hxtube>")
+add_dependencies(hxtube_tests hxtube)
+doctest_discover_tests(hxtube_tests)

@@ -1,0 +1,27 @@
+#include "commands.hpp"
+
+#include <map>
+
+namespace hxtube {
+
+namespace {
+std::map<const CLI::App*, CommandAction>& actions() {
+    static std::map<const CLI::App*, CommandAction> a;
+    return a;
+}
+}  // namespace
+
+void add_command(CLI::App* sub, CommandAction action) { actions()[sub] = std::move(action); }
+
+void register_commands(CLI::App& app) {
+    register_run(app);
+    register_validate(app);
+}
+
+int run_selected(CLI::App& app) {
+    for (CLI::App* sub : app.get_subcommands())
+        if (auto it = actions().find(sub); it != actions().end()) return it->second();
+    return 2;
+}
+
+}  // namespace hxtube

@@ -1,0 +1,20 @@
+// Subcommands of the hxtube CLI; each lives in its own file.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace hxtube {
+
+void register_commands(CLI::App& app);
+// Runs the subcommand that was parsed; returns the process exit code.
+int run_selected(CLI::App& app);
+
+// Registered by each command file.
+using CommandAction = std::function<int()>;
+void add_command(CLI::App* sub, CommandAction action);
+
+void register_run(CLI::App& app);
+void register_validate(CLI::App& app);
+
+}  // namespace hxtube

@@ -1,0 +1,65 @@
+// `hxtube run CONFIG`: one tube, one support; a run file and a summary.
+#include <filesystem>
+#include <fmt/format.h>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "run_config.hpp"
+#include "run_output.hpp"
+
+namespace hxtube {
+
+namespace {
+struct RunArgs {
+    std::string config, out;
+    bool json = false;
+};
+
+void print_human(const nlohmann::json& s, const std::string& out) {
+    auto num = [&](const char* k) { return s[k].is_null() ? std::string("n/a") : fmt::format("{:.4g}", s[k].get<double>()); };
+    fmt::print("status                       {}\n", s["status"].get<std::string>());
+    if (s.contains("failure")) fmt::print("failure                      {}\n", s["failure"].get<std::string>());
+    fmt::print("peak normal force            {} N\n", num("max_normal_force_N"));
+    fmt::print("peak tangential force        {} N\n", num("max_tangential_force_N"));
+    fmt::print("normal force at roughness    {} N\n", num("normal_force_at_roughness_entry_N"));
+    fmt::print("contacts                     {}\n", s["contact_count"].get<long>());
+    fmt::print("sliding reversals            {}\n", s["sliding_reversal_count"].get<long>());
+    fmt::print("contact time fraction        {}\n", num("contact_time_fraction"));
+    fmt::print("wear work rate               {} W\n", num("wear_work_rate_W"));
+    fmt::print("steps                        {} in {} s\n", s["steps"].get<long>(), num("wall_time_s"));
+    fmt::print("written                      {}\n", out);
+}
+}  // namespace
+
+void register_run(CLI::App& app) {
+    auto args = std::make_shared<RunArgs>();
+    CLI::App* sub = app.add_subcommand("run", "Run one tube and write its time history (HDF5)");
+    sub->add_option("config", args->config, "run configuration (JSON)")->required()->check(CLI::ExistingFile);
+    sub->add_option("-o,--out", args->out, "output file (default: CONFIG stem + .h5)");
+    sub->add_flag("--json", args->json, "print the summary as one JSON object");
+    add_command(sub, [args] {
+        const RunConfig cfg = parse_run_config(read_json_file(args->config));
+        const std::string out =
+            args->out.empty() ? std::filesystem::path(args->config).stem().string() + ".h5" : args->out;
+        const RunResult r = run_single(cfg.spec);
+        write_run_file(out, cfg, r);
+        const nlohmann::json s = run_summary(r);
+        if (args->json) std::cout << s.dump() << '\n';
+        else print_human(s, out);
+        return r.ok() ? 0 : 1;
+    });
+}
+
+void register_validate(CLI::App& app) {
+    auto config = std::make_shared<std::string>();
+    CLI::App* sub = app.add_subcommand("validate", "Check a configuration without running it");
+    sub->add_option("config", *config, "configuration (JSON)")->required()->check(CLI::ExistingFile);
+    add_command(sub, [config] {
+        parse_run_config(read_json_file(*config));
+        fmt::print("{}: valid\n", *config);
+        return 0;
+    });
+}
+
+}  // namespace hxtube

@@ -1,0 +1,47 @@
+// Observer: a decimated time history of a 2-DOF run, column by column, in memory. Capacity is
+// reserved up front so the step loop does not allocate.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "hxtube/support.hpp"
+
+namespace hxtube {
+
+struct HistoryColumn {
+    std::string_view name, unit;
+};
+
+class History {
+public:
+    static constexpr std::array<HistoryColumn, 13> columns{{
+        {"t", "s"}, {"y", "m"}, {"z", "m"}, {"vy", "m/s"}, {"vz", "m/s"}, {"Xw", "m"},
+        {"zone", "0 fluid, 1 transition, 2 full contact"}, {"stick", "1 sticking"},
+        {"Fn", "N"}, {"Ft", "N"}, {"Fy", "N"}, {"Fz", "N"}, {"vt", "m/s"}}};
+
+    History(std::int64_t every, std::int64_t expected_samples) : every_(every < 1 ? 1 : every) {
+        for (auto& c : data_) c.reserve(static_cast<std::size_t>(expected_samples / every_ + 2));
+    }
+
+    template <class SampleT>
+    void operator()(const SampleT& sm) {
+        if (count_++ % every_ != 0) return;
+        const SupportEval& s = sm.ev.support;
+        const std::array<double, columns.size()> row{
+            sm.t, sm.x[0], sm.x[1], sm.x[2], sm.x[3], s.Xw, static_cast<double>(s.zone),
+            s.stick ? 1.0 : 0.0, s.Fn, s.Ft, s.F[0], s.F[1], s.vt};
+        for (std::size_t i = 0; i < row.size(); ++i) data_[i].push_back(row[i]);
+    }
+
+    const std::vector<double>& column(std::size_t i) const { return data_[i]; }
+    std::size_t size() const { return data_[0].size(); }
+
+private:
+    std::int64_t every_, count_ = 0;
+    std::array<std::vector<double>, columns.size()> data_;
+};
+
+}  // namespace hxtube

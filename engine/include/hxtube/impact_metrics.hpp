@@ -1,0 +1,64 @@
+// Observer: the wear-relevant summary of one support's force history (peak forces, contacts,
+// sliding reversals, wear work rate, per-impact statistics) over a metrics window.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "hxtube/support.hpp"
+
+namespace hxtube {
+
+struct ImpactRecord {
+    double start_s = 0, duration_s = 0;
+    double peak_force_N = 0;       // peak compressive normal force
+    double impulse_N_s = 0;        // integral of the compressive normal force
+    double impact_velocity_m_per_s = 0;  // normal velocity at onset
+};
+
+struct ImpactMetrics {
+    double max_normal_force_N = 0;      // peak compressive normal force (squeeze or contact)
+    double max_tangential_force_N = 0;  // peak |Ft|
+    double normal_force_at_roughness_entry_N = std::numeric_limits<double>::quiet_NaN();
+    std::int64_t contact_count = 0;
+    std::int64_t sliding_reversal_count = 0;
+    double contact_time_fraction = 0;
+    double wear_work_rate_W = 0;        // time mean of |Fn_contact| |v_slip|
+    double mean_impact_force_N = 0, rms_impact_force_N = 0;  // over impact peaks
+    double window_s = 0;
+    std::vector<ImpactRecord> impacts;
+};
+
+struct ImpactMetricsOptions {
+    double window_start_s = 0;
+    double roughness_entry_radius_m = 0;  // Cr - hs - hr, Fig. 11(a)'s roughness circle
+    double reversal_min_eccentricity = 0.5;  // reversals count only this near the wall (e/Cr)
+    double reversal_velocity_band_m_per_s = 1e-4;  // |vt| must leave this band on both sides
+    double clearance_m = 0;
+};
+
+class ImpactMetricsObserver {
+public:
+    explicit ImpactMetricsObserver(const ImpactMetricsOptions& o) : o_(o) { m_.impacts.reserve(64); }
+
+    // Fed every accepted state: t, the step dt that led to it, and the support evaluation.
+    void observe(double t, double dt, const SupportEval& s);
+
+    template <class SampleT>
+    void operator()(const SampleT& sm) { observe(sm.t, sm.dt, sm.ev.support); }
+
+    ImpactMetrics result() const;
+
+private:
+    ImpactMetricsOptions o_;
+    ImpactMetrics m_;
+    bool have_prev_ = false;
+    double prev_e_ = 0, prev_Fn_ = 0, prev_wear_ = 0, prev_Fc_ = 0;
+    bool prev_contact_ = false;
+    int last_sign_ = 0;
+    double contact_time_ = 0, wear_integral_ = 0, t_first_ = NAN, t_last_ = NAN;
+};
+
+}  // namespace hxtube

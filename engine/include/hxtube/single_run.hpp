@@ -1,0 +1,54 @@
+// One tube, one support, one time run: assembles system, stepper and observers.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "hxtube/excitation.hpp"
+#include "hxtube/history.hpp"
+#include "hxtube/impact_metrics.hpp"
+#include "hxtube/integrate.hpp"
+#include "hxtube/parameters.hpp"
+#include "hxtube/tube_2dof.hpp"
+
+namespace hxtube {
+
+enum class Scheme {
+    rk4_added_mass,  // RK4 with the fluid inertia solved exactly with the tube's acceleration
+    rk4_lagged       // the paper's eq. (20): RK4 with the previous step's acceleration
+};
+
+struct IntegrationParams {
+    Scheme scheme = Scheme::rk4_added_mass;
+    double dt_s = 1e-6;
+    double duration_s = 0.03;
+};
+
+struct RunSpec {
+    Tube2DofParams tube;
+    SupportParams support;
+    FluidParams fluid;
+    FilmParams film;
+    Eigen::Vector4d initial = Eigen::Vector4d::Zero();  // y, z (m), vy, vz (m/s)
+    Excitation excitation;
+    IntegrationParams integration;
+    double metrics_window_start_s = 0;
+    double reversal_min_eccentricity = 0.5;
+    bool keep_history = true;
+    std::int64_t history_every = 10;
+};
+
+struct RunResult {
+    IntegrateResult integration;
+    ImpactMetrics metrics;
+    std::optional<History> history;
+    double wall_time_s = 0;
+    bool ok() const { return integration.status == StepStatus::ok; }
+};
+
+Tube2Dof make_tube_2dof(const RunSpec& spec);
+
+RunResult run_single(const RunSpec& spec);
+
+}  // namespace hxtube

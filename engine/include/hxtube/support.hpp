@@ -1,0 +1,74 @@
+// One loose circular support: the three zones of Section 3.3, the wall deflection balance eq. (9),
+// the suction limit eq. (15), contact and friction. This is the force part of the "system".
+#pragma once
+
+#include <Eigen/Core>
+
+#include "hxtube/parameters.hpp"
+#include "hxtube/squeeze_film.hpp"
+#include "hxtube/wall_deflection.hpp"
+
+namespace hxtube {
+
+enum class Zone : int { fluid = 0, transition = 1, full_contact = 2 };
+
+// How the tube's acceleration at the support responds to the support force: a = a_free + C F.
+// For the 2-DOF tube C = I/m; for a modal model C sums the support node's mode shapes.
+struct TubeResponse {
+    Eigen::Vector2d a_free = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d mobility = Eigen::Matrix2d::Zero();
+};
+
+// The fluid inertia either enters exactly (solved with the tube's response) or, as in the
+// paper's eq. (20), from the previous step's acceleration.
+enum class InertiaScheme { exact_added_mass, lagged };
+
+// What the support remembers between accepted steps.
+struct SupportMemory {
+    double Xw = 0, Xw_dot = 0;  // wall deflection and its rate at the last accepted step
+    bool in_contact = false;
+    double mu_k = 0;            // kinetic friction of the current contact, fixed at its onset
+    Eigen::Vector2d a_lag = Eigen::Vector2d::Zero();  // accepted acceleration (lagged scheme)
+};
+
+struct SupportEval {
+    Eigen::Vector2d F = Eigen::Vector2d::Zero();  // force on the tube, global (y, z), N
+    double Fn = 0, Ft = 0;      // along n (outward; > 0 is suction) and t, N
+    double Fn_contact = 0;      // solid part of the normal force, N
+    double Xw = 0, Xw_dot = 0;  // wall deflection, m, and rate, m/s
+    double e = 0, vn = 0, vt = 0;  // radial displacement and velocities of the tube centre
+    double blend = 0;           // p of eq. (12)
+    double mu_k = 0;
+    Zone zone = Zone::fluid;
+    bool stick = false;
+    int newton_iterations = 0;
+    bool ok = true;             // false: the wall balance did not converge (shrink the step)
+};
+
+class Support {
+public:
+    Support(const SupportParams& s, const FluidParams& f, const FilmParams& film,
+            InertiaScheme scheme);
+
+    // h: time since `mem` was accepted (h = 0: initial state, wall rate held at mem.Xw_dot).
+    SupportEval evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v, const TubeResponse& r,
+                         const SupportMemory& mem, double h) const;
+
+    // Memory after accepting `ev`; `a` is the tube's accepted acceleration at the support.
+    static SupportMemory commit(const SupportEval& ev, const Eigen::Vector2d& a);
+
+    const SupportParams& params() const { return s_; }
+
+private:
+    FilmForce film(double e, double vn, double vt) const;
+
+    SupportParams s_;
+    FluidParams fluid_;
+    FilmParams film_;
+    FilmGeometry geom_;
+    InertiaScheme scheme_;
+    double film_scale_, hs_, hr_, max_suction_;
+    WallSolverOptions newton_;
+};
+
+}  // namespace hxtube

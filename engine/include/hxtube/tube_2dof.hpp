@@ -1,0 +1,54 @@
+// The paper's test-code tube, eq. (19): one mass on springs in Y and Z with one loose support.
+// A System in the Boost.Odeint sense: it maps (t, state, accepted memory) to the state
+// derivative and the support diagnostics; it neither steps nor stores anything.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "hxtube/excitation.hpp"
+#include "hxtube/support.hpp"
+
+namespace hxtube {
+
+struct Tube2DofParams {
+    double mass_kg = 0.24;
+    double stiffness_N_per_m = 69e3;
+    double damping_N_s_per_m = 0.0;  // the paper neglects structural damping
+};
+
+class Tube2Dof {
+public:
+    using State = Eigen::Vector4d;  // y, z, vy, vz
+    using Memory = SupportMemory;
+    struct Evaluation {
+        State dxdt;
+        SupportEval support;
+    };
+
+    Tube2Dof(const Tube2DofParams& p, Support support, Excitation excitation)
+        : p_(p), support_(std::move(support)), excitation_(std::move(excitation)) {}
+
+    Evaluation evaluate(double t, const State& x, const Memory& mem, double h) const {
+        const double m = p_.mass_kg;
+        TubeResponse r;
+        r.a_free = (excitation_(t) - p_.stiffness_N_per_m * x.head<2>() -
+                    p_.damping_N_s_per_m * x.tail<2>()) / m;
+        r.mobility = Eigen::Matrix2d::Identity() / m;
+        Evaluation ev;
+        ev.support = support_.evaluate(x.head<2>(), x.tail<2>(), r, mem, h);
+        ev.dxdt << x.tail<2>(), r.a_free + ev.support.F / m;
+        return ev;
+    }
+
+    static Memory commit(const Evaluation& ev) { return Support::commit(ev.support, ev.dxdt.tail<2>()); }
+
+    const Support& support() const { return support_; }
+    const Tube2DofParams& params() const { return p_; }
+
+private:
+    Tube2DofParams p_;
+    Support support_;
+    Excitation excitation_;
+};
+
+}  // namespace hxtube

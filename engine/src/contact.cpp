@@ -1,0 +1,28 @@
+#include "hxtube/contact.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace hxtube {
+
+double roughness_blend(double h, double hs, double hr) {
+    const double g = std::clamp((2.0 * hs + hr - 2.0 * h) / hr, -1.0, 1.0);
+    return 0.5 + 0.5 * (2.0 - std::abs(g)) * g;
+}
+
+double impact_angle_friction(const FrictionParams& p, double vn, double vt) {
+    // A grazing onset (vn <= 0) has theta_i = 90 deg.
+    const double theta_deg = std::atan2(std::abs(vt), std::max(vn, 0.0)) * 180.0 / std::numbers::pi;
+    return p.mu0 * std::min(theta_deg / p.full_angle_deg, 1.0);
+}
+
+FrictionForce stick_slip_friction(const FrictionParams& p, double mu_k, double Fn_abs, double v_slip,
+                                  double f_stick) {
+    const double kinetic = mu_k * Fn_abs;
+    if (std::abs(v_slip) >= p.stick_velocity_m_per_s) return {v_slip > 0 ? -kinetic : kinetic, false};
+    if (std::abs(f_stick) <= p.static_over_kinetic * kinetic) return {f_stick, true};
+    return {f_stick > 0 ? kinetic : -kinetic, false};
+}
+
+}  // namespace hxtube

@@ -1,0 +1,67 @@
+#include "hxtube/impact_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hxtube {
+
+void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
+    if (t < o_.window_start_s) return;
+    const bool contact = s.zone != Zone::fluid;
+    const double Fc = contact ? std::max(-s.Fn_contact, 0.0) : 0.0;  // compressive solid force
+    const double wear = contact ? std::abs(s.Fn_contact) * std::abs(s.vt) : 0.0;
+    if (std::isnan(t_first_)) t_first_ = t;
+    m_.max_normal_force_N = std::max(m_.max_normal_force_N, -s.Fn);
+    m_.max_tangential_force_N = std::max(m_.max_tangential_force_N, std::abs(s.Ft));
+
+    if (have_prev_) {
+        const double step = std::min(dt, t - t_last_);
+        wear_integral_ += 0.5 * (wear + prev_wear_) * step;  // trapezoid
+        if (contact && prev_contact_) contact_time_ += step;
+        else if (contact != prev_contact_) contact_time_ += 0.5 * step;  // crossing inside the step
+        // Roughness circle crossed outward: interpolate the force linearly in e.
+        if (std::isnan(m_.normal_force_at_roughness_entry_N) && prev_e_ < o_.roughness_entry_radius_m &&
+            s.e >= o_.roughness_entry_radius_m) {
+            const double w = (o_.roughness_entry_radius_m - prev_e_) / (s.e - prev_e_);
+            m_.normal_force_at_roughness_entry_N = -(prev_Fn_ + w * (s.Fn - prev_Fn_));
+        }
+        if (contact && prev_contact_) {
+            ImpactRecord& im = m_.impacts.back();
+            im.peak_force_N = std::max(im.peak_force_N, Fc);
+            im.impulse_N_s += 0.5 * (Fc + prev_Fc_) * step;
+            im.duration_s = t - im.start_s;
+        }
+    }
+    if (contact && !prev_contact_) {
+        ++m_.contact_count;
+        m_.impacts.push_back({t, 0.0, Fc, 0.0, s.vn});
+    }
+    if (s.e >= o_.reversal_min_eccentricity * o_.clearance_m &&
+        std::abs(s.vt) > o_.reversal_velocity_band_m_per_s) {
+        const int sign = s.vt > 0 ? 1 : -1;
+        if (last_sign_ != 0 && sign != last_sign_) ++m_.sliding_reversal_count;
+        last_sign_ = sign;
+    }
+    have_prev_ = true;
+    prev_e_ = s.e; prev_Fn_ = s.Fn; prev_wear_ = wear; prev_Fc_ = Fc; prev_contact_ = contact;
+    t_last_ = t;
+}
+
+ImpactMetrics ImpactMetricsObserver::result() const {
+    ImpactMetrics r = m_;
+    r.window_s = std::isnan(t_first_) ? 0.0 : t_last_ - t_first_;
+    if (r.window_s > 0) {
+        r.contact_time_fraction = contact_time_ / r.window_s;
+        r.wear_work_rate_W = wear_integral_ / r.window_s;
+    }
+    if (!r.impacts.empty()) {
+        double sum = 0, sum2 = 0;
+        for (const ImpactRecord& im : r.impacts) { sum += im.peak_force_N; sum2 += im.peak_force_N * im.peak_force_N; }
+        const double n = static_cast<double>(r.impacts.size());
+        r.mean_impact_force_N = sum / n;
+        r.rms_impact_force_N = std::sqrt(sum2 / n);
+    }
+    return r;
+}
+
+}  // namespace hxtube

@@ -1,0 +1,14 @@
+#include "hxtube/rk4.hpp"
+
+namespace hxtube {
+
+const char* describe(StepStatus s) {
+    switch (s) {
+        case StepStatus::ok: return "ok";
+        case StepStatus::wall_newton_failed: return "wall-deflection Newton iteration did not converge";
+        case StepStatus::non_finite_state: return "state became non-finite";
+    }
+    return "unknown";
+}
+
+}  // namespace hxtube

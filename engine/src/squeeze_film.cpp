@@ -1,0 +1,68 @@
+#include "hxtube/squeeze_film.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace hxtube {
+
+namespace {
+constexpr double pi = std::numbers::pi;
+// Below this x the direct 1 - tanh(x)/x loses more than 3 digits; the series (to x^10) is exact
+// to rounding there.
+constexpr double kSeriesBelow = 0.1;
+}  // namespace
+
+FilmForce short_film(const FilmGeometry& g, const FluidParams& f, double e, double vn, double vt,
+                     bool inertia) {
+    const double Cr = g.Cr, A = g.L * g.L * g.L * g.R;
+    const double eps = e / Cr;
+    const double gamma = std::sqrt((1.0 - eps) * (1.0 + eps));  // accurate near |eps| = 1
+    const double g3 = gamma * gamma * gamma;
+    const double Cr3 = Cr * Cr * Cr;
+    const double visc = f.viscosity_Pa_s * pi * A / Cr3;
+    FilmForce F;
+    F.Fn0 = -visc * (1.0 + 2.0 * eps * eps) * vn / (g3 * gamma * gamma);
+    F.Ft0 = -visc * vt / g3;
+    if (!inertia || f.density_kg_per_m3 == 0.0) return F;
+    const double rho = f.density_kg_per_m3, opg = 1.0 + gamma;
+    F.Mn = rho * pi * A / (6.0 * Cr * gamma * opg);
+    F.Mt = rho * pi * A / (6.0 * Cr * opg);
+    // Centripetal and convective (normal), Coriolis (tangential): the terms left after the
+    // 1/eps factors cancel exactly against the (v_n, v_t, a_n, a_t) kinematics.
+    F.Fn0 -= F.Mn * 0.9 * e * vt * vt / (Cr * Cr * opg) +
+             rho * 3.0 * pi * A * e * (1.0 + 2.0 * gamma) * vn * vn / (20.0 * Cr3 * opg * opg * g3);
+    F.Ft0 -= F.Mt * 1.8 * e * vn * vt / (Cr * Cr * gamma * opg);
+    return F;
+}
+
+double side_leakage(double x) {
+    if (std::abs(x) >= kSeriesBelow) return 1.0 - std::tanh(x) / x;
+    // tanh(x)/x = 1 - x^2/3 + 2x^4/15 - 17x^6/315 + 62x^8/2835 - 1382x^10/155925 + ...
+    const double x2 = x * x;
+    return x2 * (1.0 / 3 - x2 * (2.0 / 15 - x2 * (17.0 / 315 - x2 * (62.0 / 2835 - x2 * 1382.0 / 155925))));
+}
+
+FilmForce finite_film_1d(const FilmGeometry& g, const FluidParams& f, double e, double vn,
+                         bool inertia) {
+    const double Cr = g.Cr, LD = g.L / (2.0 * g.R), LR3 = g.L * g.R * g.R * g.R;
+    const double eps = e / Cr;
+    const double gamma = std::sqrt((1.0 - eps) * (1.0 + eps));
+    const double opg = 1.0 + gamma, g3 = gamma * gamma * gamma;
+    const double Cr3 = Cr * Cr * Cr;
+    // lambda3 with 2g^3 - 2 + 3eps^2 = eps^4 (1+2g)/(1+g)^2 and (1-g)^2 = eps^4/(1+g)^2.
+    const double lambda1 = std::sqrt(1.0 + 2.0 * eps * eps) / gamma;
+    const double lambda2 = 1.0 / std::sqrt(gamma);
+    const double lambda3 = std::sqrt(9.0 * (1.0 + 2.0 * gamma) / (8.0 * gamma * gamma));
+    FilmForce F;
+    F.Fn0 = -f.viscosity_Pa_s * LR3 * side_leakage(lambda1 * LD) * 12.0 * pi * vn / (Cr3 * g3);
+    if (!inertia || f.density_kg_per_m3 == 0.0) return F;
+    const double rho = f.density_kg_per_m3;
+    F.Mn = rho * LR3 * side_leakage(lambda2 * LD) * 2.0 * pi / (Cr * opg);
+    F.Fn0 -= rho * LR3 * side_leakage(lambda3 * LD) * 8.0 * pi * e * vn * vn /
+             (5.0 * Cr3 * gamma * opg * opg);
+    return F;
+}
+
+double fmod_factor(double LD, const FmodCoefficients& c) { return 1.0 / (1.0 + c.b * LD + c.c * LD * LD); }
+
+}  // namespace hxtube

@@ -1,0 +1,173 @@
+#include "config_reader.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+
+namespace hxtube {
+
+std::string Range::describe() const {
+    const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
+    if (has_lo && has_hi)
+        return fmt::format("a number in {}{:g}, {:g}{}", lo_open ? '(' : '[', lo, hi, hi_open ? ')' : ']');
+    if (has_lo) return fmt::format("a number {} {:g}", lo_open ? ">" : ">=", lo);
+    if (has_hi) return fmt::format("a number {} {:g}", hi_open ? "<" : "<=", hi);
+    return "a finite number";
+}
+
+bool Range::contains(double v) const {
+    if (!std::isfinite(v)) return false;
+    if (lo_open ? !(v > lo) : !(v >= lo)) return false;
+    if (hi_open ? !(v < hi) : !(v <= hi)) return false;
+    return true;
+}
+
+ConfigNode::ConfigNode(const nlohmann::json* source, nlohmann::json& resolved, std::string path)
+    : source_(source), resolved_(&resolved), path_(std::move(path)) {
+    if (source_ && !source_->is_object())
+        throw ConfigError(path_.empty() ? "/" : path_,
+                          fmt::format("config error at {}: expected an object, got {}",
+                                      path_.empty() ? "/" : path_, source_->dump()));
+    if (!resolved_->is_object()) *resolved_ = nlohmann::json::object();
+}
+
+void ConfigNode::fail(const std::string& key, const std::string& expected) const {
+    const std::string p = path_of(key);
+    std::string got = "nothing";
+    if (source_ && source_->contains(key)) got = source_->at(key).dump();
+    throw ConfigError(p, fmt::format("config error at {}: expected {}, got {}", p, expected, got));
+}
+
+const nlohmann::json* ConfigNode::lookup(const std::string& key) {
+    seen_.insert(key);
+    if (!source_) return nullptr;
+    auto it = source_->find(key);
+    return it == source_->end() || it->is_null() ? nullptr : &*it;
+}
+
+bool ConfigNode::has(const std::string& key) const { return source_ && source_->contains(key); }
+
+const nlohmann::json* ConfigNode::raw(const std::string& key) { return lookup(key); }
+
+double ConfigNode::number(const std::string& key, double fallback, const Range& r) {
+    const nlohmann::json* v = lookup(key);
+    double x = fallback;
+    if (v) {
+        if (!v->is_number()) fail(key, r.describe());
+        x = v->get<double>();
+    }
+    if (!r.contains(x)) fail(key, r.describe());
+    (*resolved_)[key] = x;
+    return x;
+}
+
+double ConfigNode::required_number(const std::string& key, const Range& r) {
+    if (!lookup(key)) fail(key, r.describe());
+    return number(key, 0.0, r);
+}
+
+std::int64_t ConfigNode::integer(const std::string& key, std::int64_t fallback, std::int64_t lo,
+                                 std::int64_t hi) {
+    const nlohmann::json* v = lookup(key);
+    std::int64_t x = fallback;
+    const std::string expected = fmt::format("an integer in [{}, {}]", lo, hi);
+    if (v) {
+        if (!v->is_number_integer()) fail(key, expected);
+        x = v->get<std::int64_t>();
+    }
+    if (x < lo || x > hi) fail(key, expected);
+    (*resolved_)[key] = x;
+    return x;
+}
+
+bool ConfigNode::boolean(const std::string& key, bool fallback) {
+    const nlohmann::json* v = lookup(key);
+    bool x = fallback;
+    if (v) {
+        if (!v->is_boolean()) fail(key, "true or false");
+        x = v->get<bool>();
+    }
+    (*resolved_)[key] = x;
+    return x;
+}
+
+std::string ConfigNode::choice(const std::string& key, const std::string& fallback,
+                               std::initializer_list<const char*> allowed) {
+    const nlohmann::json* v = lookup(key);
+    std::string x = fallback;
+    std::string expected = "one of";
+    for (const char* a : allowed) expected += fmt::format(" \"{}\"", a);
+    if (v) {
+        if (!v->is_string()) fail(key, expected);
+        x = v->get<std::string>();
+    }
+    bool ok = false;
+    for (const char* a : allowed) ok = ok || x == a;
+    if (!ok) fail(key, expected);
+    (*resolved_)[key] = x;
+    return x;
+}
+
+std::string ConfigNode::text(const std::string& key, const std::string& fallback) {
+    const nlohmann::json* v = lookup(key);
+    std::string x = fallback;
+    if (v) {
+        if (!v->is_string()) fail(key, "a string");
+        x = v->get<std::string>();
+    }
+    (*resolved_)[key] = x;
+    return x;
+}
+
+ConfigNode ConfigNode::object(const std::string& key) {
+    const nlohmann::json* v = lookup(key);
+    if (v && !v->is_object()) fail(key, "an object");
+    return ConfigNode(v, (*resolved_)[key], path_of(key));
+}
+
+std::vector<ConfigNode> ConfigNode::objects(const std::string& key) {
+    const nlohmann::json* v = lookup(key);
+    std::vector<ConfigNode> out;
+    nlohmann::json& arr = (*resolved_)[key];
+    arr = nlohmann::json::array();
+    if (!v) return out;
+    if (!v->is_array()) fail(key, "an array of objects");
+    for (std::size_t i = 0; i < v->size(); ++i) arr.push_back(nlohmann::json::object());
+    for (std::size_t i = 0; i < v->size(); ++i) {
+        const nlohmann::json& el = (*v)[i];
+        const std::string p = fmt::format("{}/{}", path_of(key), i);
+        if (!el.is_object())
+            throw ConfigError(p, fmt::format("config error at {}: expected an object, got {}", p, el.dump()));
+        out.emplace_back(&el, arr[i], p);
+    }
+    return out;
+}
+
+void ConfigNode::finish() const {
+    if (!source_) return;
+    for (auto it = source_->begin(); it != source_->end(); ++it) {
+        if (!seen_.count(it.key())) {
+            const std::string p = path_of(it.key());
+            throw ConfigError(p, fmt::format("config error at {}: unknown key", p));
+        }
+    }
+}
+
+nlohmann::json parse_json_text(const std::string& text, const std::string& origin) {
+    try {
+        return nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& e) {
+        throw ConfigError("/", fmt::format("config error in {}: not valid JSON ({})", origin, e.what()));
+    }
+}
+
+nlohmann::json read_json_file(const std::string& file) {
+    std::ifstream in(file);
+    if (!in) throw ConfigError("/", fmt::format("config error: cannot read {}", file));
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return parse_json_text(ss.str(), file);
+}
+
+}  // namespace hxtube

@@ -1,0 +1,78 @@
+// Strict reading of JSON configuration: every key is typed, range-checked and accounted for.
+// A reader writes each value it resolves (given or default) into a parallel "resolved" document,
+// so the configuration actually used is recorded without a second list of keys.
+#pragma once
+
+#include <initializer_list>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hxtube {
+
+// A user error in a configuration: `path` is the JSON pointer of the offending key.
+class ConfigError : public std::runtime_error {
+public:
+    ConfigError(std::string path, const std::string& what)
+        : std::runtime_error(what), path_(std::move(path)) {}
+    const std::string& path() const { return path_; }
+
+private:
+    std::string path_;
+};
+
+struct Range {
+    double lo = -std::numeric_limits<double>::infinity();
+    double hi = std::numeric_limits<double>::infinity();
+    bool lo_open = false, hi_open = false;
+    std::string describe() const;
+    bool contains(double v) const;
+};
+inline Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
+inline Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
+inline Range any_number() { return {}; }
+inline Range closed(double lo, double hi) { return {lo, hi, false, false}; }
+
+class ConfigNode {
+public:
+    // `source` may be null (an absent optional object: every key takes its default).
+    ConfigNode(const nlohmann::json* source, nlohmann::json& resolved, std::string path);
+
+    double number(const std::string& key, double fallback, const Range& r);
+    double required_number(const std::string& key, const Range& r);
+    std::int64_t integer(const std::string& key, std::int64_t fallback, std::int64_t lo, std::int64_t hi);
+    bool boolean(const std::string& key, bool fallback);
+    std::string choice(const std::string& key, const std::string& fallback,
+                       std::initializer_list<const char*> allowed);
+    std::string text(const std::string& key, const std::string& fallback);
+    ConfigNode object(const std::string& key);
+    // Each element of an optional array of objects (missing: empty).
+    std::vector<ConfigNode> objects(const std::string& key);
+    bool has(const std::string& key) const;
+    // The raw value of a key this node does not interpret itself (marked as consumed).
+    const nlohmann::json* raw(const std::string& key);
+
+    // Rejects any key that was never asked for.
+    void finish() const;
+
+    const std::string& path() const { return path_; }
+    std::string path_of(const std::string& key) const { return path_ + "/" + key; }
+    [[noreturn]] void fail(const std::string& key, const std::string& expected) const;
+
+private:
+    const nlohmann::json* lookup(const std::string& key);
+
+    const nlohmann::json* source_;
+    nlohmann::json* resolved_;
+    std::string path_;
+    std::set<std::string> seen_;
+};
+
+// Parses text as JSON; syntax errors become ConfigError naming `origin`.
+nlohmann::json parse_json_text(const std::string& text, const std::string& origin);
+nlohmann::json read_json_file(const std::string& file);
+
+}  // namespace hxtube

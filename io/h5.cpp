@@ -1,0 +1,138 @@
+#include "h5.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+namespace hxtube::h5 {
+
+namespace {
+hid_t check(hid_t id, const std::string& what) {
+    if (id < 0) throw std::runtime_error("HDF5: cannot " + what);
+    return id;
+}
+void check(herr_t status, const char* what, const std::string& name) {
+    if (status < 0) throw std::runtime_error(std::string("HDF5: cannot ") + what + " " + name);
+}
+}  // namespace
+
+Handle::Handle(hid_t id, Closer c) : id_(id), close_(c) {}
+Handle::Handle(Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
+Handle& Handle::operator=(Handle&& o) noexcept {
+    if (this != &o) {
+        if (id_ >= 0 && close_) close_(id_);
+        id_ = o.id_; close_ = o.close_; o.id_ = -1;
+    }
+    return *this;
+}
+Handle::~Handle() {
+    if (id_ >= 0 && close_) close_(id_);
+}
+
+Handle create_file(const std::string& path) {
+    return {check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create " + path), H5Fclose};
+}
+
+Handle open_file_read(const std::string& path) {
+    return {check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open " + path), H5Fclose};
+}
+
+Handle create_group(hid_t parent, const std::string& name) {
+    return {check(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create group " + name),
+            H5Gclose};
+}
+
+Handle open_group(hid_t parent, const std::string& name) {
+    return {check(H5Gopen2(parent, name.c_str(), H5P_DEFAULT), "open group " + name), H5Gclose};
+}
+
+bool exists(hid_t parent, const std::string& name) { return H5Lexists(parent, name.c_str(), H5P_DEFAULT) > 0; }
+
+void write_attribute(hid_t obj, const std::string& name, const std::string& value) {
+    Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(type.get(), value.empty() ? 1 : value.size());
+    H5Tset_cset(type.get(), H5T_CSET_UTF8);
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+    Handle attr(check(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                      "create attribute " + name), H5Aclose);
+    check(H5Awrite(attr.get(), type.get(), value.empty() ? "" : value.data()), "write attribute", name);
+}
+
+template <class T>
+static void write_scalar_attribute(hid_t obj, const std::string& name, hid_t type, T value) {
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+    Handle attr(check(H5Acreate2(obj, name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                      "create attribute " + name), H5Aclose);
+    check(H5Awrite(attr.get(), type, &value), "write attribute", name);
+}
+
+void write_attribute(hid_t obj, const std::string& name, double value) {
+    write_scalar_attribute(obj, name, H5T_NATIVE_DOUBLE, value);
+}
+void write_attribute(hid_t obj, const std::string& name, std::int64_t value) {
+    write_scalar_attribute(obj, name, H5T_NATIVE_INT64, value);
+}
+
+std::string read_string_attribute(hid_t obj, const std::string& name) {
+    Handle attr(check(H5Aopen(obj, name.c_str(), H5P_DEFAULT), "open attribute " + name), H5Aclose);
+    Handle type(H5Aget_type(attr.get()), H5Tclose);
+    if (H5Tis_variable_str(type.get()) > 0) {
+        Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_size(mem.get(), H5T_VARIABLE);
+        char* s = nullptr;
+        check(H5Aread(attr.get(), mem.get(), &s), "read attribute", name);
+        std::string out = s ? s : "";
+        H5free_memory(s);
+        return out;
+    }
+    std::string out(H5Tget_size(type.get()), '\0');
+    check(H5Aread(attr.get(), type.get(), out.data()), "read attribute", name);
+    while (!out.empty() && out.back() == '\0') out.pop_back();
+    return out;
+}
+
+void write_column(hid_t parent, const std::string& name, const std::vector<double>& data,
+                  const std::string& unit) {
+    const hsize_t n = data.size();
+    Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+    Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+    if (n > 0) {
+        const hsize_t chunk = std::min<hsize_t>(n, 65536);
+        H5Pset_chunk(dcpl.get(), 1, &chunk);
+        H5Pset_deflate(dcpl.get(), 4);
+    }
+    Handle ds(check(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(),
+                               H5P_DEFAULT), "create dataset " + name), H5Dclose);
+    if (n > 0) check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write", name);
+    write_attribute(ds.get(), "unit", unit);
+}
+
+std::vector<double> read_column(hid_t parent, const std::string& name) {
+    Handle ds(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "open dataset " + name), H5Dclose);
+    Handle space(H5Dget_space(ds.get()), H5Sclose);
+    hsize_t n = 0;
+    H5Sget_simple_extent_dims(space.get(), &n, nullptr);
+    std::vector<double> out(n);
+    if (n > 0) check(H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read", name);
+    return out;
+}
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), partial_(path_ + ".partial") {
+    file_ = create_file(partial_);
+}
+
+AtomicFile::~AtomicFile() {
+    if (!committed_) {
+        file_ = Handle();
+        std::remove(partial_.c_str());
+    }
+}
+
+void AtomicFile::commit() {
+    H5Fflush(file_.get(), H5F_SCOPE_GLOBAL);
+    file_ = Handle();
+    std::filesystem::rename(partial_, path_);
+    committed_ = true;
+}
+
+}  // namespace hxtube::h5

@@ -1,0 +1,61 @@
+// Thin RAII layer over the HDF5 C API: just what hxtube's files need.
+#pragma once
+
+#include <hdf5.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hxtube::h5 {
+
+// Owns one HDF5 identifier and closes it with the matching H5*close.
+class Handle {
+public:
+    using Closer = herr_t (*)(hid_t);
+    Handle() = default;
+    Handle(hid_t id, Closer c);
+    Handle(Handle&& o) noexcept;
+    Handle& operator=(Handle&& o) noexcept;
+    Handle(const Handle&) = delete;
+    Handle& operator=(const Handle&) = delete;
+    ~Handle();
+    hid_t get() const { return id_; }
+    explicit operator bool() const { return id_ >= 0; }
+
+private:
+    hid_t id_ = -1;
+    Closer close_ = nullptr;
+};
+
+Handle create_file(const std::string& path);
+Handle open_file_read(const std::string& path);
+Handle create_group(hid_t parent, const std::string& name);
+Handle open_group(hid_t parent, const std::string& name);
+bool exists(hid_t parent, const std::string& name);
+
+void write_attribute(hid_t obj, const std::string& name, const std::string& value);
+void write_attribute(hid_t obj, const std::string& name, double value);
+void write_attribute(hid_t obj, const std::string& name, std::int64_t value);
+std::string read_string_attribute(hid_t obj, const std::string& name);
+
+// A 1-D double dataset with a "unit" attribute.
+void write_column(hid_t parent, const std::string& name, const std::vector<double>& data,
+                  const std::string& unit);
+std::vector<double> read_column(hid_t parent, const std::string& name);
+
+// Writes `path` through `path.partial` and renames on success: a reader never sees half a file.
+class AtomicFile {
+public:
+    explicit AtomicFile(std::string path);
+    ~AtomicFile();  // removes the partial file unless committed
+    hid_t id() const { return file_.get(); }
+    void commit();
+
+private:
+    std::string path_, partial_;
+    Handle file_;
+    bool committed_ = false;
+};
+
+}  // namespace hxtube::h5

@@ -1,0 +1,19 @@
+// The run configuration (docs/CONFIG.md): JSON to a RunSpec, with the resolved document.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "config_reader.hpp"
+#include "hxtube/single_run.hpp"
+
+namespace hxtube {
+
+struct RunConfig {
+    RunSpec spec;
+    nlohmann::json resolved;  // every parameter as used, defaults filled in
+};
+
+// Throws ConfigError on the first problem, naming its JSON pointer.
+RunConfig parse_run_config(const nlohmann::json& doc);
+
+}  // namespace hxtube
