@@ -7,8 +7,11 @@ namespace hxtube {
 
 void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
     if (t < o_.window_start_s) return;
-    const bool contact = s.zone != Zone::fluid;
-    const double Fc = contact ? std::max(-s.Fn_contact, 0.0) : 0.0;  // compressive solid force
+    // A contact is an interval of compressive solid force. The zone label alone would also count
+    // the moments after separation when suction holds the wall at exactly hx = hr + hs, where the
+    // two wall balances agree to rounding and the label flickers with no force change.
+    const bool contact = s.zone != Zone::fluid && s.Fn_contact < 0;
+    const double Fc = contact ? -s.Fn_contact : 0.0;
     const double wear = contact ? std::abs(s.Fn_contact) * std::abs(s.vt) : 0.0;
     if (std::isnan(t_first_)) t_first_ = t;
     m_.max_normal_force_N = std::max(m_.max_normal_force_N, -s.Fn);

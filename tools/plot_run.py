@@ -1,0 +1,80 @@
+#!/usr/bin/python3
+"""Fig. 11/12-style pictures of one `hxtube run` file.
+
+(a) trajectory with the clearance, incline and roughness circles (Cr, Cr - hs, Cr - hs - hr),
+    the tube centre and the tube wall (centre minus wall deflection along the normal);
+(b) normal and tangential force against time (Fn > 0 is suction);
+(c) normal force against radial displacement.
+
+usage: /usr/bin/python3 tools/plot_run.py RUN.h5 [-o OUT.png] [--t-end SECONDS] [--title T]
+"""
+import argparse
+import json
+import math
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("run")
+    ap.add_argument("-o", "--out", default=None)
+    ap.add_argument("--t-end", type=float, default=None, help="plot only t <= T (s)")
+    ap.add_argument("--title", default=None)
+    a = ap.parse_args()
+
+    with h5py.File(a.run, "r") as f:
+        cfg = json.loads(f.attrs["config_json"])
+        h = {k: f["history"][k][()] for k in f["history"]}
+    s = cfg["support"]
+    Cr = s["clearance_m"]
+    hs = 0.5 * s["length_over_diameter"] * s["hole_diameter_m"] * math.tan(math.radians(s["inclination_deg"]))
+    hr = s["roughness_m"]
+    keep = h["t"] <= a.t_end if a.t_end else np.ones_like(h["t"], dtype=bool)
+    h = {k: v[keep] for k, v in h.items()}
+    e = np.hypot(h["y"], h["z"])
+    scale = np.where(e > 0, (e - h["Xw"]) / np.where(e > 0, e, 1.0), 0.0)
+    mm = 1e3
+
+    fig, ax = plt.subplots(1, 3, figsize=(16, 5.2))
+    th = np.linspace(0, 2 * np.pi, 400)
+    for r, style, label in ((Cr, "-", "clearance $C_r$"), (Cr - hs, "--", "incline $C_r-h_s$"),
+                            (Cr - hs - hr, ":", "roughness $C_r-h_s-h_r$")):
+        ax[0].plot(r * mm * np.cos(th), r * mm * np.sin(th), "k" + style, lw=0.8, label=label)
+    ax[0].plot(h["y"] * mm, h["z"] * mm, "-.", color="tab:blue", lw=0.8, label="tube centre")
+    ax[0].plot(h["y"] * scale * mm, h["z"] * scale * mm, "-", color="tab:red", lw=0.8, label="tube wall")
+    ax[0].set_aspect("equal")
+    ax[0].set_xlabel("Y (mm)")
+    ax[0].set_ylabel("Z (mm)")
+    ax[0].legend(fontsize=7, loc="lower left")
+    ax[0].set_title("(a) trajectory")
+
+    ax[1].plot(h["t"] * 1e3, h["Fn"], "-", lw=0.9, label="normal force $F_n$")
+    ax[1].plot(h["t"] * 1e3, h["Ft"], "-.", lw=0.9, label="tangential force $F_t$")
+    ax[1].set_xlabel("t (ms)")
+    ax[1].set_ylabel("force (N)")
+    ax[1].legend(fontsize=8)
+    ax[1].set_title("(b) force history ($F_n>0$: suction)")
+
+    ax[2].plot(e * mm, h["Fn"], "-", lw=0.8)
+    for r, style in ((Cr, "-"), (Cr - hs, "--"), (Cr - hs - hr, ":")):
+        ax[2].axvline(r * mm, color="k", ls=style, lw=0.6)
+    ax[2].set_xlim((Cr - 6 * (hs + hr)) * mm, (Cr + hr) * mm)
+    ax[2].set_xlabel("radial displacement e (mm)")
+    ax[2].set_ylabel("normal force (N)")
+    ax[2].set_title("(c) normal force against displacement")
+    if a.title:
+        fig.suptitle(a.title)
+    fig.tight_layout()
+    out = a.out or a.run.rsplit(".", 1)[0] + ".png"
+    fig.savefig(out, dpi=130)
+    print(out)
+
+
+if __name__ == "__main__":
+    main()
