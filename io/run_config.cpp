@@ -41,6 +41,9 @@ void read_support(ConfigNode n, SupportParams& s) {
         n.choice("contact_tangential_film", "continuous", {"continuous", "paper_frozen"}) == "continuous"
             ? ContactTangentialFilm::continuous
             : ContactTangentialFilm::paper_frozen;
+    s.contact_zone_gap = n.choice("contact_zone_gap", "film", {"film", "geometric"}) == "film"
+                             ? ContactZoneGap::film
+                             : ContactZoneGap::geometric;
     read_friction(n.object("friction"), s.friction);
     n.finish();
 }

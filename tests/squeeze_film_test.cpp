@@ -1,3 +1,140 @@
+// Squeeze-film forces: limits, the printed form, the finite-length model and F_mod.
 #include <doctest/doctest.h>
+
+#include <array>
+#include <cmath>
+#include <initializer_list>
+#include <numbers>
+
 #include "hxtube/squeeze_film.hpp"
-TEST_CASE("placeholder") { CHECK(hxtube::side_leakage(0.0) == 0.0); }
+#include "test_support.hpp"
+
+using namespace hxtube;
+using std::numbers::pi;
+
+namespace {
+
+// eq. (1) exactly as printed (with the sheet's reading of the tangential line), in terms of
+// eps, eps', eps'', Psi', Psi''. Only usable away from eps = 0 and 1.
+struct Printed { double Fn, Ft; };
+Printed printed_eq1(const FilmGeometry& g, const FluidParams& f, double e, double vn, double vt,
+                    double an, double at) {
+    const double Cr = g.Cr, A = g.L * g.L * g.L * g.R, mu = f.viscosity_Pa_s, rho = f.density_kg_per_m3;
+    const double eps = e / Cr, gam = std::sqrt(1 - eps * eps);
+    const double epsd = vn / Cr, psid = vt / e;
+    const double epsdd = (an + vt * vt / e) / Cr;
+    const double psidd = (at - 2 * vn * vt / e) / e;
+    const double Fn = -mu * pi * (1 + 2 * eps * eps) / (Cr * Cr * std::pow(gam, 5)) * epsd -
+                      rho * pi * (1 - gam) / (6 * eps * eps * gam) * epsdd -
+                      rho * 3 * pi / (20 * std::pow(eps, 3)) * (2 - (2 - 3 * eps * eps) / std::pow(gam, 3)) * epsd * epsd +
+                      rho * pi * (1 - gam) / (6 * eps * eps * gam) * (1 - 0.9 * (1 - gam)) * eps * psid * psid;
+    const double Ft = -mu * pi / (Cr * Cr * std::pow(gam, 3)) * eps * psid -
+                      rho * pi * (1 - gam) / (6 * eps * eps) * eps * psidd -
+                      rho * pi * (1 - gam) / (3 * eps * eps) * (1 + 0.9 * (1 - gam) / gam) * epsd * psid;
+    return {Fn * A, Ft * A};
+}
+
+}  // namespace
+
+TEST_CASE("short film at e = 0 is eq. (18): isotropic viscous and added-mass terms") {
+    const FilmGeometry g = test::paper_geometry();
+    const FluidParams f;
+    const double A = g.L * g.L * g.L * g.R;
+    const FilmForce F = short_film(g, f, 0.0, 0.3, -0.2);
+    const double c = f.viscosity_Pa_s * pi * A / std::pow(g.Cr, 3);
+    CHECK(F.Fn0 == doctest::Approx(-c * 0.3).epsilon(1e-14));
+    CHECK(F.Ft0 == doctest::Approx(c * 0.2).epsilon(1e-14));
+    CHECK(F.Mn == doctest::Approx(f.density_kg_per_m3 * pi * A / (12 * g.Cr)).epsilon(1e-14));
+    CHECK(F.Mt == doctest::Approx(F.Mn).epsilon(1e-14));
+    // The sheet's numbers for the paper's support: 1.83 N s/m and about 5.5 g.
+    CHECK(c == doctest::Approx(1.83).epsilon(0.005));
+    CHECK(F.Mn == doctest::Approx(5.5e-3).epsilon(0.01));
+}
+
+TEST_CASE("short film is smooth through e = 0 (no switch to eq. 18 needed)") {
+    const FilmGeometry g = test::paper_geometry();
+    const FluidParams f;
+    const FilmForce F0 = short_film(g, f, 0.0, 0.3, 0.2);
+    for (double eps : {1e-12, 1e-9, 1e-6}) {
+        const FilmForce F = short_film(g, f, eps * g.Cr, 0.3, 0.2);
+        CHECK(std::abs(F.Fn0 - F0.Fn0) <= 1e-5 * std::abs(F0.Fn0) * (eps / 1e-6));
+        CHECK(std::abs(F.Mn - F0.Mn) <= 1e-5 * F0.Mn * (eps / 1e-6));
+    }
+}
+
+TEST_CASE("cancellation-free form equals the printed eq. (1) at moderate eccentricity") {
+    const FilmGeometry g = test::paper_geometry();
+    const FluidParams f;
+    for (double eps : {0.2, 0.5, 0.8, 0.95}) {
+        for (auto [vn, vt, an, at] : {std::array{0.1, 0.05, 30.0, -20.0}, std::array{-0.3, 0.2, -50.0, 10.0}}) {
+            const double e = eps * g.Cr;
+            const FilmForce F = short_film(g, f, e, vn, vt);
+            const Printed P = printed_eq1(g, f, e, vn, vt, an, at);
+            CHECK(F.normal(an) == doctest::Approx(P.Fn).epsilon(1e-9));
+            CHECK(F.tangential(at) == doctest::Approx(P.Ft).epsilon(1e-9));
+        }
+    }
+}
+
+TEST_CASE("signed e continues the film force through the hole centre (mirror symmetry)") {
+    const FilmGeometry g = test::paper_geometry();
+    const FluidParams f;
+    // The state (e, vn, vt) seen from -n is (-e, -vn, -vt); forces flip with the frame.
+    const FilmForce a = short_film(g, f, 0.4 * g.Cr, 0.2, 0.1);
+    const FilmForce b = short_film(g, f, -0.4 * g.Cr, -0.2, -0.1);
+    CHECK(a.Fn0 == doctest::Approx(-b.Fn0).epsilon(1e-14));
+    CHECK(a.Ft0 == doctest::Approx(-b.Ft0).epsilon(1e-14));
+    CHECK(a.Mn == doctest::Approx(b.Mn).epsilon(1e-14));
+}
+
+TEST_CASE("side-leakage factor: series and direct forms agree where they meet") {
+    for (double x : {0.1, 0.3, 1.0}) {
+        const long double xl = x;
+        const double exact = static_cast<double>(1.0L - std::tanh(xl) / xl);
+        CHECK(side_leakage(x) == doctest::Approx(exact).epsilon(1e-13));
+    }
+    const double below = side_leakage(std::nextafter(0.1, 0.0)), at = side_leakage(0.1);
+    CHECK(below == doctest::Approx(at).epsilon(1e-12));
+    CHECK(side_leakage(1e-4) == doctest::Approx(1e-8 / 3).epsilon(1e-8));
+}
+
+TEST_CASE("finite-length film eq. (23) tends to eq. (1) as L/D -> 0, term by term") {
+    const FluidParams f;
+    for (double eps : {0.1, 0.5, 0.9}) {
+        double prev_err[3] = {1, 1, 1};
+        for (double LD : {0.1, 0.05, 0.025, 0.0125}) {
+            const FilmGeometry g = test::paper_geometry(LD);
+            const double e = eps * g.Cr;
+            // Viscous term alone (no inertia), added mass, and convective term (vn^2) separately.
+            const double visc = finite_film_1d(g, f, e, 0.1, false).Fn0 / short_film(g, f, e, 0.1, 0.0, false).Fn0;
+            const FilmForce fi = finite_film_1d(g, f, e, 0.0), si = short_film(g, f, e, 0.0, 0.0);
+            const double mass = fi.Mn / si.Mn;
+            const FilmForce fc = finite_film_1d(g, f, e, 0.1), sc = short_film(g, f, e, 0.1, 0.0);
+            const double conv = (fc.Fn0 - finite_film_1d(g, f, e, 0.1, false).Fn0) /
+                                (sc.Fn0 - short_film(g, f, e, 0.1, 0.0, false).Fn0);
+            const double err[3] = {std::abs(visc - 1), std::abs(mass - 1), std::abs(conv - 1)};
+            for (int i = 0; i < 3; ++i) {
+                // The ratio is 1 - O((L/D)^2): halving L/D cuts the error about fourfold.
+                if (LD < 0.1) CHECK(err[i] < 0.3 * prev_err[i]);
+                prev_err[i] = err[i];
+            }
+        }
+        for (double v : prev_err) CHECK(v < 2e-3);
+    }
+}
+
+TEST_CASE("finite-length film is weaker than the short model at L/D = 1") {
+    // The paper's motivation for F_mod: the short model over-estimates (ratio about 1.45).
+    const FilmGeometry g = test::paper_geometry(1.0);
+    const FluidParams f;
+    const double ratio = short_film(g, f, 0.5 * g.Cr, 0.1, 0.0, false).Fn0 /
+                         finite_film_1d(g, f, 0.5 * g.Cr, 0.1, false).Fn0;
+    CHECK(ratio > 1.2);
+    CHECK(ratio < 2.5);
+}
+
+TEST_CASE("F_mod of eq. (24)") {
+    CHECK(fmod_factor(0.0, {}) == 1.0);
+    CHECK(fmod_factor(1.0, {}) == doctest::Approx(1.0 / 1.4337).epsilon(1e-14));
+    CHECK(fmod_factor(2.0, {0.1, 0.2}) == doctest::Approx(1.0 / 2.0).epsilon(1e-14));
+}

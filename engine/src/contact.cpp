@@ -12,8 +12,9 @@ double roughness_blend(double h, double hs, double hr) {
 }
 
 double impact_angle_friction(const FrictionParams& p, double vn, double vt) {
-    // A grazing onset (vn <= 0) has theta_i = 90 deg.
-    const double theta_deg = std::atan2(std::abs(vt), std::max(vn, 0.0)) * 180.0 / std::numbers::pi;
+    // An onset without approach (vn <= 0: grazing, or pulled on by suction) has theta_i = 90 deg.
+    if (vn <= 0) return p.mu0;
+    const double theta_deg = std::atan2(std::abs(vt), vn) * 180.0 / std::numbers::pi;
     return p.mu0 * std::min(theta_deg / p.full_angle_deg, 1.0);
 }
 

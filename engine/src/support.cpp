@@ -19,7 +19,10 @@ Support::Support(const SupportParams& s, const FluidParams& f, const FilmParams&
       film_scale_(film.model == FilmModel::short_length_modified
                       ? fmod_factor(s.length_over_diameter, film.fmod)
                       : 1.0),
-      hs_(s.hs()), hr_(s.hr()), max_suction_(s.max_suction_N()) {}
+      hs_(s.hs()), hr_(s.hr()), max_suction_(s.max_suction_N()) {
+    // The wall balance to 1e-9 N: far below any force of interest, far above rounding of K Xw.
+    newton_.residual_tol = 1e-9;
+}
 
 FilmForce Support::film(double e, double vn, double vt) const {
     FilmForce F = short_film(geom_, fluid_, e, vn, vt, film_.inertia);
@@ -52,8 +55,8 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
     // by backward differences from the accepted memory (the paper's section 4.1).
     struct Trial { double Fn, Ft, Xw_dot; };
     auto fluid_trial = [&](double Xw) -> Trial {
-        const double Xw_dot = h > 0 ? (Xw - mem.Xw) / h : mem.Xw_dot;
-        const double Xw_ddot = h > 0 ? (Xw_dot - mem.Xw_dot) / h : 0.0;
+        const double Xw_dot = h > 0 ? (Xw - mem.Xw_film) / h : mem.Xw_film_dot;
+        const double Xw_ddot = h > 0 ? (Xw_dot - mem.Xw_film_dot) / h : 0.0;
         const double ee = e - Xw;
         const FilmForce F = film(ee, vn - Xw_dot, vt);
         double Fn;
@@ -80,7 +83,7 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
     };
 
     const double lo = e - Cr * (1.0 - kClosure), hi = e + Cr * (1.0 - kClosure);
-    double guess = h > 0 ? mem.Xw + mem.Xw_dot * h : mem.Xw;
+    double guess = h > 0 ? mem.Xw_film + mem.Xw_film_dot * h : mem.Xw_film;
     if (!(guess > lo && guess < hi)) guess = e;  // effective centre at the hole centre
     const WallSolve ws = solve_wall_deflection(residual, guess, lo, hi, newton_);
     out.newton_iterations = ws.iterations;
@@ -88,18 +91,20 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
 
     const double hs = hs_, hr = hr_;
     const double Xw_contact = e - Cr + hr + hs;  // eq. (14)
+    const Trial film_balance = last_Xw == ws.Xw ? last : fluid_trial(ws.Xw);
     out.e = e; out.vn = vn; out.vt = vt;
+    out.Xw_film = ws.Xw; out.Xw_film_dot = film_balance.Xw_dot;
+    out.hx = Cr - e + ws.Xw;
     // The asperities engage when they would push the wall further than the film does, i.e. when
-    // the fluid-zone film thickness hx falls to hr + hs; contact ends when the film again holds
-    // the wall clear. At either crossing both deflections are equal, so Fn is continuous.
+    // the film balance's thickness hx falls to hr + hs; contact ends when the film again holds
+    // the wall clear. At either crossing both deflections are equal, so K Xw is continuous.
     if (Xw_contact < ws.Xw) {
-        const Trial tr = last_Xw == ws.Xw ? last : fluid_trial(ws.Xw);
         out.zone = Zone::fluid;
-        out.Xw = ws.Xw; out.Xw_dot = tr.Xw_dot;
-        out.Fn = tr.Fn; out.Ft = tr.Ft;
+        out.Xw = ws.Xw; out.Xw_dot = film_balance.Xw_dot;
+        out.Fn = film_balance.Fn; out.Ft = film_balance.Ft;
         out.mu_k = mem.mu_k;
     } else {
-        const double gap = Cr - e;
+        const double gap = s_.contact_zone_gap == ContactZoneGap::film ? out.hx : Cr - e;
         out.zone = gap <= hs ? Zone::full_contact : Zone::transition;
         out.Xw = Xw_contact; out.Xw_dot = vn;
         out.Fn = out.Fn_contact = hunt_crossley(K, beta, Xw_contact, vn);
@@ -129,8 +134,8 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
 
 SupportMemory Support::commit(const SupportEval& ev, const Eigen::Vector2d& a) {
     SupportMemory m;
-    m.Xw = ev.Xw;
-    m.Xw_dot = ev.Xw_dot;
+    m.Xw_film = ev.Xw_film;
+    m.Xw_film_dot = ev.Xw_film_dot;
     m.in_contact = ev.zone != Zone::fluid;
     m.mu_k = ev.mu_k;
     m.a_lag = a;

@@ -17,10 +17,10 @@ struct HistoryColumn {
 
 class History {
 public:
-    static constexpr std::array<HistoryColumn, 13> columns{{
+    static constexpr std::array<HistoryColumn, 14> columns{{
         {"t", "s"}, {"y", "m"}, {"z", "m"}, {"vy", "m/s"}, {"vz", "m/s"}, {"Xw", "m"},
         {"zone", "0 fluid, 1 transition, 2 full contact"}, {"stick", "1 sticking"},
-        {"Fn", "N"}, {"Ft", "N"}, {"Fy", "N"}, {"Fz", "N"}, {"vt", "m/s"}}};
+        {"Fn", "N"}, {"Ft", "N"}, {"Fy", "N"}, {"Fz", "N"}, {"vt", "m/s"}, {"hx", "m"}}};
 
     History(std::int64_t every, std::int64_t expected_samples) : every_(every < 1 ? 1 : every) {
         for (auto& c : data_) c.reserve(static_cast<std::size_t>(expected_samples / every_ + 2));
@@ -32,7 +32,7 @@ public:
         const SupportEval& s = sm.ev.support;
         const std::array<double, columns.size()> row{
             sm.t, sm.x[0], sm.x[1], sm.x[2], sm.x[3], s.Xw, static_cast<double>(s.zone),
-            s.stick ? 1.0 : 0.0, s.Fn, s.Ft, s.F[0], s.F[1], s.vt};
+            s.stick ? 1.0 : 0.0, s.Fn, s.Ft, s.F[0], s.F[1], s.vt, s.hx};
         for (std::size_t i = 0; i < row.size(); ++i) data_[i].push_back(row[i]);
     }
 

@@ -18,6 +18,13 @@ enum class FilmModel {
 // contact's effective position, as in the transition zone, so it is continuous.
 enum class ContactTangentialFilm { continuous, paper_frozen };
 
+// Which gap places a contact in the transition or full-contact zone and sets p (eq. 12). The
+// paper's criteria use hx, which eq. (14) pins at hr + hs during contact. "film" reads hx from
+// the film balance eq. (9) carried on through the contact (p rises from 0 at entry and returns
+// to 0 at exit); "geometric" uses h = Cr - e, which a fast impact crosses before the film
+// lets go, so the whole friction force appears in one step.
+enum class ContactZoneGap { film, geometric };
+
 struct FmodCoefficients {
     double b = 0.0037;  // eq. (24), linear coefficient of L/D
     double c = 0.43;    // eq. (24), quadratic coefficient of L/D
@@ -42,6 +49,7 @@ struct SupportParams {
     double vapour_pressure_Pa = 2339.0;       // P_vap of water at 20 C, eq. (15)
     FrictionParams friction;
     ContactTangentialFilm contact_tangential_film = ContactTangentialFilm::continuous;
+    ContactZoneGap contact_zone_gap = ContactZoneGap::film;
 
     double R() const { return 0.5 * hole_diameter_m; }
     double L() const { return length_over_diameter * hole_diameter_m; }

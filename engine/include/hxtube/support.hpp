@@ -25,7 +25,10 @@ enum class InertiaScheme { exact_added_mass, lagged };
 
 // What the support remembers between accepted steps.
 struct SupportMemory {
-    double Xw = 0, Xw_dot = 0;  // wall deflection and its rate at the last accepted step
+    // The film-balance deflection (eq. 9) and its rate at the last accepted step. It is carried
+    // on through contact, as the deflection the film alone would cause, so that its film
+    // thickness hx tells how deep the asperities are loaded and when contact ends.
+    double Xw_film = 0, Xw_film_dot = 0;
     bool in_contact = false;
     double mu_k = 0;            // kinetic friction of the current contact, fixed at its onset
     Eigen::Vector2d a_lag = Eigen::Vector2d::Zero();  // accepted acceleration (lagged scheme)
@@ -36,6 +39,8 @@ struct SupportEval {
     double Fn = 0, Ft = 0;      // along n (outward; > 0 is suction) and t, N
     double Fn_contact = 0;      // solid part of the normal force, N
     double Xw = 0, Xw_dot = 0;  // wall deflection, m, and rate, m/s
+    double Xw_film = 0, Xw_film_dot = 0;  // eq. (9) deflection and rate
+    double hx = 0;              // film thickness of the eq. (9) balance, Cr - e + Xw_film, m
     double e = 0, vn = 0, vt = 0;  // radial displacement and velocities of the tube centre
     double blend = 0;           // p of eq. (12)
     double mu_k = 0;
@@ -50,7 +55,7 @@ public:
     Support(const SupportParams& s, const FluidParams& f, const FilmParams& film,
             InertiaScheme scheme);
 
-    // h: time since `mem` was accepted (h = 0: initial state, wall rate held at mem.Xw_dot).
+    // h: time since `mem` was accepted (h = 0: initial state, wall rate held at mem.Xw_film_dot).
     SupportEval evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v, const TubeResponse& r,
                          const SupportMemory& mem, double h) const;
 

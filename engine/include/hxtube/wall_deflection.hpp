@@ -2,12 +2,14 @@
 //
 // The residual R(Xw) = K Xw (1 + 1.5 beta |Xw| Xw'/Xw) + Fsqn(e - Xw, ...) is singular at both
 // ends of the physical range (the effective film closes), so plain Newton can leave the range or
-// cycle. This solver keeps a bracket [lo, hi] that always holds the root, takes a Newton step
-// (finite-difference slope first, secant slopes after) when it stays strictly inside the
-// bracket, and bisects otherwise: it cannot diverge and never evaluates R outside (lo, hi).
+// cycle. This solver keeps a bracket [a, b] that always holds the root, takes a Newton step
+// (finite-difference slope first, secant slopes after) when it lands strictly inside the bracket
+// and is less than half the step before it (as Numerical Recipes' rtsafe), and bisects
+// otherwise: it cannot diverge and never evaluates R outside (lo, hi).
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 namespace hxtube {
 
@@ -18,8 +20,8 @@ struct WallSolve {
 };
 
 struct WallSolverOptions {
-    double rel_tol = 1e-10;  // on Xw, relative to the distance to the closing end (film thickness)
-    int max_iterations = 200;  // bisection alone needs about 60 over the full range
+    double residual_tol = 1e-9;  // |R| in residual units (N for the wall balance)
+    int max_iterations = 200;
 };
 
 // R must be negative toward lo and positive toward hi (true at both singular ends: the film
@@ -30,24 +32,24 @@ WallSolve solve_wall_deflection(Residual&& R, double guess, double lo, double hi
     double a = lo, b = hi;
     double x = guess, fx = R(x);
     // First slope by a forward difference scaled to the distance from the nearer singular end.
-    double h = 1e-7 * std::fmin(x - lo, hi - x);
-    double xp = x + h, fp = R(xp);
+    double xp = x + 1e-7 * std::fmin(x - lo, hi - x), fp = R(xp);
+    double step_before = b - a;
     WallSolve out;
     for (out.iterations = 1; out.iterations <= opt.max_iterations; ++out.iterations) {
-        if (fx == 0.0) break;
+        if (!std::isfinite(fx)) break;
+        if (std::abs(fx) <= opt.residual_tol) { out.converged = true; break; }
         if (fx < 0) a = x; else b = x;
-        const double slope = (fp - fx) / (xp - x);
-        double next = x - fx / slope;
-        if (!(next > a && next < b) || !std::isfinite(next)) next = 0.5 * (a + b);
-        const double tol = opt.rel_tol * (next - lo);
-        xp = x; fp = fx;
-        x = next; fx = R(x);
-        if (std::abs(x - xp) <= tol || b - a <= tol) {
-            out.converged = std::isfinite(fx);
+        // Nothing representable is left between the bracket ends.
+        if (b - a <= 4.0 * std::numeric_limits<double>::epsilon() * std::fmax(std::abs(a), std::abs(b))) {
+            out.converged = true;
             break;
         }
+        double next = x - fx * (xp - x) / (fp - fx);
+        if (!(next > a && next < b) || std::abs(next - x) > 0.5 * step_before) next = 0.5 * (a + b);
+        step_before = std::abs(next - x);
+        xp = x; fp = fx;
+        x = next; fx = R(x);
     }
-    if (fx == 0.0) out.converged = true;
     out.Xw = x;
     return out;
 }

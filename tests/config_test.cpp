@@ -1,0 +1,78 @@
+// Configuration: defaults, the shipped configs, and the errors a user sees.
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "run_config.hpp"
+#include "test_support.hpp"
+
+using namespace hxtube;
+using nlohmann::json;
+
+namespace {
+std::string error_path(const json& doc) {
+    try {
+        parse_run_config(doc);
+    } catch (const ConfigError& e) {
+        return e.path();
+    }
+    return "(no error)";
+}
+}  // namespace
+
+TEST_CASE("an empty config is the paper's Section 5 tube and support") {
+    const RunConfig c = parse_run_config(json::object());
+    CHECK(c.spec.support.clearance_m == 0.19e-3);
+    CHECK(c.spec.support.K_N_per_m == 16e6);
+    CHECK(c.spec.tube.mass_kg == 0.24);
+    CHECK(c.resolved["support"]["friction"]["mu0"] == 0.4);
+    CHECK(c.resolved["integration"]["scheme"] == "rk4_added_mass");
+}
+
+TEST_CASE("the shipped configs are valid") {
+    for (const char* f : {"configs/case1.json", "configs/case2.json"})
+        CHECK_NOTHROW(parse_run_config(read_json_file(test::source_path(f))));
+}
+
+TEST_CASE("bad configs name the offending key") {
+    CHECK(error_path({{"support", {{"clearnce_m", 1e-4}}}}) == "/support/clearnce_m");
+    CHECK(error_path({{"support", {{"clearance_m", -1e-4}}}}) == "/support/clearance_m");
+    CHECK(error_path({{"support", {{"clearance_m", 0}}}}) == "/support/clearance_m");
+    CHECK(error_path({{"support", {{"K_N_per_m", "big"}}}}) == "/support/K_N_per_m");
+    CHECK(error_path({{"fluid", {{"viscosity_Pa_s", -1e-3}}}}) == "/fluid/viscosity_Pa_s");
+    CHECK(error_path({{"integration", {{"dt_s", 0}}}}) == "/integration/dt_s");
+    CHECK(error_path({{"integration", {{"scheme", "euler"}}}}) == "/integration/scheme");
+    CHECK(error_path({{"initial", {{"y_m", 0.2e-3}}}}) == "/initial/y_m");
+    CHECK(error_path({{"excitation", {{{"direction", "x"}}}}}) == "/excitation/0/direction");
+    CHECK(error_path({{"tube", 3}}) == "/tube");
+    CHECK(error_path({{"colour", "red"}}) == "/colour");
+}
+
+TEST_CASE("the error message says what was expected and what was given") {
+    try {
+        parse_run_config({{"support", {{"clearance_m", -1e-4}}}});
+        FAIL("no error");
+    } catch (const ConfigError& e) {
+        const std::string w = e.what();
+        CHECK(w.find("/support/clearance_m") != std::string::npos);
+        CHECK(w.find("> 0") != std::string::npos);
+        CHECK(w.find("-0.0001") != std::string::npos);
+    }
+}
+
+TEST_CASE("hxtube run on a bad config exits 2 and writes nothing") {
+    const auto dir = std::filesystem::temp_directory_path() / "hxtube_config_test";
+    std::filesystem::create_directories(dir);
+    const auto cfg = dir / "bad.json", out = dir / "bad.h5";
+    std::filesystem::remove(out);
+    std::ofstream(cfg) << R"({"integration": {"dt_s": -1}})";
+    const std::string cmd = std::string(HXTUBE_BINARY) + " run " + cfg.string() + " -o " + out.string() + " 2>/dev/null";
+    const int rc = std::system(cmd.c_str());
+    CHECK(WEXITSTATUS(rc) == 2);
+    CHECK_FALSE(std::filesystem::exists(out));
+    CHECK_FALSE(std::filesystem::exists(out.string() + ".partial"));
+    std::ofstream(cfg) << "{ not json";
+    CHECK(WEXITSTATUS(std::system(cmd.c_str())) == 2);
+}

@@ -1,0 +1,64 @@
+// Contact laws: Hunt-Crossley, the roughness blend, impact-angle friction, stick-slip.
+#include <doctest/doctest.h>
+
+#include <initializer_list>
+
+#include "hxtube/contact.hpp"
+
+using namespace hxtube;
+
+TEST_CASE("roughness blend p: 0 and 1 at the zone edges with zero slope, monotone between") {
+    const double hs = 3.5e-6, hr = 3e-6;
+    CHECK(roughness_blend(hs + hr, hs, hr) == doctest::Approx(0.0).epsilon(1e-15));
+    CHECK(roughness_blend(hs, hs, hr) == doctest::Approx(1.0).epsilon(1e-15));
+    CHECK(roughness_blend(hs + 0.5 * hr, hs, hr) == doctest::Approx(0.5));
+    const double d = 1e-6 * hr;
+    CHECK(std::abs(roughness_blend(hs + hr - d, hs, hr) - roughness_blend(hs + hr, hs, hr)) / d < 1e-3 / hr);
+    CHECK(std::abs(roughness_blend(hs + d, hs, hr) - roughness_blend(hs, hs, hr)) / d < 1e-3 / hr);
+    double prev = 0;
+    for (int i = 0; i <= 100; ++i) {
+        const double p = roughness_blend(hs + hr * (1 - i / 100.0), hs, hr);
+        CHECK(p >= prev);
+        prev = p;
+    }
+    CHECK(roughness_blend(0.0, hs, hr) == 1.0);
+    CHECK(roughness_blend(1e-3, hs, hr) == 0.0);
+}
+
+TEST_CASE("impact-angle friction, eq. (4)") {
+    FrictionParams p;
+    CHECK(impact_angle_friction(p, 1.0, 0.0) == 0.0);  // normal impact
+    CHECK(impact_angle_friction(p, 1.0, std::tan(20.0 * 3.141592653589793 / 180)) == doctest::Approx(0.2));
+    CHECK(impact_angle_friction(p, 1.0, 5.0) == doctest::Approx(0.4));
+    CHECK(impact_angle_friction(p, -0.1, 0.0) == doctest::Approx(0.4));  // grazing onset
+}
+
+TEST_CASE("stick-slip friction switches on the static limit and the velocity band") {
+    FrictionParams p;
+    const double mu = 0.4, Fn = 100.0;
+    SUBCASE("inside the band, a holdable force sticks") {
+        const FrictionForce f = stick_slip_friction(p, mu, Fn, 1e-6, 25.0);
+        CHECK(f.stick);
+        CHECK(f.F == 25.0);
+    }
+    SUBCASE("inside the band, beyond mu_s |Fn|, it slips against the applied force") {
+        const FrictionForce f = stick_slip_friction(p, mu, Fn, -1e-6, 55.0);
+        CHECK_FALSE(f.stick);
+        CHECK(f.F == doctest::Approx(40.0));
+    }
+    SUBCASE("outside the band it is Coulomb against the slip velocity") {
+        CHECK(stick_slip_friction(p, mu, Fn, 0.1, 1.0).F == doctest::Approx(-40.0));
+        CHECK(stick_slip_friction(p, mu, Fn, -0.1, 1.0).F == doctest::Approx(40.0));
+    }
+}
+
+TEST_CASE("Hunt-Crossley: the damping term dissipates for either sign of Xw") {
+    const double K = 16e6, beta = 0.3;
+    // Power delivered to the wall, -F * Xw_dot, must not be negative beyond the elastic part.
+    for (double Xw : {1e-6, -1e-6})
+        for (double v : {0.2, -0.2}) {
+            const double damping = hunt_crossley(K, beta, Xw, v) + K * Xw;
+            CHECK(damping * v <= 0.0);
+        }
+    CHECK(hunt_crossley(K, beta, 1e-6, 0.0) == doctest::Approx(-16.0));
+}

@@ -1,0 +1,138 @@
+// Zones, transitions and friction on the whole 2-DOF tube.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "hxtube/single_run.hpp"
+#include "test_support.hpp"
+
+using namespace hxtube;
+
+namespace {
+
+struct Trace {
+    std::vector<double> t, Fn, Ft, E;
+    std::vector<int> zone;
+    std::vector<bool> stick;
+    std::vector<double> vt;
+};
+
+Trace trace(const RunSpec& spec) {
+    const Tube2Dof sys = make_tube_2dof(spec);
+    Trace tr;
+    const double m = spec.tube.mass_kg, k = spec.tube.stiffness_N_per_m, K = spec.support.K_N_per_m;
+    auto obs = [&](const auto& s) {
+        tr.t.push_back(s.t);
+        tr.Fn.push_back(s.ev.support.Fn);
+        tr.Ft.push_back(s.ev.support.Ft);
+        tr.zone.push_back(static_cast<int>(s.ev.support.zone));
+        tr.stick.push_back(s.ev.support.stick);
+        tr.vt.push_back(s.ev.support.vt);
+        const double Xc = s.ev.support.zone == Zone::fluid ? 0.0 : std::max(s.ev.support.Xw, 0.0);
+        tr.E.push_back(0.5 * m * s.x.template tail<2>().squaredNorm() + 0.5 * k * s.x.template head<2>().squaredNorm() +
+                       0.5 * K * Xc * Xc);
+    };
+    const IntegrateResult res = integrate_const(sys, Rk4<Tube2Dof>{}, spec.initial, 0.0,
+                                                spec.integration.duration_s, spec.integration.dt_s, obs);
+    REQUIRE(res.status == StepStatus::ok);
+    return tr;
+}
+
+// Largest force change over one step at a fluid -> contact entry.
+double entry_jump(const Trace& tr, const std::vector<double>& F) {
+    double jump = 0;
+    for (std::size_t i = 1; i < tr.zone.size(); ++i)
+        if (tr.zone[i - 1] == 0 && tr.zone[i] != 0) jump = std::max(jump, std::abs(F[i] - F[i - 1]));
+    return jump;
+}
+
+}  // namespace
+
+TEST_CASE("contact entry: K Xw is continuous; the only jump is the arrested squeeze rate") {
+    // With a purely viscous film and no contact damping the normal force is continuous: its
+    // change over the entry step shrinks with the step.
+    RunSpec s = test::case1(1e-6);
+    s.fluid.density_kg_per_m3 = 0;
+    s.support.beta_s_per_m = 0;
+    RunSpec fine = s;
+    fine.integration.dt_s = 2.5e-7;
+    const Trace a = trace(s), b = trace(fine);
+    const double ja = entry_jump(a, a.Fn), jb = entry_jump(b, b.Fn);
+    MESSAGE("viscous film, beta = 0: Fn change over the entry step " << ja << " N (dt=1e-6), " << jb << " N (dt=2.5e-7)");
+    CHECK(ja > 0);
+    CHECK(jb < 0.4 * ja);
+    // With the paper's beta the Hunt-Crossley term sees the wall rate jump from the film's to
+    // the tube's as the asperities arrest the squeeze: a finite jump, small against the peak.
+    const Trace c = trace(test::case1(2.5e-7));
+    double peak = 0;
+    for (double F : c.Fn) peak = std::max(peak, -F);
+    const double jn = entry_jump(c, c.Fn), jt = entry_jump(c, c.Ft);
+    MESSAGE("paper parameters: entry jumps Fn " << jn << " N, Ft " << jt << " N, peak Fn " << peak << " N");
+    CHECK(jn < 0.02 * peak);
+    CHECK(jt < 0.02 * peak);
+}
+
+TEST_CASE("tangential force: continuous by default, the paper's frozen film jumps at h = hs") {
+    RunSpec cont = test::case1(2.5e-7), frozen = cont;
+    frozen.support.contact_tangential_film = ContactTangentialFilm::paper_frozen;
+    auto full_entry_jump = [](const Trace& tr) {
+        double j = 0;
+        for (std::size_t i = 1; i < tr.zone.size(); ++i)
+            if ((tr.zone[i - 1] == 2) != (tr.zone[i] == 2)) j = std::max(j, std::abs(tr.Ft[i] - tr.Ft[i - 1]));
+        return j;
+    };
+    const double jc = full_entry_jump(trace(cont)), jf = full_entry_jump(trace(frozen));
+    MESSAGE("Ft jump crossing h = hs: continuous " << jc << " N, paper_frozen " << jf << " N");
+    CHECK(jf > 5 * jc);
+}
+
+TEST_CASE("with no fluid, no contact damping and no friction, tube plus contact spring conserve energy") {
+    RunSpec s = test::case1(1e-6);
+    s.fluid.density_kg_per_m3 = 0;
+    s.fluid.viscosity_Pa_s = 0;
+    s.support.beta_s_per_m = 0;
+    s.support.friction.mu0 = 0;
+    const Trace tr = trace(s);
+    double drift = 0;
+    for (double E : tr.E) drift = std::max(drift, std::abs(E - tr.E.front()) / tr.E.front());
+    bool contacted = false;
+    for (int z : tr.zone) contacted = contacted || z != 0;
+    CHECK(contacted);
+    MESSAGE("relative energy drift over 20 ms: " << drift);
+    CHECK(drift < 1e-6);  // the bound stated in docs/MODEL.md
+}
+
+TEST_CASE("stick-slip: a tangential pull below mu_s |Fn| sticks, above it slides") {
+    // Tube pressed on the wall at +y by 100 N with no spring, pulled along z.
+    auto pressed = [](double pull) {
+        RunSpec s;
+        s.tube.stiffness_N_per_m = 0;
+        s.fluid = {0.0, 0.0};
+        // Start at the static balance, in full contact (p = 1).
+        s.initial << s.support.clearance_m - s.support.hs() - s.support.hr() + 100.0 / s.support.K_N_per_m, 0, 0, 0;
+        s.excitation.harmonics = {Harmonic{0, 100.0, 0.0, 0.5 * 3.141592653589793, Harmonic::Waveform::sine},
+                                  Harmonic{1, pull, 0.0, 0.5 * 3.141592653589793, Harmonic::Waveform::sine}};
+        s.integration.duration_s = 5e-3;
+        s.integration.dt_s = 1e-6;
+        return s;
+    };
+    SUBCASE("below the limit") {
+        const Trace tr = trace(pressed(10.0));
+        CHECK(tr.stick.back());
+        for (double v : tr.vt) CHECK(std::abs(v) < 1e-4);
+    }
+    SUBCASE("above the limit") {
+        // It slides (and, with no spring, comes to rest where the load is normal to the wall).
+        RunSpec s = pressed(80.0);
+        const Trace tr = trace(s);
+        double vmax = 0;
+        for (std::size_t i = 0; i < tr.vt.size(); ++i) {
+            vmax = std::max(vmax, std::abs(tr.vt[i]));
+            // Sliding friction is Coulomb with the plateau coefficient (grazing onset).
+            if (!tr.stick[i] && std::abs(tr.vt[i]) > 1e-3)
+                CHECK(std::abs(tr.Ft[i]) == doctest::Approx(0.4 * std::abs(tr.Fn[i])).epsilon(1e-9));
+        }
+        CHECK(vmax > 1e-2);
+    }
+}

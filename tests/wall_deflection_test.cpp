@@ -1,0 +1,60 @@
+// The safeguarded Newton iteration for the wall deflection.
+#include <doctest/doctest.h>
+
+#include <array>
+#include <cmath>
+#include <initializer_list>
+
+#include "hxtube/support.hpp"
+#include "hxtube/wall_deflection.hpp"
+
+using namespace hxtube;
+
+TEST_CASE("solver stays inside its bracket on a residual singular at both ends") {
+    const double lo = -1.0, hi = 1.0;
+    int outside = 0;
+    // Like the wall balance: -inf at lo, +inf at hi, root near the closing end.
+    auto R = [&](double x) {
+        if (!(x > lo && x < hi)) ++outside;
+        return 1e3 * x - 1.0 / (x - lo) + 1e-3 / (hi - x) + 5e3;
+    };
+    for (double guess : {-0.999999, -0.5, 0.0, 0.9, 0.999999}) {
+        const WallSolve s = solve_wall_deflection(R, guess, lo, hi);
+        CHECK(s.converged);
+        CHECK(std::abs(R(s.Xw)) < 1e-6 * 5e3);
+    }
+    CHECK(outside == 0);
+}
+
+TEST_CASE("wall balance eq. (9) converges for eps_e up to 0.9999 at any approach speed") {
+    SupportParams s;
+    s.roughness_m = 1e-12;   // push the contact zone out of the way to reach eps_e -> 1
+    s.inclination_deg = 0.0;
+    FluidParams f;
+    FilmParams film;
+    const Support sup(s, f, film, InertiaScheme::exact_added_mass);
+    TubeResponse r;
+    r.mobility = Eigen::Matrix2d::Identity() / 0.24;
+    const double Cr = s.clearance_m, K = s.K_N_per_m, beta = s.beta_s_per_m;
+    int max_iterations = 0;
+    for (double eps : {0.0, 0.3, 0.9, 0.99, 0.999, 0.9999})
+        for (double vn : {-1.0, -0.01, 0.0, 0.01, 0.3, 1.0})
+            for (double h : {0.0, 1e-8, 1e-6, 1e-4}) {
+                SupportMemory mem;
+                const double e = eps * Cr;
+                const SupportEval ev = sup.evaluate({e, 0.0}, {vn, 0.2}, r, mem, h);
+                CAPTURE(eps); CAPTURE(vn); CAPTURE(h);
+                REQUIRE(ev.ok);
+                max_iterations = std::max(max_iterations, ev.newton_iterations);
+                // The physical range: the effective film stays open.
+                CHECK(std::abs(e - ev.Xw) < Cr);
+                if (ev.zone == Zone::fluid) {
+                    const double wall = K * ev.Xw + 1.5 * beta * K * std::abs(ev.Xw) * ev.Xw_dot;
+                    // To 1e-5 N: at eps_e = 0.9999 and h = 1e-8 s the residual's slope is so steep that one
+                    // ulp of Xw moves it by micronewtons.
+                    CHECK(std::abs(wall + ev.Fn) <= 1e-6 * std::abs(ev.Fn) + 1e-5);
+                }
+            }
+    MESSAGE("largest Newton iteration count: " << max_iterations);
+    CHECK(max_iterations < 80);
+}
