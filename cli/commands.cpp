@@ -16,11 +16,14 @@ void add_command(CLI::App* sub, CommandAction action) { actions()[sub] = std::mo
 void register_commands(CLI::App& app) {
     register_run(app);
     register_validate(app);
+    register_bench(app);
 }
 
 int run_selected(CLI::App& app) {
-    for (CLI::App* sub : app.get_subcommands())
+    for (CLI::App* sub : app.get_subcommands()) {
         if (auto it = actions().find(sub); it != actions().end()) return it->second();
+        if (!sub->get_subcommands().empty()) return run_selected(*sub);
+    }
     return 2;
 }
 

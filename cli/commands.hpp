@@ -16,5 +16,6 @@ void add_command(CLI::App* sub, CommandAction action);
 
 void register_run(CLI::App& app);
 void register_validate(CLI::App& app);
+void register_bench(CLI::App& app);
 
 }  // namespace hxtube

@@ -1,0 +1,20 @@
+// Timing of the kernel itself: ns per support-force evaluation and RK4 steps per second.
+#pragma once
+
+#include "hxtube/single_run.hpp"
+
+namespace hxtube {
+
+struct KernelTiming {
+    double ns_per_force_evaluation = 0;   // Tube2Dof::evaluate, incl. the wall Newton
+    double mean_newton_iterations = 0;
+    double steps_per_second = 0;          // whole run, metrics observer only
+    double ns_per_step = 0;
+    std::int64_t steps = 0;
+    int repeats = 0;
+};
+
+// Minimum over `repeats` timings of each measurement on `spec` (history off).
+KernelTiming benchmark_kernel(RunSpec spec, int repeats);
+
+}  // namespace hxtube
