@@ -1,0 +1,147 @@
+#include "hxtube/frequency_response.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace hxtube {
+
+namespace {
+
+struct Settled {
+    FrequencyPoint point;
+    Trajectory<Tube2Dof> end;
+    IntegrateResult run;
+};
+
+// Runs one frequency from `tr` until the block amplitude settles.
+Settled settle(const RunSpec& base, const FrequencyResponseOptions& o, double f, Trajectory<Tube2Dof> tr) {
+    RunSpec spec = base;
+    Harmonic& drive = spec.excitation.harmonics.at(static_cast<std::size_t>(o.excitation_index));
+    drive.frequency_Hz = f;
+    const int dir = drive.direction;
+    const Tube2Dof sys = make_tube_2dof(spec);
+    // A whole number of steps per cycle, no coarser than the configured step.
+    const double period = 1.0 / f;
+    const auto per_cycle = static_cast<std::int64_t>(std::ceil(period / spec.integration.dt_s - 1e-9));
+    const double dt = period / static_cast<double>(per_cycle);
+    restart(sys, tr, 0.0);
+
+    Settled out;
+    out.point.frequency_Hz = f;
+    double previous = -1;
+    while (out.point.cycles < o.max_cycles) {
+        double lo = INFINITY, hi = -INFINITY;
+        auto observe = [&](const auto& s) {
+            lo = std::min(lo, s.x[dir]);
+            hi = std::max(hi, s.x[dir]);
+        };
+        const IntegrateResult r = advance(sys, Rk4<Tube2Dof>{}, tr, per_cycle * o.block_cycles, dt, observe);
+        out.run.steps += r.steps;
+        out.run.status = r.status;
+        if (r.status != StepStatus::ok) break;
+        out.point.cycles += o.block_cycles;
+        const double amplitude = 0.5 * (hi - lo);
+        out.point.amplitude_m = amplitude;
+        if (previous >= 0 && out.point.cycles >= o.min_cycles &&
+            std::abs(amplitude - previous) <= o.steady_rtol * amplitude) {
+            out.point.steady = true;
+            break;
+        }
+        previous = amplitude;
+    }
+    out.end = tr;
+    return out;
+}
+
+}  // namespace
+
+void half_power_damping(FrequencyResponse& fr) {
+    const auto& c = fr.curve;
+    if (c.size() < 3) { fr.zeta_status = "too few frequencies"; return; }
+    std::size_t k = 0;
+    for (std::size_t i = 1; i < c.size(); ++i)
+        if (c[i].amplitude_m > c[k].amplitude_m) k = i;
+    fr.resonant_frequency_Hz = c[k].frequency_Hz;
+    fr.peak_amplitude_m = c[k].amplitude_m;
+    if (k > 0 && k + 1 < c.size()) {
+        // Vertex of the parabola through the three points around the maximum.
+        const double x0 = c[k - 1].frequency_Hz, x1 = c[k].frequency_Hz, x2 = c[k + 1].frequency_Hz;
+        const double y0 = c[k - 1].amplitude_m, y1 = c[k].amplitude_m, y2 = c[k + 1].amplitude_m;
+        const double d = (x0 - x1) * (x0 - x2) * (x1 - x2);
+        const double a = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / d;
+        const double b = (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / d;
+        if (a < 0) {
+            const double xv = -b / (2 * a);
+            if (xv > x0 && xv < x2) {
+                fr.resonant_frequency_Hz = xv;
+                fr.peak_amplitude_m = y1 + a * (xv - x1) * (xv - x1) + (2 * a * x1 + b) * (xv - x1);
+            }
+        }
+    }
+    const double level = fr.peak_amplitude_m / std::sqrt(2.0);
+    auto crossing = [&](std::size_t i, std::size_t j) {
+        const double w = (level - c[i].amplitude_m) / (c[j].amplitude_m - c[i].amplitude_m);
+        return c[i].frequency_Hz + w * (c[j].frequency_Hz - c[i].frequency_Hz);
+    };
+    for (std::size_t i = k; i > 0; --i)
+        if (c[i - 1].amplitude_m <= level) { fr.half_power_low_Hz = crossing(i - 1, i); break; }
+    for (std::size_t i = k; i + 1 < c.size(); ++i)
+        if (c[i + 1].amplitude_m <= level) { fr.half_power_high_Hz = crossing(i, i + 1); break; }
+    if (std::isnan(fr.half_power_low_Hz)) fr.zeta_status = "half-power point below the band";
+    else if (std::isnan(fr.half_power_high_Hz)) fr.zeta_status = "half-power point above the band";
+    else fr.zeta = (fr.half_power_high_Hz - fr.half_power_low_Hz) / (2.0 * fr.resonant_frequency_Hz);
+}
+
+FrequencyResponse frequency_response(const RunSpec& base, const FrequencyResponseOptions& o) {
+    FrequencyResponse fr;
+    std::map<double, Settled> done;  // by frequency
+    const Tube2Dof start_sys = make_tube_2dof(base);
+    auto run_at = [&](double f) {
+        if (done.count(f)) return true;
+        // Warm start from the nearest frequency below (the sweep goes upward), else the base start.
+        auto it = done.lower_bound(f);
+        Trajectory<Tube2Dof> from = it == done.begin() ? start_trajectory(start_sys, base.initial, 0.0)
+                                                         : std::prev(it)->second.end;
+        Settled s = settle(base, o, f, std::move(from));
+        fr.steps += s.run.steps;
+        fr.status = s.run.status;
+        const bool ok = s.run.status == StepStatus::ok;
+        done.emplace(f, std::move(s));
+        return ok;
+    };
+    auto collect = [&] {
+        fr.curve.clear();
+        for (const auto& [f, s] : done) fr.curve.push_back(s.point);
+    };
+    for (int i = 0; i < o.num; ++i) {
+        const double f = o.num == 1 ? o.f_start_Hz : o.f_start_Hz + (o.f_stop_Hz - o.f_start_Hz) * i / (o.num - 1);
+        if (!run_at(f)) return fr;
+    }
+    collect();
+    half_power_damping(fr);
+    for (int level = 0; level < o.refine_levels; ++level) {
+        // Bisect the intervals that hold the peak and the two half-power crossings.
+        std::vector<double> add;
+        const auto& c = fr.curve;
+        for (std::size_t i = 0; i + 1 < c.size(); ++i) {
+            const double a = c[i].frequency_Hz, b = c[i + 1].frequency_Hz;
+            auto holds = [&](double x) { return !std::isnan(x) && x >= a && x <= b; };
+            const bool near_peak = holds(fr.resonant_frequency_Hz) ||
+                                   std::abs(a - fr.resonant_frequency_Hz) < 1e-12 ||
+                                   std::abs(b - fr.resonant_frequency_Hz) < 1e-12;
+            if (near_peak || holds(fr.half_power_low_Hz) || holds(fr.half_power_high_Hz)) add.push_back(0.5 * (a + b));
+        }
+        for (double f : add)
+            if (!run_at(f)) return fr;
+        collect();
+        fr.zeta_status = "ok";
+        fr.zeta = fr.half_power_low_Hz = fr.half_power_high_Hz = NAN;
+        half_power_damping(fr);
+    }
+    for (const FrequencyPoint& p : fr.curve)
+        if (!p.steady) fr.zeta_status = fr.zeta_status == "ok" ? "no steady state at some frequency" : fr.zeta_status;
+    return fr;
+}
+
+}  // namespace hxtube
