@@ -26,10 +26,17 @@ add_library(hxtube_engine STATIC ${ENGINE_SOURCES})
 target_include_directories(hxtube_engine PUBLIC engine/include)
 target_link_libraries(hxtube_engine PUBLIC Eigen3::Eigen)
 
+# The results schema and the default sweep are compiled in, so there is one source for each.
+file(READ results_schema/sweep_results.json HXTUBE_SCHEMA_JSON)
+file(READ configs/fig7.json HXTUBE_DEFAULT_SWEEP_JSON)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             results_schema/sweep_results.json configs/fig7.json io/embedded.hpp.in)
+configure_file(io/embedded.hpp.in ${CMAKE_BINARY_DIR}/generated/embedded.hpp @ONLY)
+
 # Configuration, HDF5 files, sweeps: everything around the kernel.
 file(GLOB IO_SOURCES CONFIGURE_DEPENDS io/*.cpp sweeps/*.cpp)
 add_library(hxtube_io STATIC ${IO_SOURCES})
-target_include_directories(hxtube_io PUBLIC io sweeps ${HDF5_INCLUDE_DIRS})
+target_include_directories(hxtube_io PUBLIC io sweeps ${CMAKE_BINARY_DIR}/generated ${HDF5_INCLUDE_DIRS})
 target_link_libraries(hxtube_io PUBLIC hxtube_engine nlohmann_json::nlohmann_json fmt::fmt
                       ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX MPI::MPI_CXX PkgConfig::MUPARSER)
 target_compile_definitions(hxtube_io PUBLIC HXTUBE_VERSION="${PROJECT_VERSION}")

@@ -16,6 +16,8 @@ void add_command(CLI::App* sub, CommandAction action) { actions()[sub] = std::mo
 void register_commands(CLI::App& app) {
     register_run(app);
     register_validate(app);
+    register_sweep(app);
+    register_query(app);
     register_bench(app);
 }
 

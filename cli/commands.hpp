@@ -17,5 +17,7 @@ void add_command(CLI::App* sub, CommandAction action);
 void register_run(CLI::App& app);
 void register_validate(CLI::App& app);
 void register_bench(CLI::App& app);
+void register_sweep(CLI::App& app);
+void register_query(CLI::App& app);
 
 }  // namespace hxtube

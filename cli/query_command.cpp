@@ -1,0 +1,163 @@
+// `hxtube query FILE`: filter, select, sort and print a results table. Expressions are parsed
+// by muparser; "and"/"or" are accepted for "&&"/"||".
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <iostream>
+#include <memory>
+#include <muParser.h>
+#include <numeric>
+#include <regex>
+#include <sstream>
+
+#include "commands.hpp"
+#include "config_reader.hpp"
+#include "results_file.hpp"
+
+namespace hxtube {
+
+namespace {
+
+struct QueryArgs {
+    std::string file, table = "points", where, select, sort, format = "table";
+    bool describe = false;
+    long limit = -1;
+};
+
+std::vector<std::string> split_list(const std::string& s) {
+    std::vector<std::string> out;
+    std::stringstream ss(s);
+    for (std::string item; std::getline(ss, item, ',');) {
+        item.erase(0, item.find_first_not_of(" \t"));
+        item.erase(item.find_last_not_of(" \t") + 1);
+        if (!item.empty()) out.push_back(item);
+    }
+    return out;
+}
+
+std::string names_of(const Table& t) {
+    std::string s;
+    for (const Column& c : t.columns) s += (s.empty() ? "" : ", ") + c.name;
+    return s;
+}
+
+// Rows whose --where expression is non-zero.
+std::vector<std::size_t> filter(const Table& t, const std::string& where) {
+    std::vector<std::size_t> rows(t.rows);
+    std::iota(rows.begin(), rows.end(), 0);
+    if (where.empty()) return rows;
+    const std::string expr =
+        std::regex_replace(std::regex_replace(where, std::regex("\\band\\b"), "&&"), std::regex("\\bor\\b"), "||");
+    mu::Parser p;
+    std::vector<double> slot(t.columns.size(), 0.0);
+    for (std::size_t c = 0; c < t.columns.size(); ++c)
+        if (!t.is_string(c)) p.DefineVar(t.columns[c].name, &slot[c]);
+    std::vector<std::size_t> keep;
+    try {
+        p.SetExpr(expr);
+        p.Eval();  // reports unknown names and syntax errors before any row
+        for (std::size_t r : rows) {
+            for (std::size_t c = 0; c < t.columns.size(); ++c)
+                if (!t.is_string(c)) slot[c] = t.numbers[c][r];
+            if (p.Eval() != 0.0) keep.push_back(r);
+        }
+    } catch (const mu::Parser::exception_type& e) {
+        if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN)
+            throw ConfigError("--where", fmt::format("error in --where: unknown column \"{}\"; numeric columns are: {}",
+                                                     e.GetToken(), names_of(t)));
+        throw ConfigError("--where", fmt::format("error in --where: malformed expression \"{}\": {}", where, e.GetMsg()));
+    }
+    return keep;
+}
+
+std::string cell(const Table& t, std::size_t c, std::size_t r) {
+    if (t.is_string(c)) return t.strings[c][r];
+    const double x = t.numbers[c][r];
+    if (t.columns[c].dtype == "int64") return fmt::format("{}", static_cast<long long>(x));
+    return std::isnan(x) ? "nan" : fmt::format("{:.6g}", x);
+}
+
+}  // namespace
+
+void register_query(CLI::App& app) {
+    auto a = std::make_shared<QueryArgs>();
+    CLI::App* sub = app.add_subcommand("query", "Filter, select, sort and print a sweep results table");
+    sub->add_option("file", a->file, "results file written by hxtube sweep")->required()->check(CLI::ExistingFile);
+    sub->add_option("--table", a->table, "points (default), frequency_response or impacts");
+    sub->add_flag("--describe", a->describe, "list the columns with their units");
+    sub->add_option("--where", a->where, "filter, e.g. \"K_N_per_m >= 1e7 and zeta > 0.02\"");
+    sub->add_option("--select", a->select, "comma-separated columns to print (default: all)");
+    sub->add_option("--sort", a->sort, "column to sort by; a leading '-' sorts descending");
+    sub->add_option("--format", a->format, "table, csv or json")->check(CLI::IsMember({"table", "csv", "json"}));
+    sub->add_option("--limit", a->limit, "print at most this many rows");
+    add_command(sub, [a] {
+        const Table t = read_table(a->file, a->table);
+        if (a->describe) {
+            fmt::print("{}: /{} with {} rows (points done {} of {}, complete: {})\n", a->file, a->table, t.rows,
+                       read_root_attribute(a->file, "points_done"), read_root_attribute(a->file, "points_total"),
+                       read_root_attribute(a->file, "complete"));
+            for (const Column& c : t.columns)
+                fmt::print("  {:<36} {:<9} {:<8} {}\n", c.name, c.dtype, c.unit.empty() ? "-" : c.unit, c.description);
+            return 0;
+        }
+        std::vector<std::size_t> rows = filter(t, a->where);
+        if (!a->sort.empty()) {
+            const bool desc = a->sort[0] == '-';
+            const std::string name = desc ? a->sort.substr(1) : a->sort;
+            const int c = t.index(name);
+            if (c < 0) throw ConfigError("--sort", fmt::format("error in --sort: unknown column \"{}\"; columns are: {}", name, names_of(t)));
+            std::stable_sort(rows.begin(), rows.end(), [&](std::size_t x, std::size_t y) {
+                if (t.is_string(static_cast<std::size_t>(c))) return desc ? t.strings[c][y] < t.strings[c][x] : t.strings[c][x] < t.strings[c][y];
+                return desc ? t.numbers[c][y] < t.numbers[c][x] : t.numbers[c][x] < t.numbers[c][y];
+            });
+        }
+        if (a->limit >= 0 && rows.size() > static_cast<std::size_t>(a->limit)) rows.resize(static_cast<std::size_t>(a->limit));
+        std::vector<std::size_t> cols;
+        if (a->select.empty()) {
+            cols.resize(t.columns.size());
+            std::iota(cols.begin(), cols.end(), 0);
+        } else {
+            for (const std::string& name : split_list(a->select)) {
+                const int c = t.index(name);
+                if (c < 0) throw ConfigError("--select", fmt::format("error in --select: unknown column \"{}\"; columns are: {}", name, names_of(t)));
+                cols.push_back(static_cast<std::size_t>(c));
+            }
+        }
+        if (a->format == "json") {
+            nlohmann::json out = nlohmann::json::array();
+            for (std::size_t r : rows) {
+                nlohmann::json o;
+                for (std::size_t c : cols) {
+                    if (t.is_string(c)) o[t.columns[c].name] = t.strings[c][r];
+                    else if (std::isnan(t.numbers[c][r])) o[t.columns[c].name] = nullptr;
+                    else o[t.columns[c].name] = t.numbers[c][r];
+                }
+                out.push_back(o);
+            }
+            std::cout << out.dump() << '\n';
+        } else if (a->format == "csv") {
+            for (std::size_t i = 0; i < cols.size(); ++i) fmt::print("{}{}", i ? "," : "", t.columns[cols[i]].name);
+            fmt::print("\n");
+            for (std::size_t r : rows) {
+                for (std::size_t i = 0; i < cols.size(); ++i) fmt::print("{}{}", i ? "," : "", cell(t, cols[i], r));
+                fmt::print("\n");
+            }
+        } else {
+            std::vector<std::size_t> width;
+            for (std::size_t c : cols) {
+                std::size_t w = t.columns[c].name.size();
+                for (std::size_t r : rows) w = std::max(w, cell(t, c, r).size());
+                width.push_back(w);
+            }
+            for (std::size_t i = 0; i < cols.size(); ++i) fmt::print("{:>{}} ", t.columns[cols[i]].name, width[i]);
+            fmt::print("\n");
+            for (std::size_t r : rows) {
+                for (std::size_t i = 0; i < cols.size(); ++i) fmt::print("{:>{}} ", cell(t, cols[i], r), width[i]);
+                fmt::print("\n");
+            }
+        }
+        return 0;
+    });
+}
+
+}  // namespace hxtube

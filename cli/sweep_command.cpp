@@ -1,0 +1,79 @@
+// `hxtube sweep [CONFIG] [--out FILE.h5] [--resume]`: a parametric sweep on all threads and,
+// under mpirun, all ranks. Without CONFIG it runs the built-in default (configs/fig7.json).
+#include <filesystem>
+#include <fmt/format.h>
+#include <iostream>
+#include <memory>
+#include <mpi.h>
+
+#include "commands.hpp"
+#include "config_reader.hpp"
+#include "embedded.hpp"
+#include "sweep_runner.hpp"
+
+namespace hxtube {
+
+namespace {
+struct SweepArgs {
+    std::string config, out;
+    SweepOptions opt;
+};
+
+SweepPlan load_plan(const std::string& config) {
+    if (config.empty()) return parse_sweep_config(parse_json_text(embedded::default_sweep, "the built-in sweep"), ".");
+    const std::string dir = std::filesystem::path(config).parent_path().string();
+    return parse_sweep_config(read_json_file(config), dir.empty() ? "." : dir);
+}
+
+// Refuses to clobber results unless asked to.
+void check_output(const SweepOptions& o) {
+    const bool journal = std::filesystem::exists(o.out + ".journal");
+    if (o.resume || o.force) return;
+    if (journal)
+        throw ConfigError("--out", fmt::format("error: {} is an interrupted sweep; use --resume to finish it or --force "
+                                               "to start over", o.out));
+    if (std::filesystem::exists(o.out))
+        throw ConfigError("--out", fmt::format("error: {} exists; use --force to overwrite it", o.out));
+}
+}  // namespace
+
+void register_sweep(CLI::App& app) {
+    auto a = std::make_shared<SweepArgs>();
+    CLI::App* sub = app.add_subcommand("sweep", "Run a parametric sweep into an HDF5 results table");
+    sub->add_option("config", a->config, "sweep configuration (JSON; default: the built-in Fig. 7 sweep)")
+        ->check(CLI::ExistingFile);
+    sub->add_option("-o,--out", a->out, "results file (default: CONFIG stem + .h5, or fig7.h5)");
+    sub->add_flag("--resume", a->opt.resume, "finish an interrupted sweep: compute only the missing points");
+    sub->add_flag("--force", a->opt.force, "overwrite an existing results file");
+    sub->add_flag("-q,--quiet", a->opt.quiet, "no progress on stderr");
+    sub->add_option("--threads", a->opt.threads, "threads per rank (default: OpenMP's, OMP_NUM_THREADS)")
+        ->check(CLI::Range(1, 4096));
+    sub->add_option("--snapshot-interval", a->opt.snapshot_interval_s,
+                    "seconds between rewrites of the results file (the journal is written per point)")
+        ->check(CLI::Range(0.0, 1e6));
+    add_command(sub, [a] {
+        MpiSession mpi;
+        try {
+            const SweepPlan plan = load_plan(a->config);
+            a->opt.out = !a->out.empty() ? a->out
+                         : a->config.empty() ? std::string("fig7.h5")
+                                             : std::filesystem::path(a->config).stem().string() + ".h5";
+            check_output(a->opt);
+            const SweepSummary s = run_sweep(plan, a->opt, mpi);
+            if (s.is_root && !a->opt.quiet)
+                fmt::print("{}: {} points ({} computed now, {} failed) on {} rank(s) x {} thread(s) in {:.2f} s\n",
+                           a->opt.out, s.done, s.computed, s.failed, s.ranks, s.threads_per_rank, s.wall_time_s);
+            return 0;
+        } catch (const ConfigError& e) {
+            if (mpi.rank() == 0) std::cerr << e.what() << '\n';
+            if (mpi.active() && mpi.size() > 1) MPI_Abort(MPI_COMM_WORLD, 2);
+            return 2;
+        } catch (const std::exception& e) {
+            std::cerr << "hxtube sweep: " << e.what() << '\n';
+            if (mpi.active() && mpi.size() > 1) MPI_Abort(MPI_COMM_WORLD, 1);
+            return 1;
+        }
+    });
+}
+
+}  // namespace hxtube

@@ -1,0 +1,90 @@
+#include "point_runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+
+namespace hxtube {
+
+namespace {
+nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+void transient(const SweepPoint& p, PointResult& out, std::string& failure) {
+    const RunResult r = run_single(p.spec);
+    const ImpactMetrics& m = r.metrics;
+    nlohmann::json& row = out.row;
+    row["max_normal_force_N"] = number(m.max_normal_force_N);
+    row["max_tangential_force_N"] = number(m.max_tangential_force_N);
+    row["normal_force_at_roughness_entry_N"] = number(m.normal_force_at_roughness_entry_N);
+    row["contact_count"] = m.contact_count;
+    row["sliding_reversal_count"] = m.sliding_reversal_count;
+    row["contact_time_fraction"] = number(m.contact_time_fraction);
+    row["wear_work_rate_W"] = number(m.wear_work_rate_W);
+    row["mean_impact_force_N"] = number(m.impacts.empty() ? NAN : m.mean_impact_force_N);
+    row["rms_impact_force_N"] = number(m.impacts.empty() ? NAN : m.rms_impact_force_N);
+    double duration = 0;
+    for (const ImpactRecord& im : m.impacts) duration += im.duration_s;
+    row["mean_impact_duration_s"] = number(m.impacts.empty() ? NAN : duration / static_cast<double>(m.impacts.size()));
+    row["transient_steps"] = r.integration.steps;
+    out.impacts = m.impacts;
+    if (!r.ok()) failure = std::string("transient: ") + describe(r.integration.status);
+}
+
+void frequency(const SweepPoint& p, const FrequencyResponseOptions& o, PointResult& out, std::string& failure) {
+    const FrequencyResponse fr = frequency_response(p.spec, o);
+    nlohmann::json& row = out.row;
+    row["resonant_frequency_Hz"] = number(fr.resonant_frequency_Hz);
+    row["peak_amplitude_m"] = number(fr.peak_amplitude_m);
+    row["half_power_low_Hz"] = number(fr.half_power_low_Hz);
+    row["half_power_high_Hz"] = number(fr.half_power_high_Hz);
+    row["zeta"] = number(fr.zeta);
+    row["zeta_status"] = fr.zeta_status;
+    row["frequency_steps"] = fr.steps;
+    out.curve = fr.curve;
+    if (fr.status != StepStatus::ok) failure = std::string("frequency response: ") + describe(fr.status);
+}
+}  // namespace
+
+PointResult run_point(const SweepPlan& plan, const SweepPoint& p) {
+    const auto start = std::chrono::steady_clock::now();
+    PointResult out;
+    out.id = p.id;
+    out.row["point_id"] = p.id;
+    out.row["tube_index"] = p.tube_index;
+    for (std::size_t i = 0; i < plan.params.size(); ++i) out.row[plan.params[i].name] = number(p.params[i]);
+    std::string failure;
+    try {
+        if (plan.analyses.transient) transient(p, out, failure);
+        if (plan.analyses.frequency_response && failure.empty())
+            frequency(p, *plan.analyses.frequency_response, out, failure);
+    } catch (const std::exception& e) {
+        failure = std::string("exception: ") + e.what();
+    }
+    out.row["status"] = failure.empty() ? "ok" : "failed";
+    out.row["failure"] = failure;
+    out.row["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return out;
+}
+
+nlohmann::json to_json(const PointResult& r) {
+    nlohmann::json j{{"id", r.id}, {"row", r.row}};
+    auto& c = j["curve"] = nlohmann::json::array();
+    for (const FrequencyPoint& p : r.curve) c.push_back({p.frequency_Hz, p.amplitude_m, p.cycles, p.steady});
+    auto& im = j["impacts"] = nlohmann::json::array();
+    for (const ImpactRecord& x : r.impacts)
+        im.push_back({x.start_s, x.duration_s, x.peak_force_N, x.impulse_N_s, x.impact_velocity_m_per_s});
+    return j;
+}
+
+PointResult point_result_from_json(const nlohmann::json& j) {
+    PointResult r;
+    r.id = j.at("id").get<std::int64_t>();
+    r.row = j.at("row");
+    for (const auto& c : j.at("curve"))
+        r.curve.push_back({c[0].get<double>(), c[1].get<double>(), c[2].get<int>(), c[3].get<bool>()});
+    for (const auto& x : j.at("impacts"))
+        r.impacts.push_back({x[0].get<double>(), x[1].get<double>(), x[2].get<double>(), x[3].get<double>(), x[4].get<double>()});
+    return r;
+}
+
+}  // namespace hxtube

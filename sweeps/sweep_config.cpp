@@ -1,0 +1,264 @@
+#include "sweep_config.hpp"
+
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <map>
+#include <set>
+
+#include "config_reader.hpp"
+#include "run_config.hpp"
+
+namespace hxtube {
+
+namespace {
+
+using nlohmann::json;
+
+std::string fnv1a(const std::string& s) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (unsigned char c : s) { h ^= c; h *= 1099511628211ull; }
+    return fmt::format("{:016x}", h);
+}
+
+struct Axis {
+    ParameterColumn column;
+    std::vector<double> values;
+};
+
+std::vector<double> axis_values(ConfigNode& n) {
+    if (n.has("values")) {
+        const json* v = n.raw("values");
+        if (!v->is_array() || v->empty()) n.fail("values", "a non-empty array of numbers");
+        std::vector<double> out;
+        for (const json& x : *v) {
+            if (!x.is_number()) n.fail("values", "a non-empty array of numbers");
+            out.push_back(x.get<double>());
+        }
+        return out;
+    }
+    const std::string scale = n.choice("scale", "lin", {"lin", "log"});
+    const double a = n.required_number("start", any_number());
+    const double b = n.required_number("stop", any_number());
+    const auto num = n.integer("num", 0, 1, 1'000'000);
+    if (scale == "log" && !(a > 0 && b > 0)) n.fail("start", "start and stop > 0 on a log axis");
+    std::vector<double> out;
+    for (std::int64_t i = 0; i < num; ++i) {
+        const double w = num == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(num - 1);
+        out.push_back(scale == "lin" ? a + w * (b - a) : a * std::pow(b / a, w));
+    }
+    return out;
+}
+
+// The parent of `ptr` must exist in `base` (so a typo in a path is an error, not a new key).
+void check_path(const json& base, const std::string& ptr, ConfigNode& at, const std::string& key) {
+    json::json_pointer p;
+    try {
+        p = json::json_pointer(ptr);
+    } catch (const json::exception&) {
+        at.fail(key, "a JSON pointer such as \"/support/clearance_m\"");
+    }
+    if (p.empty()) at.fail(key, "a JSON pointer to a parameter, not the whole config");
+    const json::json_pointer parent = p.parent_pointer();
+    if (!parent.empty() && !base.contains(parent))
+        at.fail(key, fmt::format("a path whose parent {} exists in the base config", parent.to_string()));
+    const json& container = parent.empty() ? base : base.at(parent);
+    if (container.is_array()) {
+        const std::string last = p.back();
+        if (last.empty() || last.find_first_not_of("0123456789") != std::string::npos ||
+            std::stoul(last) >= container.size())
+            at.fail(key, fmt::format("an index below {} into {}", container.size(), parent.to_string()));
+    }
+}
+
+FrequencyResponseOptions read_frequency_response(ConfigNode n, const json& base) {
+    FrequencyResponseOptions o;
+    const json* band = n.raw("band_Hz");
+    if (band) {
+        if (!band->is_array() || band->size() != 2 || !(*band)[0].is_number() || !(*band)[1].is_number() ||
+            !((*band)[0].get<double>() > 0) || !((*band)[1].get<double>() > (*band)[0].get<double>()))
+            n.fail("band_Hz", "[low, high] with 0 < low < high");
+        o.f_start_Hz = (*band)[0].get<double>();
+        o.f_stop_Hz = (*band)[1].get<double>();
+    }
+    o.num = static_cast<int>(n.integer("num", o.num, 3, 100000));
+    o.refine_levels = static_cast<int>(n.integer("refine_levels", o.refine_levels, 0, 20));
+    o.excitation_index = static_cast<int>(n.integer("excitation_index", 0, 0, 1000));
+    o.block_cycles = static_cast<int>(n.integer("block_cycles", o.block_cycles, 1, 100000));
+    o.steady_rtol = n.number("steady_rtol", o.steady_rtol, {0.0, 1.0, true, true});
+    o.min_cycles = static_cast<int>(n.integer("min_cycles", o.min_cycles, 1, 10'000'000));
+    o.max_cycles = static_cast<int>(n.integer("max_cycles", o.max_cycles, o.min_cycles, 10'000'000));
+    const json* ex = base.contains("excitation") ? &base["excitation"] : nullptr;
+    if (!ex || static_cast<int>(ex->size()) <= o.excitation_index)
+        n.fail("excitation_index", "the index of a harmonic in the base config's excitation list");
+    n.finish();
+    return o;
+}
+
+}  // namespace
+
+std::string unit_from_key(const std::string& key) {
+    // Longest suffix first, so "_N_per_m" wins over "_m".
+    static const std::array<std::pair<const char*, const char*>, 14> suffixes{{
+        {"_kg_per_m3", "kg/m^3"}, {"_N_s_per_m", "N s/m"}, {"_N_per_m", "N/m"}, {"_s_per_m", "s/m"},
+        {"_m_per_s", "m/s"}, {"_Pa_s", "Pa s"}, {"_Pa", "Pa"}, {"_Hz", "Hz"}, {"_deg", "deg"},
+        {"_rad", "rad"}, {"_kg", "kg"}, {"_N", "N"}, {"_m", "m"}, {"_s", "s"}}};
+    for (const auto& [suffix, unit] : suffixes) {
+        const std::string s(suffix);
+        if (key.size() > s.size() && key.compare(key.size() - s.size(), s.size(), s) == 0) return unit;
+    }
+    return "1";
+}
+
+std::vector<std::string> Analyses::names() const {
+    std::vector<std::string> n;
+    if (transient) n.push_back("transient");
+    if (frequency_response) n.push_back("frequency_response");
+    return n;
+}
+
+SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir) {
+    SweepPlan plan;
+    json resolved_sweep;
+    ConfigNode root(&doc, resolved_sweep, "");
+    root.text("description", "");
+
+    // The base: inline, or a run config file.
+    json base;
+    if (root.has("base") && root.has("base_config")) root.fail("base_config", "either \"base\" or \"base_config\", not both");
+    if (const json* b = root.raw("base")) {
+        if (!b->is_object()) root.fail("base", "a run configuration object");
+        base = *b;
+    } else if (root.has("base_config")) {
+        const std::string file = root.text("base_config", "");
+        base = read_json_file((std::filesystem::path(base_dir) / file).string());
+    } else {
+        base = json::object();
+    }
+    try {
+        parse_run_config(base);
+    } catch (const ConfigError& e) {
+        throw ConfigError("/base" + e.path(), fmt::format("in the sweep's base: {}", e.what()));
+    }
+
+    // Axes.
+    std::vector<Axis> axes;
+    for (ConfigNode& a : root.objects("axes")) {
+        Axis ax;
+        ax.column.path = a.text("path", "");
+        check_path(base, ax.column.path, a, "path");
+        const std::string leaf = json::json_pointer(ax.column.path).back();
+        ax.column.name = a.text("name", leaf);
+        ax.column.unit = unit_from_key(leaf);
+        ax.values = axis_values(a);
+        a.finish();
+        axes.push_back(std::move(ax));
+    }
+    const std::string combine = root.choice("combine", "grid", {"grid", "zip"});
+    if (combine == "zip")
+        for (std::size_t i = 1; i < axes.size(); ++i)
+            if (axes[i].values.size() != axes[0].values.size())
+                throw ConfigError(fmt::format("/axes/{}", i), fmt::format("config error at /axes/{}: zipped axes "
+                                  "need equal lengths ({} vs {})", i, axes[i].values.size(), axes[0].values.size()));
+
+    // Tubes: explicit parameter sets, each run over the axes.
+    struct Tube { std::string name; std::vector<std::pair<std::string, json>> set; };
+    std::vector<Tube> tubes;
+    for (ConfigNode& t : root.objects("tubes")) {
+        Tube tube;
+        tube.name = t.text("name", fmt::format("tube {}", tubes.size()));
+        ConfigNode set = t.object("set");
+        if (const json* s = t.raw("set"); s) {
+            for (auto it = s->begin(); it != s->end(); ++it) {
+                check_path(base, it.key(), set, it.key());
+                tube.set.emplace_back(it.key(), it.value());
+            }
+        }
+        tubes.push_back(std::move(tube));
+    }
+    if (tubes.empty()) tubes.push_back({"", {}});
+    for (const Tube& t : tubes) plan.tube_names.push_back(t.name);
+
+    // Analyses.
+    ConfigNode an = root.object("analyses");
+    if (an.has("transient")) {
+        plan.analyses.transient = true;
+        an.object("transient").finish();
+    }
+    if (an.has("frequency_response")) plan.analyses.frequency_response = read_frequency_response(an.object("frequency_response"), base);
+    an.finish();
+    if (!plan.analyses.transient && !plan.analyses.frequency_response)
+        an.fail("transient", "at least one analysis (\"transient\": {} or \"frequency_response\": {...})");
+    root.finish();
+
+    // Parameter columns: the axes, then every numeric key a tube sets (in first-seen order).
+    for (const Axis& a : axes) plan.params.push_back(a.column);
+    std::set<std::string> names;
+    for (const auto& p : plan.params)
+        if (!names.insert(p.name).second)
+            throw ConfigError("/axes", fmt::format("config error at /axes: two axes are named \"{}\"; give one a \"name\"", p.name));
+    for (const Tube& t : tubes)
+        for (const auto& [path, value] : t.set) {
+            if (!value.is_number()) continue;
+            bool known = false;
+            for (const auto& p : plan.params) known = known || p.path == path;
+            if (known) continue;
+            const std::string leaf = json::json_pointer(path).back();
+            std::string name = leaf;
+            for (int k = 2; names.count(name); ++k) name = fmt::format("{}_{}", leaf, k);
+            names.insert(name);
+            plan.params.push_back({name, path, unit_from_key(leaf)});
+        }
+
+    // Expand: tubes outermost, then the axes (grid: first axis slowest; zip: in step).
+    std::size_t combos = axes.empty() ? 1 : (combine == "zip" ? axes[0].values.size() : 1);
+    if (combine == "grid")
+        for (const Axis& a : axes) combos *= a.values.size();
+    for (std::size_t ti = 0; ti < tubes.size(); ++ti) {
+        for (std::size_t c = 0; c < combos; ++c) {
+            json cfg = base;
+            for (const auto& [path, value] : tubes[ti].set) cfg[json::json_pointer(path)] = value;
+            std::string where;
+            std::size_t rest = c;
+            for (std::size_t ai = axes.size(); ai-- > 0;) {
+                const std::size_t n = axes[ai].values.size();
+                const std::size_t k = combine == "zip" ? c : rest % n;
+                rest = combine == "zip" ? rest : rest / n;
+                cfg[json::json_pointer(axes[ai].column.path)] = axes[ai].values[k];
+                where = fmt::format("{}={:g} ", axes[ai].column.name, axes[ai].values[k]) + where;
+            }
+            SweepPoint p;
+            p.id = static_cast<std::int64_t>(plan.points.size());
+            p.tube_index = static_cast<std::int64_t>(ti);
+            try {
+                const RunConfig rc = parse_run_config(cfg);
+                p.spec = rc.spec;
+                for (const ParameterColumn& col : plan.params) {
+                    const json& v = rc.resolved.contains(json::json_pointer(col.path))
+                                        ? rc.resolved.at(json::json_pointer(col.path))
+                                        : cfg.at(json::json_pointer(col.path));
+                    p.params.push_back(v.is_number() ? v.get<double>() : NAN);
+                }
+            } catch (const ConfigError& e) {
+                throw ConfigError(e.path(), fmt::format("in sweep point {} ({}{}): {}", p.id,
+                                                        tubes[ti].name.empty() ? "" : tubes[ti].name + ", ", where, e.what()));
+            }
+            p.spec.keep_history = false;
+            plan.points.push_back(std::move(p));
+        }
+    }
+    if (plan.analyses.frequency_response)
+        for (const SweepPoint& p : plan.points)
+            if (static_cast<int>(p.spec.excitation.harmonics.size()) <= plan.analyses.frequency_response->excitation_index)
+                throw ConfigError("/analyses/frequency_response/excitation_index",
+                                  "config error at /analyses/frequency_response/excitation_index: a point has no such harmonic");
+
+    plan.config = doc;
+    plan.config["base"] = parse_run_config(base).resolved;
+    plan.config.erase("base_config");
+    plan.config_hash = fnv1a(plan.config.dump());
+    return plan;
+}
+
+}  // namespace hxtube

@@ -1,0 +1,276 @@
+#include "sweep_runner.hpp"
+
+#include <mpi.h>
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdlib>
+#include <deque>
+#include <filesystem>
+#include <fmt/format.h>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "config_reader.hpp"
+#include "journal.hpp"
+#include "results_file.hpp"
+
+namespace hxtube {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+enum Tag : int { kRequest = 1, kWork = 2, kResult = 3, kDone = 4 };
+
+// How long the communication thread sleeps when nothing happens: short against a point's cost
+// (milliseconds to seconds), long enough not to spin a core.
+constexpr auto kIdleWait = std::chrono::milliseconds(2);
+
+// Work handed to this rank's compute threads and the results they hand back.
+class LocalQueues {
+public:
+    void push_work(std::int64_t id) {
+        { std::lock_guard l(m_); work_.push_back(id); }
+        cv_work_.notify_one();
+    }
+    void close_work() {
+        { std::lock_guard l(m_); closed_ = true; }
+        cv_work_.notify_all();
+    }
+    std::optional<std::int64_t> pop_work() {
+        std::unique_lock l(m_);
+        cv_work_.wait(l, [&] { return !work_.empty() || closed_; });
+        if (work_.empty()) return std::nullopt;
+        const std::int64_t id = work_.front();
+        work_.pop_front();
+        ++running_;
+        return id;
+    }
+    // Rank 0 serves remote requests from the same list its own threads draw from.
+    std::optional<std::int64_t> take_for_remote() {
+        std::lock_guard l(m_);
+        if (work_.empty()) return std::nullopt;
+        const std::int64_t id = work_.front();
+        work_.pop_front();
+        return id;
+    }
+    void push_result(PointResult r) {
+        { std::lock_guard l(m_); results_.push_back(std::move(r)); --running_; }
+        cv_main_.notify_one();
+    }
+    std::deque<PointResult> take_results() {
+        std::lock_guard l(m_);
+        std::deque<PointResult> out;
+        out.swap(results_);
+        return out;
+    }
+    std::size_t queued() {
+        std::lock_guard l(m_);
+        return work_.size();
+    }
+    bool idle() {
+        std::lock_guard l(m_);
+        return work_.empty() && running_ == 0 && results_.empty();
+    }
+    void wait_main() {
+        std::unique_lock l(m_);
+        cv_main_.wait_for(l, kIdleWait, [&] { return !results_.empty(); });
+    }
+
+private:
+    std::mutex m_;
+    std::condition_variable cv_work_, cv_main_;
+    std::deque<std::int64_t> work_;
+    std::deque<PointResult> results_;
+    int running_ = 0;
+    bool closed_ = false;
+};
+
+// The OpenMP team that computes points; runs beside the communication (main) thread, which
+// alone calls MPI (MPI_THREAD_FUNNELED).
+std::thread start_compute(const SweepPlan& plan, LocalQueues& q, int threads) {
+    return std::thread([&plan, &q, threads] {
+#pragma omp parallel num_threads(threads)
+        while (auto id = q.pop_work()) q.push_result(run_point(plan, plan.points[static_cast<std::size_t>(*id)]));
+    });
+}
+
+class Progress {
+public:
+    Progress(bool quiet, std::int64_t total, std::int64_t already)
+        : quiet_(quiet), tty_(isatty(STDERR_FILENO)), total_(total), already_(already), start_(Clock::now()),
+          last_(start_) {}
+    void update(std::int64_t done, std::int64_t failed, bool final = false) {
+        if (quiet_) return;
+        const auto now = Clock::now();
+        const double since = seconds(now - last_);
+        if (!final && since < (tty_ ? 0.2 : 10.0)) return;
+        last_ = now;
+        const double el = seconds(now - start_);
+        const double rate = el > 0 ? static_cast<double>(done - already_) / el : 0.0;
+        const std::string eta = rate > 0 ? fmt::format("{:.0f} s", static_cast<double>(total_ - done) / rate) : "?";
+        const std::string line = fmt::format("sweep: {}/{} points, {} failed, {:.3g} points/s, ETA {}", done, total_,
+                                             failed, rate, final ? "0 s" : eta);
+        if (tty_) fmt::print(stderr, "\r{:<78}{}", line, final ? "\n" : "");
+        else fmt::print(stderr, "{}\n", line);
+        std::fflush(stderr);
+    }
+
+private:
+    bool quiet_, tty_;
+    std::int64_t total_, already_;
+    Clock::time_point start_, last_;
+};
+
+void send_string(const std::string& s, int dest, int tag) {
+    MPI_Send(s.data(), static_cast<int>(s.size()), MPI_CHAR, dest, tag, MPI_COMM_WORLD);
+}
+
+std::string recv_string(const MPI_Status& st) {
+    int n = 0;
+    MPI_Get_count(&st, MPI_CHAR, &n);
+    std::string s(static_cast<std::size_t>(n), '\0');
+    MPI_Recv(s.data(), n, MPI_CHAR, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    return s;
+}
+
+// Rank 0: hands out points, collects results, journals them and keeps the file up to date.
+SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiSession& mpi, int threads) {
+    const std::string journal_path = opt.out + ".journal";
+    std::map<std::int64_t, PointResult> done;
+    if (opt.resume && std::filesystem::exists(journal_path)) done = Journal::read(journal_path, plan.config_hash);
+    Journal journal(journal_path, plan.config_hash, plan.points.size(), opt.resume && std::filesystem::exists(journal_path));
+
+    SweepSummary sum;
+    sum.total = static_cast<std::int64_t>(plan.points.size());
+    sum.ranks = mpi.size();
+    sum.threads_per_rank = threads;
+    for (const auto& [id, r] : done) sum.failed += r.row.value("status", "") != "ok";
+    const auto start = Clock::now();
+    auto snapshot = [&](bool complete) {
+        write_results_snapshot(opt.out, plan, done, {mpi.size(), threads, seconds(Clock::now() - start), complete});
+    };
+    snapshot(done.size() == plan.points.size());
+
+    LocalQueues q;
+    for (const SweepPoint& p : plan.points)
+        if (!done.count(p.id)) q.push_work(p.id);
+    q.close_work();
+    std::thread compute = start_compute(plan, q, threads);
+
+    Progress progress(opt.quiet, sum.total, static_cast<std::int64_t>(done.size()));
+    auto record = [&](PointResult r) {
+        journal.append(r);
+        sum.failed += r.row.value("status", "") != "ok";
+        ++sum.computed;
+        done[r.id] = std::move(r);
+    };
+    int workers = mpi.size() - 1;
+    auto last_snapshot = Clock::now();
+    while (true) {
+        if (mpi.active()) {
+            int flag = 0;
+            MPI_Status st;
+            while (MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st), flag) {
+                if (st.MPI_TAG == kRequest) {
+                    int want = 0;
+                    MPI_Recv(&want, 1, MPI_INT, st.MPI_SOURCE, kRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+                    std::vector<std::int64_t> ids;
+                    while (static_cast<int>(ids.size()) < want)
+                        if (auto id = q.take_for_remote()) ids.push_back(*id); else break;
+                    MPI_Send(ids.data(), static_cast<int>(ids.size()), MPI_INT64_T, st.MPI_SOURCE, kWork, MPI_COMM_WORLD);
+                } else if (st.MPI_TAG == kResult) {
+                    record(point_result_from_json(nlohmann::json::parse(recv_string(st))));
+                } else if (st.MPI_TAG == kDone) {
+                    int dummy = 0;
+                    MPI_Recv(&dummy, 1, MPI_INT, st.MPI_SOURCE, kDone, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+                    --workers;
+                }
+            }
+        }
+        for (PointResult& r : q.take_results()) record(std::move(r));
+        progress.update(static_cast<std::int64_t>(done.size()), sum.failed);
+        if (seconds(Clock::now() - last_snapshot) >= opt.snapshot_interval_s) {
+            snapshot(false);
+            last_snapshot = Clock::now();
+        }
+        if (workers == 0 && q.idle() && done.size() == plan.points.size()) break;
+        q.wait_main();
+    }
+    compute.join();
+    snapshot(true);
+    journal.remove();
+    sum.done = static_cast<std::int64_t>(done.size());
+    sum.wall_time_s = seconds(Clock::now() - start);
+    progress.update(sum.done, sum.failed, true);
+    return sum;
+}
+
+// Other ranks: ask rank 0 for points while the local threads have room, send results back.
+SweepSummary run_worker(const SweepPlan& plan, int threads) {
+    LocalQueues q;
+    std::thread compute = start_compute(plan, q, threads);
+    bool waiting = false, exhausted = false;
+    while (true) {
+        if (!exhausted && !waiting && q.queued() < static_cast<std::size_t>(threads)) {
+            const int want = threads - static_cast<int>(q.queued());
+            MPI_Send(&want, 1, MPI_INT, 0, kRequest, MPI_COMM_WORLD);
+            waiting = true;
+        }
+        int flag = 0;
+        MPI_Status st;
+        MPI_Iprobe(0, kWork, MPI_COMM_WORLD, &flag, &st);
+        if (flag) {
+            int n = 0;
+            MPI_Get_count(&st, MPI_INT64_T, &n);
+            std::vector<std::int64_t> ids(static_cast<std::size_t>(n));
+            MPI_Recv(ids.data(), n, MPI_INT64_T, 0, kWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+            for (std::int64_t id : ids) q.push_work(id);
+            waiting = false;
+            if (n == 0) {
+                exhausted = true;
+                q.close_work();
+            }
+        }
+        for (PointResult& r : q.take_results()) send_string(to_json(r).dump(), 0, kResult);
+        if (exhausted && q.idle()) break;
+        q.wait_main();
+    }
+    compute.join();
+    const int dummy = 0;
+    MPI_Send(&dummy, 1, MPI_INT, 0, kDone, MPI_COMM_WORLD);
+    SweepSummary s;
+    s.is_root = false;
+    return s;
+}
+
+}  // namespace
+
+MpiSession::MpiSession() {
+    // Started by a launcher? Open MPI, MPICH/Hydra and Slurm each set one of these.
+    for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "SLURM_PROCID"})
+        active_ = active_ || std::getenv(v) != nullptr;
+    if (!active_) return;
+    int provided = 0;
+    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+    MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+MpiSession::~MpiSession() {
+    if (active_) MPI_Finalize();
+}
+
+SweepSummary run_sweep(const SweepPlan& plan, const SweepOptions& opt, const MpiSession& mpi) {
+    const int threads = opt.threads > 0 ? opt.threads : omp_get_max_threads();
+    if (mpi.rank() == 0) return run_root(plan, opt, mpi, threads);
+    return run_worker(plan, threads);
+}
+
+}  // namespace hxtube
