@@ -35,9 +35,10 @@ std::vector<std::string> split_list(const std::string& s) {
     return out;
 }
 
-std::string names_of(const Table& t) {
+std::string names_of(const Table& t, bool numeric_only = false) {
     std::string s;
-    for (const Column& c : t.columns) s += (s.empty() ? "" : ", ") + c.name;
+    for (std::size_t c = 0; c < t.columns.size(); ++c)
+        if (!numeric_only || !t.is_string(c)) s += (s.empty() ? "" : ", ") + t.columns[c].name;
     return s;
 }
 
@@ -64,7 +65,7 @@ std::vector<std::size_t> filter(const Table& t, const std::string& where) {
     } catch (const mu::Parser::exception_type& e) {
         if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN)
             throw ConfigError("--where", fmt::format("error in --where: unknown column \"{}\"; numeric columns are: {}",
-                                                     e.GetToken(), names_of(t)));
+                                                     e.GetToken(), names_of(t, true)));
         throw ConfigError("--where", fmt::format("error in --where: malformed expression \"{}\": {}", where, e.GetMsg()));
     }
     return keep;

@@ -91,6 +91,26 @@ std::string read_string_attribute(hid_t obj, const std::string& name) {
     return out;
 }
 
+std::string read_attribute_text(hid_t obj, const std::string& name) {
+    Handle attr(check(H5Aopen(obj, name.c_str(), H5P_DEFAULT), "open attribute " + name), H5Aclose);
+    Handle type(H5Aget_type(attr.get()), H5Tclose);
+    switch (H5Tget_class(type.get())) {
+        case H5T_INTEGER: {
+            std::int64_t v = 0;
+            check(H5Aread(attr.get(), H5T_NATIVE_INT64, &v), "read attribute", name);
+            return std::to_string(v);
+        }
+        case H5T_FLOAT: {
+            double v = 0;
+            check(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &v), "read attribute", name);
+            char buf[32];
+            std::snprintf(buf, sizeof buf, "%.17g", v);
+            return buf;
+        }
+        default: return read_string_attribute(obj, name);
+    }
+}
+
 void write_column(hid_t parent, const std::string& name, const std::vector<double>& data,
                   const std::string& unit) {
     const hsize_t n = data.size();

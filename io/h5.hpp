@@ -38,6 +38,8 @@ void write_attribute(hid_t obj, const std::string& name, const std::string& valu
 void write_attribute(hid_t obj, const std::string& name, double value);
 void write_attribute(hid_t obj, const std::string& name, std::int64_t value);
 std::string read_string_attribute(hid_t obj, const std::string& name);
+// Any scalar attribute as text (integers and floats printed).
+std::string read_attribute_text(hid_t obj, const std::string& name);
 
 // A 1-D double dataset with a "unit" attribute.
 void write_column(hid_t parent, const std::string& name, const std::vector<double>& data,

@@ -150,7 +150,7 @@ int Table::index(const std::string& name) const {
 
 std::string read_root_attribute(const std::string& file, const std::string& name) {
     h5::Handle f = h5::open_file_read(file);
-    return h5::read_string_attribute(f.get(), name);
+    return h5::read_attribute_text(f.get(), name);
 }
 
 Table read_table(const std::string& file, const std::string& dataset) {

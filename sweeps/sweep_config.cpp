@@ -136,8 +136,9 @@ SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir) {
     } else {
         base = json::object();
     }
+    json base_resolved;
     try {
-        parse_run_config(base);
+        base_resolved = parse_run_config(base).resolved;
     } catch (const ConfigError& e) {
         throw ConfigError("/base" + e.path(), fmt::format("in the sweep's base: {}", e.what()));
     }
@@ -147,7 +148,7 @@ SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir) {
     for (ConfigNode& a : root.objects("axes")) {
         Axis ax;
         ax.column.path = a.text("path", "");
-        check_path(base, ax.column.path, a, "path");
+        check_path(base_resolved, ax.column.path, a, "path");
         const std::string leaf = json::json_pointer(ax.column.path).back();
         ax.column.name = a.text("name", leaf);
         ax.column.unit = unit_from_key(leaf);
@@ -171,7 +172,7 @@ SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir) {
         ConfigNode set = t.object("set");
         if (const json* s = t.raw("set"); s) {
             for (auto it = s->begin(); it != s->end(); ++it) {
-                check_path(base, it.key(), set, it.key());
+                check_path(base_resolved, it.key(), set, it.key());
                 tube.set.emplace_back(it.key(), it.value());
             }
         }
@@ -255,7 +256,7 @@ SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir) {
                                   "config error at /analyses/frequency_response/excitation_index: a point has no such harmonic");
 
     plan.config = doc;
-    plan.config["base"] = parse_run_config(base).resolved;
+    plan.config["base"] = base_resolved;
     plan.config.erase("base_config");
     plan.config_hash = fnv1a(plan.config.dump());
     return plan;

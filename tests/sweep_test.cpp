@@ -1,0 +1,256 @@
+// The sweep engine end to end: expansion, the results schema, identical results whatever the
+// ranks and threads, a real kill -9 and --resume, failures recorded, query errors.
+#include <doctest/doctest.h>
+
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "config_reader.hpp"
+#include "h5.hpp"
+#include "results_file.hpp"
+#include "sweep_config.hpp"
+#include "test_support.hpp"
+
+extern char** environ;
+
+using namespace hxtube;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / "hxtube_sweep_test";
+    fs::create_directories(d);
+    return d / name;
+}
+
+json small_sweep(double duration = 0.005) {
+    return json::parse(R"({
+      "base": {"initial": {"y_m": 0.17e-3, "vz_m_per_s": 0.34}, "integration": {"duration_s": 0.005}},
+      "axes": [{"path": "/support/K_N_per_m", "start": 1e6, "stop": 1e8, "num": 3, "scale": "log"},
+               {"path": "/support/friction/mu0", "values": [0.2, 0.4]}],
+      "analyses": {"transient": {}}})")
+        .patch(json::array({{{"op", "replace"}, {"path", "/base/integration/duration_s"}, {"value", duration}}}));
+}
+
+std::string write_config(const std::string& name, const json& j) {
+    const fs::path p = scratch(name);
+    std::ofstream(p) << j.dump(2);
+    return p.string();
+}
+
+int sh(const std::string& cmd) {
+    setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+    setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+    return WEXITSTATUS(std::system(cmd.c_str()));
+}
+
+std::string binary() { return HXTUBE_BINARY; }
+
+// The table without the wall-time column, as text, for exact comparison.
+std::string table_text(const std::string& file) {
+    const Table t = read_table(file, "points");
+    std::string s;
+    for (std::size_t c = 0; c < t.columns.size(); ++c) {
+        if (t.columns[c].name == "wall_time_s") continue;
+        s += t.columns[c].name + ":";
+        for (std::size_t r = 0; r < t.rows; ++r) {
+            if (t.is_string(c)) s += t.strings[c][r] + ";";
+            else s += fmt::format("{:a};", t.numbers[c][r]);  // hex float: every bit
+        }
+        s += "\n";
+    }
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("a sweep config expands grid, zip and tubes in a documented order") {
+    json j = small_sweep();
+    SweepPlan p = parse_sweep_config(j, ".");
+    REQUIRE(p.points.size() == 6);
+    CHECK(p.params[0].name == "K_N_per_m");
+    CHECK(p.params[0].unit == "N/m");
+    CHECK(p.params[1].unit == "1");
+    // First axis slowest.
+    CHECK(p.points[1].params[0] == doctest::Approx(1e6));
+    CHECK(p.points[1].params[1] == doctest::Approx(0.4));
+    CHECK(p.points[2].params[0] == doctest::Approx(1e7));
+    CHECK(p.points[5].spec.support.K_N_per_m == doctest::Approx(1e8));
+    j["combine"] = "zip";
+    j["axes"][1]["values"] = {0.1, 0.2, 0.3};
+    p = parse_sweep_config(j, ".");
+    CHECK(p.points.size() == 3);
+    CHECK(p.points[2].spec.support.friction.mu0 == doctest::Approx(0.3));
+    j["tubes"] = json::parse(R"([{"name": "tight", "set": {"/support/clearance_m": 0.1e-3, "/initial/y_m": 0.05e-3}},
+                                 {"name": "loose", "set": {"/support/clearance_m": 0.3e-3}}])");
+    p = parse_sweep_config(j, ".");
+    CHECK(p.points.size() == 6);
+    REQUIRE(p.params.size() == 4);  // two axes, then the tubes' keys
+    CHECK(p.points[4].tube_index == 1);
+    CHECK(p.points[4].spec.support.clearance_m == doctest::Approx(0.3e-3));
+    for (std::size_t i = 0; i < p.params.size(); ++i)
+        if (p.params[i].name == "y_m") CHECK(p.points[4].params[i] == doctest::Approx(0.17e-3));  // the base's, resolved
+}
+
+TEST_CASE("sweep config errors name the sweep key and the point") {
+    auto error = [](const json& j) {
+        try { parse_sweep_config(j, "."); } catch (const ConfigError& e) { return std::string(e.what()); }
+        return std::string("(no error)");
+    };
+    json j = small_sweep();
+    j["axes"][0]["path"] = "/suport/K_N_per_m";
+    CHECK(error(j).find("/axes/0/path") != std::string::npos);
+    j = small_sweep();
+    j["axes"][0] = {{"path", "/support/clearance_m"}, {"values", {2e-4, -1e-4}}};
+    const std::string e = error(j);
+    CHECK(e.find("sweep point 2") != std::string::npos);
+    CHECK(e.find("/support/clearance_m") != std::string::npos);
+    j = small_sweep();
+    j["analyses"] = json::object();
+    CHECK(error(j).find("/analyses") != std::string::npos);
+    j = small_sweep();
+    j["analyses"] = {{"frequency_response", json::object()}};  // the base has no excitation
+    CHECK(error(j).find("excitation_index") != std::string::npos);
+}
+
+TEST_CASE("the results file matches results_schema/sweep_results.json") {
+    json j = small_sweep();
+    j["base"]["excitation"] = {{{"direction", "z"}, {"amplitude_N", 0.6}, {"frequency_Hz", 85.0}}};
+    j["axes"] = {{{"path", "/excitation/0/amplitude_N"}, {"values", {0.6}}}};
+    j["analyses"] = json::parse(R"({"transient": {}, "frequency_response": {"band_Hz": [80, 90], "num": 3,
+                                    "refine_levels": 0, "min_cycles": 5, "max_cycles": 10}})");
+    const std::string cfg = write_config("schema.json", j), out = scratch("schema.h5").string();
+    REQUIRE(sh(binary() + " sweep " + cfg + " --out " + out + " --force -q") == 0);
+    const json& schema = results_schema();
+    h5::Handle f = h5::open_file_read(out);
+    for (const json& a : schema["root_attributes"]) CHECK_MESSAGE(H5Aexists(f.get(), a["name"].get<std::string>().c_str()) > 0, a["name"]);
+    const SweepPlan plan = parse_sweep_config(j, ".");
+    const std::vector<Column> expected = point_columns(plan);
+    const Table t = read_table(out, "points");
+    REQUIRE(t.columns.size() == expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        CHECK(t.columns[i].name == expected[i].name);
+        CHECK(t.columns[i].dtype == expected[i].dtype);
+        CHECK(t.columns[i].unit == expected[i].unit);
+    }
+    for (const char* table : {"frequency_response", "impacts"}) {
+        const Table tt = read_table(out, table);
+        const json& fields = schema["datasets"][table]["fields"];
+        REQUIRE(tt.columns.size() == fields.size());
+        for (std::size_t i = 0; i < fields.size(); ++i) {
+            CHECK(tt.columns[i].name == fields[i]["name"]);
+            CHECK(tt.columns[i].dtype == fields[i]["dtype"]);
+            CHECK(tt.columns[i].unit == fields[i]["unit"]);
+        }
+    }
+    CHECK(read_table(out, "frequency_response").rows == 3);
+    CHECK(read_root_attribute(out, "complete") == "1");
+    CHECK(read_root_attribute(out, "points_done") == "1");
+}
+
+TEST_CASE("results are identical for 1 thread, 2 threads and 2 MPI ranks") {
+    const std::string cfg = write_config("same.json", small_sweep());
+    const std::string a = scratch("same1.h5").string(), b = scratch("same2.h5").string(), c = scratch("same_mpi.h5").string();
+    REQUIRE(sh(binary() + " sweep " + cfg + " --out " + a + " --force -q --threads 1") == 0);
+    REQUIRE(sh(binary() + " sweep " + cfg + " --out " + b + " --force -q --threads 2") == 0);
+    REQUIRE(sh("OMP_NUM_THREADS=1 mpirun -n 2 --oversubscribe " + binary() + " sweep " + cfg + " --out " + c +
+               " --force -q > /dev/null 2>&1") == 0);
+    const std::string ta = table_text(a);
+    CHECK(ta.find("max_normal_force_N") != std::string::npos);
+    CHECK(ta == table_text(b));
+    CHECK(ta == table_text(c));
+}
+
+TEST_CASE("kill -9 mid-sweep leaves a readable file; --resume computes only the missing points") {
+    json j = small_sweep(0.06);  // about 0.1 s a point
+    j["axes"][0]["num"] = 8;
+    const std::string cfg = write_config("kill.json", j);
+    const std::string out = scratch("kill.h5").string(), ref = scratch("kill_ref.h5").string();
+    fs::remove(out);
+    fs::remove(out + ".journal");
+    const std::string bin = binary();
+    std::vector<std::string> args{bin, "sweep", cfg, "--out", out, "-q", "--threads", "1", "--snapshot-interval", "0.05"};
+    std::vector<char*> argv;
+    for (std::string& s : args) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    REQUIRE(posix_spawn(&pid, bin.c_str(), nullptr, nullptr, argv.data(), environ) == 0);
+    // Kill once a few points are journaled.
+    for (int i = 0; i < 400; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        std::ifstream jr(out + ".journal");
+        int lines = 0;
+        for (std::string l; std::getline(jr, l);) ++lines;
+        if (lines >= 4) break;
+    }
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    REQUIRE(WIFSIGNALED(status));
+    // Readable, and incomplete.
+    const Table partial = read_table(out, "points");
+    CHECK(partial.rows < 16);
+    CHECK(sh(bin + " sweep " + cfg + " --out " + out + " -q 2>/dev/null") == 2);  // refuses without --resume
+    FILE* p = popen((bin + " sweep " + cfg + " --out " + out + " --resume").c_str(), "r");
+    char buf[512] = {0};
+    std::string said;
+    while (fgets(buf, sizeof buf, p)) said += buf;
+    CHECK(pclose(p) == 0);
+    const auto pos = said.find("computed now");
+    REQUIRE(pos != std::string::npos);
+    const int computed = std::stoi(said.substr(said.rfind('(', pos) + 1));
+    MESSAGE("resume computed " << computed << " of 16 points");
+    CHECK(computed < 16);
+    CHECK(computed > 0);
+    CHECK_FALSE(fs::exists(out + ".journal"));
+    REQUIRE(sh(bin + " sweep " + cfg + " --out " + ref + " --force -q") == 0);
+    CHECK(table_text(out) == table_text(ref));
+}
+
+TEST_CASE("a point that fails numerically is recorded with its reason and the sweep goes on") {
+    json j = small_sweep();
+    // A step far too large for a stiff contact: the wall balance or the state breaks down.
+    j["axes"] = {{{"path", "/integration/dt_s"}, {"values", {1e-6, 2e-3}}}};
+    j["base"]["integration"]["duration_s"] = 0.02;
+    j["base"]["support"] = {{"K_N_per_m", 1e9}};
+    const std::string cfg = write_config("fail.json", j), out = scratch("fail.h5").string();
+    REQUIRE(sh(binary() + " sweep " + cfg + " --out " + out + " --force -q") == 0);
+    const Table t = read_table(out, "points");
+    REQUIRE(t.rows == 2);
+    const int s = t.index("status"), why = t.index("failure");
+    CHECK(t.strings[s][0] == "ok");
+    CHECK(t.strings[s][1] == "failed");
+    CHECK(t.strings[why][1].size() > 5);
+}
+
+TEST_CASE("query: filters, selects, sorts; bad columns and expressions exit 2") {
+    const std::string cfg = write_config("query.json", small_sweep()), out = scratch("query.h5").string();
+    REQUIRE(sh(binary() + " sweep " + cfg + " --out " + out + " --force -q") == 0);
+    const std::string csv = scratch("q.csv").string();
+    REQUIRE(sh(binary() + " query " + out + " --where \"K_N_per_m >= 1e7 and mu0 > 0.3\" --select point_id,K_N_per_m " +
+               "--sort -K_N_per_m --format csv > " + csv) == 0);
+    std::ifstream in(csv);
+    std::string header, r1, r2, r3;
+    std::getline(in, header);
+    std::getline(in, r1);
+    std::getline(in, r2);
+    CHECK(header == "point_id,K_N_per_m");
+    CHECK(r1 == "5,1e+08");
+    CHECK(r2 == "3,1e+07");
+    CHECK_FALSE(std::getline(in, r3));
+    CHECK(sh(binary() + " query " + out + " --where \"zeta > 1\" 2>/dev/null") == 2);
+    CHECK(sh(binary() + " query " + out + " --where \"mu0 >> \" 2>/dev/null") == 2);
+    CHECK(sh(binary() + " query " + out + " --select nope 2>/dev/null") == 2);
+    CHECK(sh(binary() + " query " + out + " --describe > /dev/null") == 0);
+}
