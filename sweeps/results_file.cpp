@@ -119,6 +119,7 @@ void write_results_snapshot(const std::string& path, const SweepPlan& plan,
     for (const ParameterColumn& c : plan.params) params.push_back({{"column", c.name}, {"path", c.path}});
     h5::write_attribute(root, "parameter_columns", params.dump());
     h5::write_attribute(root, "analyses", json(plan.analyses.names()).dump());
+    h5::write_attribute(root, "tube_names", json(plan.tube_names).dump());
     h5::write_attribute(root, "ranks", static_cast<std::int64_t>(info.ranks));
     h5::write_attribute(root, "threads_per_rank", static_cast<std::int64_t>(info.threads_per_rank));
     h5::write_attribute(root, "wall_time_s", info.wall_time_s);

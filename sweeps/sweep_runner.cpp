@@ -70,9 +70,10 @@ public:
         out.swap(results_);
         return out;
     }
-    std::size_t queued() {
+    // Points this rank holds: queued plus being computed.
+    std::size_t held() {
         std::lock_guard l(m_);
-        return work_.size();
+        return work_.size() + static_cast<std::size_t>(running_);
     }
     bool idle() {
         std::lock_guard l(m_);
@@ -212,14 +213,16 @@ SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiS
     return sum;
 }
 
-// Other ranks: ask rank 0 for points while the local threads have room, send results back.
+// Other ranks: ask rank 0 for a point whenever a local thread is idle (no prefetch: a point
+// queued here while another rank idles would lengthen the tail by a whole point), send results
+// back.
 SweepSummary run_worker(const SweepPlan& plan, int threads) {
     LocalQueues q;
     std::thread compute = start_compute(plan, q, threads);
     bool waiting = false, exhausted = false;
     while (true) {
-        if (!exhausted && !waiting && q.queued() < static_cast<std::size_t>(threads)) {
-            const int want = threads - static_cast<int>(q.queued());
+        if (!exhausted && !waiting && q.held() < static_cast<std::size_t>(threads)) {
+            const int want = threads - static_cast<int>(q.held());
             MPI_Send(&want, 1, MPI_INT, 0, kRequest, MPI_COMM_WORLD);
             waiting = true;
         }

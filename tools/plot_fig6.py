@@ -1,0 +1,47 @@
+#!/usr/bin/python3
+"""Fig. 6-style frequency response curves from an `hxtube sweep` file with the
+frequency_response analysis: amplitude against excitation frequency, one curve per point,
+labelled by tube name (or point id), with the half-power damping ratio of eq. (22).
+
+usage: /usr/bin/python3 tools/plot_fig6.py RESULTS.h5 [-o OUT.png]
+"""
+import argparse
+import json
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("results")
+    ap.add_argument("-o", "--out", default=None)
+    a = ap.parse_args()
+    with h5py.File(a.results, "r") as f:
+        pts = f["points"][()]
+        fr = f["frequency_response"][()]
+        names = json.loads(f.attrs["tube_names"])
+    fig, ax = plt.subplots(figsize=(7, 4.8))
+    for p, style in zip(pts, ["-", "--", "-.", ":"] * 10):
+        rows = fr[fr["point_id"] == p["point_id"]]
+        name = names[p["tube_index"]] or f"point {p['point_id']}"
+        zeta = p["zeta"]
+        label = f"{name}: $\\zeta$ = {zeta:.4f}, $f_n$ = {p['resonant_frequency_Hz']:.2f} Hz"
+        ax.plot(rows["frequency_Hz"], rows["amplitude_m"] * 1e3, style, marker=".", ms=3, label=label)
+    ax.set_xlabel("excitation frequency (Hz)")
+    ax.set_ylabel("steady amplitude (mm)")
+    ax.set_title("Frequency response (paper: $\\zeta$ = 0.037 with all terms)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    out = a.out or a.results.rsplit(".", 1)[0] + ".png"
+    fig.savefig(out, dpi=130)
+    print(out)
+
+
+if __name__ == "__main__":
+    main()
