@@ -13,6 +13,7 @@ namespace hxtube {
 namespace {
 struct RunArgs {
     std::string config, out;
+    std::vector<std::string> sets;
     bool json = false;
 };
 
@@ -38,8 +39,11 @@ void register_run(CLI::App& app) {
     sub->add_option("config", args->config, "run configuration (JSON)")->required()->check(CLI::ExistingFile);
     sub->add_option("-o,--out", args->out, "output file (default: CONFIG stem + .h5)");
     sub->add_flag("--json", args->json, "print the summary as one JSON object");
+    sub->add_option("--set", args->sets, "override a key: /json/pointer=value (repeatable)");
     add_command(sub, [args] {
-        const RunConfig cfg = parse_run_config(read_json_file(args->config));
+        nlohmann::json doc = read_json_file(args->config);
+        apply_overrides(doc, args->sets);
+        const RunConfig cfg = parse_run_config(doc);
         const std::string out =
             args->out.empty() ? std::filesystem::path(args->config).stem().string() + ".h5" : args->out;
         const RunResult r = run_single(cfg.spec);

@@ -154,6 +154,22 @@ void ConfigNode::finish() const {
     }
 }
 
+void apply_overrides(nlohmann::json& doc, const std::vector<std::string>& sets) {
+    for (const std::string& s : sets) {
+        const auto eq = s.find('=');
+        if (eq == std::string::npos || s.empty() || s[0] != '/')
+            throw ConfigError("--set", fmt::format("error in --set \"{}\": expected /json/pointer=value", s));
+        const std::string value = s.substr(eq + 1);
+        nlohmann::json v = nlohmann::json::parse(value, nullptr, false);
+        if (v.is_discarded()) v = value;
+        try {
+            doc[nlohmann::json::json_pointer(s.substr(0, eq))] = v;
+        } catch (const nlohmann::json::exception& e) {
+            throw ConfigError("--set", fmt::format("error in --set \"{}\": {}", s, e.what()));
+        }
+    }
+}
+
 nlohmann::json parse_json_text(const std::string& text, const std::string& origin) {
     try {
         return nlohmann::json::parse(text);

@@ -71,6 +71,9 @@ private:
     std::set<std::string> seen_;
 };
 
+// Applies command-line overrides "/json/pointer=value" (value as JSON, else as a string).
+void apply_overrides(nlohmann::json& doc, const std::vector<std::string>& sets);
+
 // Parses text as JSON; syntax errors become ConfigError naming `origin`.
 nlohmann::json parse_json_text(const std::string& text, const std::string& origin);
 nlohmann::json read_json_file(const std::string& file);

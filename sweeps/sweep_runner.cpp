@@ -4,7 +4,9 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdlib>
 #include <deque>
@@ -31,6 +33,10 @@ enum Tag : int { kRequest = 1, kWork = 2, kResult = 3, kDone = 4 };
 // How long the communication thread sleeps when nothing happens: short against a point's cost
 // (milliseconds to seconds), long enough not to spin a core.
 constexpr auto kIdleWait = std::chrono::milliseconds(2);
+// Points shorter than this (about 25 request round trips) are prefetched by worker ranks, about
+// kPrefetchSpan_s of work per thread.
+constexpr double kPrefetchBelow_s = 0.1;
+constexpr double kPrefetchSpan_s = 0.02;
 
 // Work handed to this rank's compute threads and the results they hand back.
 class LocalQueues {
@@ -182,6 +188,10 @@ SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiS
                 if (st.MPI_TAG == kRequest) {
                     int want = 0;
                     MPI_Recv(&want, 1, MPI_INT, st.MPI_SOURCE, kRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+                    // Guided self-scheduling: never more than half a fair share of what is left, so
+                    // the last points still spread over every rank.
+                    const auto fair = static_cast<int>(q.held() / (2 * static_cast<std::size_t>(mpi.size() * threads)));
+                    want = std::max(1, std::min(want, fair));
                     std::vector<std::int64_t> ids;
                     while (static_cast<int>(ids.size()) < want)
                         if (auto id = q.take_for_remote()) ids.push_back(*id); else break;
@@ -213,16 +223,22 @@ SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiS
     return sum;
 }
 
-// Other ranks: ask rank 0 for a point whenever a local thread is idle (no prefetch: a point
-// queued here while another rank idles would lengthen the tail by a whole point), send results
-// back.
+// Other ranks: ask rank 0 for points whenever a local thread is idle, and send results back.
+// Points that take long against the request round trip are not prefetched (a point queued here
+// while another rank idles lengthens the tail by a whole point); short ones are, about
+// kPrefetchSpan_s worth per thread, to hide the round trip.
 SweepSummary run_worker(const SweepPlan& plan, int threads) {
     LocalQueues q;
     std::thread compute = start_compute(plan, q, threads);
     bool waiting = false, exhausted = false;
+    double busy_s = 0;
+    std::int64_t finished = 0;
     while (true) {
-        if (!exhausted && !waiting && q.held() < static_cast<std::size_t>(threads)) {
-            const int want = threads - static_cast<int>(q.held());
+        const double mean = finished > 0 ? busy_s / static_cast<double>(finished) : INFINITY;
+        const double depth = mean < kPrefetchBelow_s ? std::min(256.0, 1.0 + std::ceil(kPrefetchSpan_s / mean)) : 1.0;
+        const auto room = static_cast<std::size_t>(depth) * static_cast<std::size_t>(threads);
+        if (!exhausted && !waiting && q.held() < room) {
+            const int want = static_cast<int>(room - q.held());
             MPI_Send(&want, 1, MPI_INT, 0, kRequest, MPI_COMM_WORLD);
             waiting = true;
         }
@@ -241,7 +257,11 @@ SweepSummary run_worker(const SweepPlan& plan, int threads) {
                 q.close_work();
             }
         }
-        for (PointResult& r : q.take_results()) send_string(to_json(r).dump(), 0, kResult);
+        for (PointResult& r : q.take_results()) {
+            busy_s += r.row.value("wall_time_s", 0.0);
+            ++finished;
+            send_string(to_json(r).dump(), 0, kResult);
+        }
         if (exhausted && q.idle()) break;
         q.wait_main();
     }

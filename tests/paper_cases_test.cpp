@@ -16,9 +16,12 @@ TEST_CASE("Case 1: peak forces, roughness-entry force and contacts against the p
     CHECK(m.max_normal_force_N == doctest::Approx(280).epsilon(0.05));
     CHECK(m.normal_force_at_roughness_entry_N == doctest::Approx(65).epsilon(0.12));
     CHECK(m.contact_count == 2);
-    // Ours is lower (127 N), see docs/RESULTS.md: the friction plateau is reached only late in
-    // the first contact because mu_k follows the impact angle.
+    // Ours is lower (129 N) with the continuous tangential film; the paper's frozen film of
+    // eq. (13) gives its 160 N (docs/RESULTS.md).
     CHECK(m.max_tangential_force_N == doctest::Approx(160).epsilon(0.25));
+    RunSpec frozen = test::case1(1e-6);
+    frozen.support.contact_tangential_film = ContactTangentialFilm::paper_frozen;
+    CHECK(run_single(frozen).metrics.max_tangential_force_N == doctest::Approx(160).epsilon(0.05));
 }
 
 TEST_CASE("Case 1: halving dt changes the peaks by under 0.5 %") {
