@@ -18,6 +18,7 @@ void register_commands(CLI::App& app) {
     register_validate(app);
     register_sweep(app);
     register_query(app);
+    register_fit_fmod(app);
     register_bench(app);
 }
 

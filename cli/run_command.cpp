@@ -13,7 +13,7 @@ namespace hxtube {
 namespace {
 struct RunArgs {
     std::string config, out;
-    std::vector<std::string> sets;
+    std::vector<std::string> sets, merges;
     bool json = false;
 };
 
@@ -39,9 +39,12 @@ void register_run(CLI::App& app) {
     sub->add_option("config", args->config, "run configuration (JSON)")->required()->check(CLI::ExistingFile);
     sub->add_option("-o,--out", args->out, "output file (default: CONFIG stem + .h5)");
     sub->add_flag("--json", args->json, "print the summary as one JSON object");
-    sub->add_option("--set", args->sets, "override a key: /json/pointer=value (repeatable)");
+    sub->add_option("--merge", args->merges, "merge a config fragment file (e.g. from fit-fmod --write-config)")
+        ->check(CLI::ExistingFile);
+    sub->add_option("--set", args->sets, "override a key: /json/pointer=value (repeatable, after --merge)");
     add_command(sub, [args] {
         nlohmann::json doc = read_json_file(args->config);
+        for (const std::string& m : args->merges) merge_fragment(doc, m);
         apply_overrides(doc, args->sets);
         const RunConfig cfg = parse_run_config(doc);
         const std::string out =

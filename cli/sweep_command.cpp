@@ -16,13 +16,18 @@ namespace hxtube {
 namespace {
 struct SweepArgs {
     std::string config, out;
+    std::vector<std::string> merges;
     SweepOptions opt;
 };
 
-SweepPlan load_plan(const std::string& config) {
-    if (config.empty()) return parse_sweep_config(parse_json_text(embedded::default_sweep, "the built-in sweep"), ".");
+// The sweep config, with each fragment merged into its base.
+SweepPlan load_plan(const std::string& config, const std::vector<std::string>& merges) {
+    nlohmann::json doc = config.empty() ? parse_json_text(embedded::default_sweep, "the built-in sweep") : read_json_file(config);
+    if (!merges.empty() && doc.contains("base_config"))
+        throw ConfigError("/base_config", "config error at /base_config: --merge needs an inline \"base\"");
+    for (const std::string& m : merges) merge_fragment(doc["base"], m);
     const std::string dir = std::filesystem::path(config).parent_path().string();
-    return parse_sweep_config(read_json_file(config), dir.empty() ? "." : dir);
+    return parse_sweep_config(doc, dir.empty() ? "." : dir);
 }
 
 // Refuses to clobber results unless asked to.
@@ -43,6 +48,8 @@ void register_sweep(CLI::App& app) {
     sub->add_option("config", a->config, "sweep configuration (JSON; default: the built-in Fig. 7 sweep)")
         ->check(CLI::ExistingFile);
     sub->add_option("-o,--out", a->out, "results file (default: CONFIG stem + .h5, or fig7.h5)");
+    sub->add_option("--merge", a->merges, "merge a config fragment into the base (e.g. from fit-fmod --write-config)")
+        ->check(CLI::ExistingFile);
     sub->add_flag("--resume", a->opt.resume, "finish an interrupted sweep: compute only the missing points");
     sub->add_flag("--force", a->opt.force, "overwrite an existing results file");
     sub->add_flag("-q,--quiet", a->opt.quiet, "no progress on stderr");
@@ -54,7 +61,7 @@ void register_sweep(CLI::App& app) {
     add_command(sub, [a] {
         MpiSession mpi;
         try {
-            const SweepPlan plan = load_plan(a->config);
+            const SweepPlan plan = load_plan(a->config, a->merges);
             a->opt.out = !a->out.empty() ? a->out
                          : a->config.empty() ? std::string("fig7.h5")
                                              : std::filesystem::path(a->config).stem().string() + ".h5";

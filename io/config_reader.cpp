@@ -154,6 +154,12 @@ void ConfigNode::finish() const {
     }
 }
 
+void merge_fragment(nlohmann::json& doc, const std::string& file) {
+    const nlohmann::json fragment = read_json_file(file);
+    if (!fragment.is_object()) throw ConfigError("/", fmt::format("config error in {}: expected an object", file));
+    doc.merge_patch(fragment);
+}
+
 void apply_overrides(nlohmann::json& doc, const std::vector<std::string>& sets) {
     for (const std::string& s : sets) {
         const auto eq = s.find('=');

@@ -71,6 +71,9 @@ private:
     std::set<std::string> seen_;
 };
 
+// Merges a config fragment file (RFC 7396 merge patch), e.g. one written by fit-fmod.
+void merge_fragment(nlohmann::json& doc, const std::string& file);
+
 // Applies command-line overrides "/json/pointer=value" (value as JSON, else as a string).
 void apply_overrides(nlohmann::json& doc, const std::vector<std::string>& sets);
 

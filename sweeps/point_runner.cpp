@@ -43,6 +43,15 @@ void frequency(const SweepPoint& p, const FrequencyResponseOptions& o, PointResu
     out.curve = fr.curve;
     if (fr.status != StepStatus::ok) failure = std::string("frequency response: ") + describe(fr.status);
 }
+void ratio(const SweepPoint& p, const ModelRatioOptions& o, PointResult& out, std::string& failure) {
+    const ModelRatio m = model_ratio(p.spec, o);
+    out.row["model_ratio_mean"] = number(m.mean);
+    out.row["model_ratio_force_weighted"] = number(m.force_weighted);
+    out.row["model_ratio_samples"] = m.samples;
+    out.row["model_ratio_steps"] = m.steps;
+    out.ratio_history = m.history;
+    if (m.status != StepStatus::ok) failure = std::string("model ratio: ") + describe(m.status);
+}
 }  // namespace
 
 PointResult run_point(const SweepPlan& plan, const SweepPoint& p) {
@@ -57,6 +66,7 @@ PointResult run_point(const SweepPlan& plan, const SweepPoint& p) {
         if (plan.analyses.transient) transient(p, out, failure);
         if (plan.analyses.frequency_response && failure.empty())
             frequency(p, *plan.analyses.frequency_response, out, failure);
+        if (plan.analyses.model_ratio && failure.empty()) ratio(p, *plan.analyses.model_ratio, out, failure);
     } catch (const std::exception& e) {
         failure = std::string("exception: ") + e.what();
     }
@@ -73,6 +83,8 @@ nlohmann::json to_json(const PointResult& r) {
     auto& im = j["impacts"] = nlohmann::json::array();
     for (const ImpactRecord& x : r.impacts)
         im.push_back({x.start_s, x.duration_s, x.peak_force_N, x.impulse_N_s, x.impact_velocity_m_per_s});
+    auto& h = j["ratio_history"] = nlohmann::json::array();
+    for (const ModelRatioSample& x : r.ratio_history) h.push_back({x.t_s, x.short_N, x.finite_N});
     return j;
 }
 
@@ -84,6 +96,8 @@ PointResult point_result_from_json(const nlohmann::json& j) {
         r.curve.push_back({c[0].get<double>(), c[1].get<double>(), c[2].get<int>(), c[3].get<bool>()});
     for (const auto& x : j.at("impacts"))
         r.impacts.push_back({x[0].get<double>(), x[1].get<double>(), x[2].get<double>(), x[3].get<double>(), x[4].get<double>()});
+    for (const auto& x : j.at("ratio_history"))
+        r.ratio_history.push_back({x[0].get<double>(), x[1].get<double>(), x[2].get<double>()});
     return r;
 }
 

@@ -14,6 +14,7 @@ struct PointResult {
     nlohmann::json row;  // column name -> number or string, every column of /points
     std::vector<FrequencyPoint> curve;
     std::vector<ImpactRecord> impacts;
+    std::vector<ModelRatioSample> ratio_history;
 };
 
 PointResult run_point(const SweepPlan& plan, const SweepPoint& point);

@@ -100,7 +100,7 @@ void write_results_snapshot(const std::string& path, const SweepPlan& plan,
     const hid_t root = file.id();
     std::int64_t failed = 0;
     std::vector<const json*> rows;
-    std::vector<json> curve_rows, impact_rows;
+    std::vector<json> curve_rows, impact_rows, ratio_rows;
     for (const auto& [id, r] : done) {
         rows.push_back(&r.row);
         failed += r.row.value("status", "") != "ok";
@@ -111,6 +111,8 @@ void write_results_snapshot(const std::string& path, const SweepPlan& plan,
             impact_rows.push_back({{"point_id", id}, {"start_s", x.start_s}, {"duration_s", x.duration_s},
                                    {"peak_force_N", x.peak_force_N}, {"impulse_N_s", x.impulse_N_s},
                                    {"impact_velocity_m_per_s", x.impact_velocity_m_per_s}});
+        for (const ModelRatioSample& x : r.ratio_history)
+            ratio_rows.push_back({{"point_id", id}, {"t_s", x.t_s}, {"short_N", x.short_N}, {"finite_N", x.finite_N}});
     }
     h5::write_attribute(root, "schema_version", schema["schema_version"].get<std::int64_t>());
     h5::write_attribute(root, "hxtube_version", std::string(HXTUBE_VERSION));
@@ -140,6 +142,9 @@ void write_results_snapshot(const std::string& path, const SweepPlan& plan,
                     ds["frequency_response"]["description"]);
     if (plan.analyses.transient)
         write_table(root, "impacts", columns_of(ds["impacts"]["fields"]), pointers(impact_rows), ds["impacts"]["description"]);
+    if (plan.analyses.model_ratio && plan.analyses.model_ratio->history_every > 0)
+        write_table(root, "model_ratio_history", columns_of(ds["model_ratio_history"]["fields"]), pointers(ratio_rows),
+                    ds["model_ratio_history"]["description"]);
     file.commit();
 }
 

@@ -115,6 +115,7 @@ std::vector<std::string> Analyses::names() const {
     std::vector<std::string> n;
     if (transient) n.push_back("transient");
     if (frequency_response) n.push_back("frequency_response");
+    if (model_ratio) n.push_back("model_ratio");
     return n;
 }
 
@@ -188,9 +189,18 @@ SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir) {
         an.object("transient").finish();
     }
     if (an.has("frequency_response")) plan.analyses.frequency_response = read_frequency_response(an.object("frequency_response"), base);
+    if (an.has("model_ratio")) {
+        ConfigNode m = an.object("model_ratio");
+        ModelRatioOptions o;
+        o.window_start_s = m.number("window_start_s", o.window_start_s, non_negative());
+        o.threshold_fraction = m.number("threshold_fraction", o.threshold_fraction, {0.0, 1.0, false, true});
+        o.history_every = m.integer("history_every", 0, 0, 1'000'000'000);
+        m.finish();
+        plan.analyses.model_ratio = o;
+    }
     an.finish();
-    if (!plan.analyses.transient && !plan.analyses.frequency_response)
-        an.fail("transient", "at least one analysis (\"transient\": {} or \"frequency_response\": {...})");
+    if (plan.analyses.names().empty())
+        an.fail("transient", "at least one analysis (\"transient\", \"frequency_response\" or \"model_ratio\")");
     root.finish();
 
     // Parameter columns: the axes, then every numeric key a tube sets (in first-seen order).
@@ -249,6 +259,12 @@ SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir) {
             plan.points.push_back(std::move(p));
         }
     }
+    if (plan.analyses.model_ratio)
+        for (const SweepPoint& p : plan.points)
+            if (!is_diametral(p.spec))
+                throw ConfigError("/analyses/model_ratio",
+                                  fmt::format("config error at /analyses/model_ratio: point {} is not a diametral motion "
+                                              "(eq. 23 is 1-D: y_m = vy_m_per_s = 0 and no force in y)", p.id));
     if (plan.analyses.frequency_response)
         for (const SweepPoint& p : plan.points)
             if (static_cast<int>(p.spec.excitation.harmonics.size()) <= plan.analyses.frequency_response->excitation_index)

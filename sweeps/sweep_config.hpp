@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hxtube/frequency_response.hpp"
+#include "hxtube/model_ratio.hpp"
 #include "hxtube/single_run.hpp"
 
 namespace hxtube {
@@ -29,6 +30,7 @@ struct SweepPoint {
 struct Analyses {
     bool transient = false;
     std::optional<FrequencyResponseOptions> frequency_response;
+    std::optional<ModelRatioOptions> model_ratio;
     std::vector<std::string> names() const;
 };
 
