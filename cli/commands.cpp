@@ -19,6 +19,7 @@ void register_commands(CLI::App& app) {
     register_sweep(app);
     register_query(app);
     register_fit_fmod(app);
+    register_modes(app);
     register_bench(app);
 }
 

@@ -20,5 +20,6 @@ void register_bench(CLI::App& app);
 void register_sweep(CLI::App& app);
 void register_query(CLI::App& app);
 void register_fit_fmod(CLI::App& app);
+void register_modes(CLI::App& app);
 
 }  // namespace hxtube

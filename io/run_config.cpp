@@ -7,11 +7,70 @@ namespace hxtube {
 
 namespace {
 
-void read_tube(ConfigNode n, Tube2DofParams& t) {
-    n.choice("model", "2dof", {"2dof"});
-    t.mass_kg = n.number("mass_kg", t.mass_kg, positive());
-    t.stiffness_N_per_m = n.number("stiffness_N_per_m", t.stiffness_N_per_m, non_negative());
-    t.damping_N_s_per_m = n.number("damping_N_s_per_m", t.damping_N_s_per_m, non_negative());
+int dof_index(ConfigNode& n, const std::string& key, const std::string& name) {
+    static const char* names[6] = {"x", "y", "z", "rx", "ry", "rz"};
+    for (int i = 0; i < 6; ++i)
+        if (name == names[i]) return i;
+    n.fail(key, "DOF names among \"x\", \"y\", \"z\", \"rx\", \"ry\", \"rz\"");
+}
+
+// The finite-element tube (docs/FE_TUBE.md); the loose supports and forces are read elsewhere.
+void read_fe_tube(ConfigNode& n, FeTubeSpec& fe) {
+    BeamModel& b = fe.beam;
+    b.length_m = n.number("length_m", b.length_m, positive());
+    b.elements = static_cast<int>(n.integer("elements", b.elements, 1, 2000));
+    b.shear_deformation = n.boolean("shear_deformation", true);
+    b.rotary_inertia = n.boolean("rotary_inertia", true);
+    fe.modes = static_cast<int>(n.integer("modes", fe.modes, 1, kMaxModes));
+    fe.modal_damping = n.number("modal_damping", fe.modal_damping, {0.0, 1.0, false, true});
+    ConfigNode sec = n.object("section");
+    TubeSection& s = b.section;
+    s.outer_diameter_m = sec.number("outer_diameter_m", s.outer_diameter_m, positive());
+    s.wall_thickness_m = sec.number("wall_thickness_m", s.wall_thickness_m, {0.0, 0.5 * s.outer_diameter_m, true, false});
+    s.E_Pa = sec.number("E_Pa", s.E_Pa, positive());
+    s.poisson = sec.number("poisson", s.poisson, {-1.0, 0.5, true, true});
+    s.density_kg_per_m3 = sec.number("density_kg_per_m3", s.density_kg_per_m3, positive());
+    s.internal_fluid_density_kg_per_m3 = sec.number("internal_fluid_density_kg_per_m3", s.internal_fluid_density_kg_per_m3, non_negative());
+    s.external_fluid_density_kg_per_m3 = sec.number("external_fluid_density_kg_per_m3", s.external_fluid_density_kg_per_m3, non_negative());
+    s.added_mass_coefficient = sec.number("added_mass_coefficient", s.added_mass_coefficient, non_negative());
+    sec.finish();
+    for (ConfigNode& c : n.objects("constraints")) {
+        std::vector<int> nodes;
+        const nlohmann::json* nj = c.raw("nodes");
+        if (nj && nj->is_string() && *nj == "all") {
+            for (int i = 0; i < b.nodes(); ++i) nodes.push_back(i);
+        } else if (nj && nj->is_array()) {
+            for (const auto& v : *nj) {
+                if (!v.is_number_integer() || v.get<int>() < 0 || v.get<int>() >= b.nodes())
+                    c.fail("nodes", fmt::format("\"all\" or node indices 0..{}", b.nodes() - 1));
+                nodes.push_back(v.get<int>());
+            }
+        } else {
+            c.fail("nodes", fmt::format("\"all\" or node indices 0..{}", b.nodes() - 1));
+        }
+        const nlohmann::json* dj = c.raw("dofs");
+        if (!dj || !dj->is_array() || dj->empty()) c.fail("dofs", "a list of DOF names such as [\"y\", \"z\"]");
+        const bool spring = c.has("stiffness");
+        const double k = spring ? c.number("stiffness", 0.0, non_negative()) : 0.0;
+        if (!spring) c.raw("stiffness");
+        for (const auto& d : *dj) {
+            const int dof = dof_index(c, "dofs", d.is_string() ? d.get<std::string>() : "");
+            for (int node : nodes) b.constraints.push_back({node, dof, !spring, k});
+        }
+        c.finish();
+    }
+}
+
+void read_tube(ConfigNode n, RunSpec& spec) {
+    Tube2DofParams& t = spec.tube;
+    if (n.choice("model", "2dof", {"2dof", "fe"}) == "fe") {
+        spec.fe.emplace();
+        read_fe_tube(n, *spec.fe);
+    } else {
+        t.mass_kg = n.number("mass_kg", t.mass_kg, positive());
+        t.stiffness_N_per_m = n.number("stiffness_N_per_m", t.stiffness_N_per_m, non_negative());
+        t.damping_N_s_per_m = n.number("damping_N_s_per_m", t.damping_N_s_per_m, non_negative());
+    }
     n.finish();
 }
 
@@ -66,9 +125,13 @@ void read_film(ConfigNode n, FilmParams& f) {
     n.finish();
 }
 
-void read_excitation(std::vector<ConfigNode> items, Excitation& x) {
+void read_excitation(std::vector<ConfigNode> items, RunSpec& spec) {
     for (ConfigNode& n : items) {
         Harmonic h;
+        int node = -1;
+        if (spec.fe) node = static_cast<int>(n.integer("node", -1, 0, spec.fe->beam.nodes() - 1));
+        if (spec.fe && node < 0) n.fail("node", fmt::format("the node the force acts on, 0..{}", spec.fe->beam.nodes() - 1));
+        if (!spec.fe && n.has("node")) n.fail("node", "no \"node\": the 2-DOF tube has one (set tube.model = \"fe\")");
         h.direction = n.choice("direction", "z", {"y", "z"}) == "y" ? 0 : 1;
         h.amplitude_N = n.number("amplitude_N", 0.0, any_number());
         h.frequency_Hz = n.number("frequency_Hz", 0.0, non_negative());
@@ -80,7 +143,35 @@ void read_excitation(std::vector<ConfigNode> items, Excitation& x) {
         if (n.has("duration_s")) h.duration_s = n.number("duration_s", 0.0, non_negative());
         else n.raw("duration_s");
         n.finish();
-        x.harmonics.push_back(h);
+        if (spec.fe) spec.fe->forces.push_back({node, h});
+        else spec.excitation.harmonics.push_back(h);
+    }
+}
+
+// Loose supports of the finite-element tube: each item is the "support" block with the item's
+// own keys merged over it, plus its node and type.
+void read_fe_supports(const nlohmann::json& doc, nlohmann::json& resolved, RunSpec& spec) {
+    const nlohmann::json empty = nlohmann::json::object();
+    const nlohmann::json& common = doc.contains("support") ? doc["support"] : empty;
+    const nlohmann::json* list = doc.contains("supports") ? &doc["supports"] : nullptr;
+    if (!list || !list->is_array() || list->empty())
+        throw ConfigError("/supports", "config error at /supports: expected a list of loose supports for the fe tube");
+    resolved["supports"] = nlohmann::json::array();
+    for (std::size_t i = 0; i < list->size(); ++i) {
+        const std::string path = fmt::format("/supports/{}", i);
+        if (!(*list)[i].is_object()) throw ConfigError(path, fmt::format("config error at {}: expected an object", path));
+        nlohmann::json item = common;
+        item.merge_patch((*list)[i]);
+        nlohmann::json& res = resolved["supports"].emplace_back(nlohmann::json::object());
+        ConfigNode n(&item, res, path);
+        LooseSupport s;
+        s.node = static_cast<int>(n.integer("node", -1, 0, spec.fe->beam.nodes() - 1));
+        if (s.node < 0) n.fail("node", fmt::format("the support's node, 0..{}", spec.fe->beam.nodes() - 1));
+        const bool dry = n.choice("type", "circular", {"circular", "dry_circular"}) == "dry_circular";
+        s.fluid = dry ? FluidParams{0.0, 0.0} : spec.fluid;
+        s.film = spec.film;
+        read_support(std::move(n), s.params);
+        spec.fe->supports.push_back(s);
     }
 }
 
@@ -90,10 +181,14 @@ RunConfig parse_run_config(const nlohmann::json& doc) {
     RunConfig out;
     RunSpec& s = out.spec;
     ConfigNode root(&doc, out.resolved, "");
-    read_tube(root.object("tube"), s.tube);
+    root.text("description", "");
+    read_tube(root.object("tube"), s);
     read_support(root.object("support"), s.support);
     read_fluid(root.object("fluid"), s.fluid);
     read_film(root.object("film"), s.film);
+    root.raw("supports");
+    if (s.fe) read_fe_supports(doc, out.resolved, s);
+    else if (root.has("supports")) root.fail("supports", "no \"supports\" list: the 2-DOF tube has one \"support\"");
 
     ConfigNode init = root.object("initial");
     s.initial << init.number("y_m", 0.0, any_number()), init.number("z_m", 0.0, any_number()),
@@ -103,7 +198,8 @@ RunConfig parse_run_config(const nlohmann::json& doc) {
                                      s.support.clearance_m));
     init.finish();
 
-    read_excitation(root.objects("excitation"), s.excitation);
+    read_excitation(root.objects("excitation"), s);
+    if (s.fe && s.initial.squaredNorm() > 0) init.fail("y_m", "an fe tube starting at rest (all initial values 0)");
 
     ConfigNode integ = root.object("integration");
     s.integration.scheme = integ.choice("scheme", "rk4_added_mass", {"rk4_added_mass", "rk4_lagged"}) ==

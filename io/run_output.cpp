@@ -6,13 +6,12 @@
 
 namespace hxtube {
 
-nlohmann::json run_summary(const RunResult& r) {
-    const ImpactMetrics& m = r.metrics;
-    auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+namespace {
+
+nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+nlohmann::json metrics_json(const ImpactMetrics& m) {
     nlohmann::json j;
-    j["status"] = r.ok() ? "ok" : "failed";
-    if (!r.ok()) j["failure"] = describe(r.integration.status);
-    j["t_end_s"] = r.integration.t_end;
     j["max_normal_force_N"] = m.max_normal_force_N;
     j["max_tangential_force_N"] = m.max_tangential_force_N;
     j["normal_force_at_roughness_entry_N"] = num(m.normal_force_at_roughness_entry_N);
@@ -23,24 +22,19 @@ nlohmann::json run_summary(const RunResult& r) {
     j["mean_impact_force_N"] = m.mean_impact_force_N;
     j["rms_impact_force_N"] = m.rms_impact_force_N;
     j["metrics_window_s"] = m.window_s;
-    j["steps"] = r.integration.steps;
-    j["wall_time_s"] = r.wall_time_s;
     return j;
 }
 
-void write_run_file(const std::string& path, const RunConfig& cfg, const RunResult& r) {
-    h5::AtomicFile file(path);
-    h5::write_attribute(file.id(), "hxtube_version", std::string(HXTUBE_VERSION));
-    h5::write_attribute(file.id(), "config_json", cfg.resolved.dump());
-    h5::write_attribute(file.id(), "summary_json", run_summary(r).dump());
-    if (r.history) {
-        h5::Handle g = h5::create_group(file.id(), "history");
+// A support's history and impacts under `parent`.
+void write_support(hid_t parent, const History* history, const ImpactMetrics& m) {
+    if (history) {
+        h5::Handle g = h5::create_group(parent, "history");
         for (std::size_t i = 0; i < History::columns.size(); ++i)
-            h5::write_column(g.get(), std::string(History::columns[i].name), r.history->column(i),
+            h5::write_column(g.get(), std::string(History::columns[i].name), history->column(i),
                              std::string(History::columns[i].unit));
     }
-    h5::Handle g = h5::create_group(file.id(), "impacts");
-    const auto& im = r.metrics.impacts;
+    h5::Handle g = h5::create_group(parent, "impacts");
+    const auto& im = m.impacts;
     auto column = [&](auto field) {
         std::vector<double> v;
         v.reserve(im.size());
@@ -53,6 +47,52 @@ void write_run_file(const std::string& path, const RunConfig& cfg, const RunResu
     h5::write_column(g.get(), "impulse", column([](const ImpactRecord& x) { return x.impulse_N_s; }), "N s");
     h5::write_column(g.get(), "impact_velocity",
                      column([](const ImpactRecord& x) { return x.impact_velocity_m_per_s; }), "m/s");
+}
+
+}  // namespace
+
+nlohmann::json run_summary(const RunResult& r) {
+    nlohmann::json j = metrics_json(r.metrics);
+    j["status"] = r.ok() ? "ok" : "failed";
+    if (!r.ok()) j["failure"] = describe(r.integration.status);
+    j["t_end_s"] = r.integration.t_end;
+    j["steps"] = r.integration.steps;
+    j["wall_time_s"] = r.wall_time_s;
+    if (!r.support_metrics.empty()) {
+        j["supports"] = nlohmann::json::array();
+        for (const ImpactMetrics& m : r.support_metrics) j["supports"].push_back(metrics_json(m));
+    }
+    return j;
+}
+
+void write_run_file(const std::string& path, const RunConfig& cfg, const RunResult& r) {
+    h5::AtomicFile file(path);
+    h5::write_attribute(file.id(), "hxtube_version", std::string(HXTUBE_VERSION));
+    h5::write_attribute(file.id(), "config_json", cfg.resolved.dump());
+    h5::write_attribute(file.id(), "summary_json", run_summary(r).dump());
+    if (r.support_metrics.empty()) {
+        write_support(file.id(), r.history ? &*r.history : nullptr, r.metrics);
+    } else {
+        // The finite-element tube: one group per support, and its modes.
+        h5::Handle all = h5::create_group(file.id(), "supports");
+        for (std::size_t i = 0; i < r.support_metrics.size(); ++i) {
+            h5::Handle g = h5::create_group(all.get(), std::to_string(i));
+            h5::write_attribute(g.get(), "node", static_cast<std::int64_t>(cfg.spec.fe->supports[i].node));
+            write_support(g.get(), i < r.support_histories.size() ? &r.support_histories[i] : nullptr, r.support_metrics[i]);
+        }
+    }
+    if (cfg.spec.fe) {
+        const FeTube tube(*cfg.spec.fe, inertia_scheme(cfg.spec));
+        h5::Handle g = h5::create_group(file.id(), "modes");
+        const Modes& m = tube.mode_data();
+        std::vector<double> f, plane;
+        for (int i = 0; i < m.omega_rad_per_s.size(); ++i) {
+            f.push_back(m.omega_rad_per_s[i] / (2 * 3.141592653589793));
+            plane.push_back(m.plane[static_cast<std::size_t>(i)]);
+        }
+        h5::write_column(g.get(), "frequency", f, "Hz");
+        h5::write_column(g.get(), "plane", plane, "ASCII code: y, z bending plane; x axial; t torsion");
+    }
     file.commit();
 }
 

@@ -6,7 +6,9 @@
 (b) normal and tangential force against time (Fn > 0 is suction);
 (c) normal force against radial displacement.
 
-usage: /usr/bin/python3 tools/plot_run.py RUN.h5 [-o OUT.png] [--t-end SECONDS] [--title T]
+For a finite-element tube (Fig. 13), --support picks the loose support (default 0).
+
+usage: /usr/bin/python3 tools/plot_run.py RUN.h5 [-o OUT.png] [--t-end SECONDS] [--title T] [--support N]
 """
 import argparse
 import json
@@ -20,18 +22,25 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 
+def f_keys(path):
+    with h5py.File(path, "r") as f:
+        return list(f.keys())
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run")
     ap.add_argument("-o", "--out", default=None)
     ap.add_argument("--t-end", type=float, default=None, help="plot only t <= T (s)")
     ap.add_argument("--title", default=None)
+    ap.add_argument("--support", type=int, default=0)
     a = ap.parse_args()
 
     with h5py.File(a.run, "r") as f:
         cfg = json.loads(f.attrs["config_json"])
-        h = {k: f["history"][k][()] for k in f["history"]}
-    s = cfg["support"]
+        group = f"supports/{a.support}/history" if "supports" in f else "history"
+        h = {k: f[group][k][()] for k in f[group]}
+    s = cfg["supports"][a.support] if "supports" in f_keys(a.run) else cfg["support"]
     Cr = s["clearance_m"]
     hs = 0.5 * s["length_over_diameter"] * s["hole_diameter_m"] * math.tan(math.radians(s["inclination_deg"]))
     hr = s["roughness_m"]

@@ -4,27 +4,64 @@
 
 namespace hxtube {
 
-Tube2Dof make_tube_2dof(const RunSpec& spec) {
-    const InertiaScheme inertia = spec.integration.scheme == Scheme::rk4_lagged
-                                      ? InertiaScheme::lagged
-                                      : InertiaScheme::exact_added_mass;
-    return Tube2Dof(spec.tube, Support(spec.support, spec.fluid, spec.film, inertia), spec.excitation);
+InertiaScheme inertia_scheme(const RunSpec& spec) {
+    return spec.integration.scheme == Scheme::rk4_lagged ? InertiaScheme::lagged : InertiaScheme::exact_added_mass;
 }
 
-RunResult run_single(const RunSpec& spec) {
-    const auto start = std::chrono::steady_clock::now();
-    const Tube2Dof sys = make_tube_2dof(spec);
-    const SupportParams& s = spec.support;
+Tube2Dof make_tube_2dof(const RunSpec& spec) {
+    return Tube2Dof(spec.tube, Support(spec.support, spec.fluid, spec.film, inertia_scheme(spec)), spec.excitation);
+}
+
+namespace {
+
+ImpactMetricsOptions metrics_options(const RunSpec& spec, const SupportParams& s) {
     ImpactMetricsOptions mo;
     mo.window_start_s = spec.metrics_window_start_s;
     mo.roughness_entry_radius_m = s.clearance_m - s.hs() - s.hr();
     mo.reversal_min_eccentricity = spec.reversal_min_eccentricity;
     mo.reversal_velocity_band_m_per_s = s.friction.stick_velocity_m_per_s;
     mo.clearance_m = s.clearance_m;
-    ImpactMetricsObserver metrics(mo);
+    return mo;
+}
+
+std::int64_t step_count(const RunSpec& spec) {
+    return static_cast<std::int64_t>(spec.integration.duration_s / spec.integration.dt_s);
+}
+
+RunResult run_fe(const RunSpec& spec, std::chrono::steady_clock::time_point start) {
+    const FeTube sys(*spec.fe, inertia_scheme(spec));
+    std::vector<ImpactMetricsObserver> metrics;
+    RunResult out;
+    for (const LooseSupport& s : spec.fe->supports) {
+        metrics.emplace_back(metrics_options(spec, s.params));
+        if (spec.keep_history) out.support_histories.emplace_back(spec.history_every, step_count(spec) + 1);
+    }
+    auto observe = [&](const auto& sm) {
+        for (int i = 0; i < sys.support_count(); ++i) {
+            const auto k = static_cast<std::size_t>(i);
+            metrics[k].observe(sm.t, sm.dt, sm.ev.support[k]);
+            if (spec.keep_history) out.support_histories[k].record(sm.t, sm.ev.node_x[k], sm.ev.node_v[k], sm.ev.support[k]);
+        }
+    };
+    out.integration = integrate_const(sys, Rk4<FeTube>{}, sys.rest_state(), 0.0, spec.integration.duration_s,
+                                      spec.integration.dt_s, observe);
+    for (const ImpactMetricsObserver& m : metrics) out.support_metrics.push_back(m.result());
+    if (!out.support_metrics.empty()) out.metrics = out.support_metrics.front();
+    if (!out.support_histories.empty()) out.history = out.support_histories.front();
+    out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return out;
+}
+
+}  // namespace
+
+RunResult run_single(const RunSpec& spec) {
+    const auto start = std::chrono::steady_clock::now();
+    if (spec.fe) return run_fe(spec, start);
+    const Tube2Dof sys = make_tube_2dof(spec);
+    ImpactMetricsObserver metrics(metrics_options(spec, spec.support));
 
     RunResult out;
-    const auto steps = static_cast<std::int64_t>(spec.integration.duration_s / spec.integration.dt_s);
+    const auto steps = step_count(spec);
     if (spec.keep_history) out.history.emplace(spec.history_every, steps + 1);
     auto observe = [&](const auto& sample) {
         metrics(sample);

@@ -69,9 +69,12 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
             const double b1 = F.Fn0 - F.Mn * (a0n - Xw_ddot), b2 = F.Ft0 - F.Mt * a0t;
             Fn = (b1 * a22 - a12 * b2) / (a11 * a22 - a12 * a21);
         }
-        // eq. (15): suction (force toward the nearer wall) is capped by cavitation.
-        const double side = ee >= 0 ? 1.0 : -1.0;
-        if (side * Fn > max_suction_) Fn = side * max_suction_;
+        // eq. (15): suction, a film force pulling the tube toward the wall its centre is nearer
+        // to (+n), is capped by cavitation. The side is the tube centre's, fixed during the
+        // Newton iteration: taking it from the effective centre e - Xw would flip the cap inside
+        // the iteration when a violent motion deflects the wall past the centre, and the
+        // residual's jump there would pass for a root.
+        if (Fn > max_suction_) Fn = max_suction_;
         return {Fn, tangential(F, Fn, 0.0), Xw_dot};
     };
     Trial last{};

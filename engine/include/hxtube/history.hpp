@@ -26,12 +26,17 @@ public:
         for (auto& c : data_) c.reserve(static_cast<std::size_t>(expected_samples / every_ + 2));
     }
 
+    // The 2-DOF tube: its state is the support node's.
     template <class SampleT>
     void operator()(const SampleT& sm) {
+        record(sm.t, sm.x.template head<2>(), sm.x.template tail<2>(), sm.ev.support);
+    }
+
+    // One support: the node's position and velocity relative to the hole centre.
+    void record(double t, const Eigen::Vector2d& x, const Eigen::Vector2d& v, const SupportEval& s) {
         if (count_++ % every_ != 0) return;
-        const SupportEval& s = sm.ev.support;
         const std::array<double, columns.size()> row{
-            sm.t, sm.x[0], sm.x[1], sm.x[2], sm.x[3], s.Xw, static_cast<double>(s.zone),
+            t, x[0], x[1], v[0], v[1], s.Xw, static_cast<double>(s.zone),
             s.stick ? 1.0 : 0.0, s.Fn, s.Ft, s.F[0], s.F[1], s.vt, s.hx};
         for (std::size_t i = 0; i < row.size(); ++i) data_[i].push_back(row[i]);
     }

@@ -38,7 +38,7 @@ template <class System>
 void restart(const System& sys, Trajectory<System>& tr, double t) {
     tr.t = t;
     tr.ev = sys.evaluate(t, tr.x, tr.mem, 0.0);
-    tr.mem = System::commit(tr.ev);
+    tr.mem = sys.commit(tr.ev);
 }
 
 // The initial state with its static wall balance (no wall rate); evaluated twice so that the

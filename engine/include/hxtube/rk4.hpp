@@ -29,13 +29,13 @@ public:
         const Evaluation e4 = sys.evaluate(t + dt, x + dt * e3.dxdt, mem, dt);
         const State next = x + (dt / 6.0) * (ev.dxdt + 2.0 * (e2.dxdt + e3.dxdt) + e4.dxdt);
         const Evaluation e5 = sys.evaluate(t + dt, next, mem, dt);
-        if (!(e2.support.ok && e3.support.ok && e4.support.ok && e5.support.ok))
+        if (!(e2.ok() && e3.ok() && e4.ok() && e5.ok()))
             return StepStatus::wall_newton_failed;
         if (!next.allFinite()) return StepStatus::non_finite_state;
         t += dt;
         x = next;
         ev = e5;
-        mem = System::commit(ev);
+        mem = sys.commit(ev);
         return StepStatus::ok;
     }
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "hxtube/excitation.hpp"
+#include "hxtube/fe_tube.hpp"
 #include "hxtube/history.hpp"
 #include "hxtube/impact_metrics.hpp"
 #include "hxtube/integrate.hpp"
@@ -27,6 +28,7 @@ struct IntegrationParams {
 
 struct RunSpec {
     Tube2DofParams tube;
+    std::optional<FeTubeSpec> fe;  // set: the finite-element tube with its own supports and forces
     SupportParams support;
     FluidParams fluid;
     FilmParams film;
@@ -41,13 +43,17 @@ struct RunSpec {
 
 struct RunResult {
     IntegrateResult integration;
-    ImpactMetrics metrics;
+    ImpactMetrics metrics;            // the (first) support's
     std::optional<History> history;
+    // Every support of a finite-element tube (the first is also in metrics and history).
+    std::vector<ImpactMetrics> support_metrics;
+    std::vector<History> support_histories;
     double wall_time_s = 0;
     bool ok() const { return integration.status == StepStatus::ok; }
 };
 
 Tube2Dof make_tube_2dof(const RunSpec& spec);
+InertiaScheme inertia_scheme(const RunSpec& spec);
 
 RunResult run_single(const RunSpec& spec);
 

@@ -23,6 +23,7 @@ public:
     struct Evaluation {
         State dxdt;
         SupportEval support;
+        bool ok() const { return support.ok; }
     };
 
     Tube2Dof(const Tube2DofParams& p, Support support, Excitation excitation)

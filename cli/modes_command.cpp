@@ -1,0 +1,41 @@
+// `hxtube modes CONFIG [--json]`: natural frequencies and planes of a finite-element tube
+// without its loose supports (the FREMOD step), without a time run.
+#include <fmt/format.h>
+#include <iostream>
+#include <memory>
+#include <numbers>
+
+#include "commands.hpp"
+#include "config_reader.hpp"
+#include "run_config.hpp"
+
+namespace hxtube {
+
+void register_modes(CLI::App& app) {
+    struct Args { std::string config; bool json = false; };
+    auto a = std::make_shared<Args>();
+    CLI::App* sub = app.add_subcommand("modes", "Natural frequencies of a finite-element tube (tube.model = \"fe\")");
+    sub->add_option("config", a->config, "run configuration with tube.model = \"fe\"")->required()->check(CLI::ExistingFile);
+    sub->add_flag("--json", a->json, "print one JSON object");
+    add_command(sub, [a] {
+        const RunConfig cfg = parse_run_config(read_json_file(a->config));
+        if (!cfg.spec.fe) throw ConfigError("/tube/model", "config error at /tube/model: modes needs \"fe\", got \"2dof\"");
+        const AssembledBeam asm_ = assemble(cfg.spec.fe->beam);
+        const Modes m = natural_modes(cfg.spec.fe->beam, asm_, cfg.spec.fe->modes);
+        nlohmann::json modes = nlohmann::json::array();
+        for (int i = 0; i < m.omega_rad_per_s.size(); ++i)
+            modes.push_back({{"mode", i + 1}, {"frequency_Hz", m.omega_rad_per_s[i] / (2 * std::numbers::pi)},
+                             {"plane", std::string(1, m.plane[static_cast<std::size_t>(i)])}});
+        if (a->json) {
+            std::cout << nlohmann::json{{"kept_dof", asm_.kept.size()}, {"modes", modes}}.dump() << '\n';
+            return 0;
+        }
+        fmt::print("{} kept DOF; the lowest {} modes of the tube without its loose supports:\n", asm_.kept.size(), modes.size());
+        fmt::print("  mode  frequency (Hz)  plane\n");
+        for (const auto& x : modes)
+            fmt::print("  {:4}  {:14.3f}  {}\n", x["mode"].get<int>(), x["frequency_Hz"].get<double>(), x["plane"].get<std::string>());
+        return 0;
+    });
+}
+
+}  // namespace hxtube

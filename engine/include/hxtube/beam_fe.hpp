@@ -1,0 +1,72 @@
+// Finite-element tube (the paper's FREMOD step): 3-D Timoshenko beam elements along X with
+// shear deformation and rotary inertia, consistent mass, node-by-node boundary conditions, and
+// the natural frequencies and mass-normalised modes of the tube without its loose supports.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace hxtube {
+
+// A steam-generator-like tube: Inconel 690, 15.9 mm x 1.0 mm... the defaults are documented in
+// docs/FE_TUBE.md; every value is configuration.
+struct TubeSection {
+    double outer_diameter_m = 15.88e-3;
+    double wall_thickness_m = 1.02e-3;
+    double E_Pa = 205e9;
+    double poisson = 0.29;
+    double density_kg_per_m3 = 8190.0;
+    double internal_fluid_density_kg_per_m3 = 1000.0;  // fluid inside moves with the tube
+    double external_fluid_density_kg_per_m3 = 1000.0;  // hydrodynamic (added) mass outside
+    double added_mass_coefficient = 1.0;               // C_m of an isolated cylinder
+
+    double ro() const { return 0.5 * outer_diameter_m; }
+    double ri() const { return ro() - wall_thickness_m; }
+    double area() const;
+    double I() const;  // second moment of area, each bending plane
+    double J() const;  // polar moment (= 2 I for a circular tube)
+    double G() const { return E_Pa / (2.0 * (1.0 + poisson)); }
+    double shear_coefficient() const;  // Cowper's kappa for a hollow circle
+    // Translating mass per length: wall, fluid inside, hydrodynamic mass outside.
+    double mass_per_length() const;
+};
+
+// DOF order per node: 0 x, 1 y, 2 z, 3 rx, 4 ry, 5 rz.
+enum class Dof : int { x = 0, y = 1, z = 2, rx = 3, ry = 4, rz = 5 };
+
+struct NodeConstraint {
+    int node = 0;  // 0-based
+    int dof = 0;
+    bool held = true;       // removed from the model
+    double spring = 0;      // otherwise a spring to ground, N/m or N m/rad
+};
+
+struct BeamModel {
+    double length_m = 0.6;
+    int elements = 20;
+    TubeSection section;
+    bool shear_deformation = true;  // false: Euler-Bernoulli elements (for verification)
+    bool rotary_inertia = true;
+    std::vector<NodeConstraint> constraints;
+    int nodes() const { return elements + 1; }
+    int dofs() const { return 6 * nodes(); }
+};
+
+struct AssembledBeam {
+    Eigen::MatrixXd K, M;   // on the kept DOF
+    std::vector<int> kept;  // kept index -> global DOF (6 node + dof)
+};
+
+AssembledBeam assemble(const BeamModel& model);
+
+struct Modes {
+    Eigen::VectorXd omega_rad_per_s;  // ascending
+    Eigen::MatrixXd shape;            // global DOF x modes, phi^T M phi = I; 0 at held DOF
+    std::vector<char> plane;          // 'y', 'z' (bending plane), 'x' (axial), 't' (torsion)
+};
+
+// The lowest `count` modes (all if count <= 0) from Eigen's generalised symmetric solver.
+Modes natural_modes(const BeamModel& model, const AssembledBeam& a, int count);
+
+}  // namespace hxtube

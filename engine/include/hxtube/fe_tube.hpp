@@ -1,0 +1,84 @@
+// Finite-element tube by modal superposition (the paper's VIBSIM step): the modes of the tube
+// without its loose supports, modal damping, forces at any node, and any number of loose
+// supports at any nodes, each with its own parameters. A System like Tube2Dof. A step costs
+// O(modes x (supports + forces)), not O(DOF^2): nothing but the support nodes' mode-shape rows
+// is touched in the loop.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "hxtube/beam_fe.hpp"
+#include "hxtube/excitation.hpp"
+#include "hxtube/support.hpp"
+
+namespace hxtube {
+
+inline constexpr int kMaxModes = 96;
+inline constexpr int kMaxSupports = 8;
+
+struct LooseSupport {
+    int node = 10;
+    SupportParams params;
+    FluidParams fluid;   // zero density and viscosity for a dry (contact-only) support
+    FilmParams film;
+};
+
+struct NodalForce {
+    int node = 0;
+    Harmonic harmonic;   // direction 0: y, 1: z
+};
+
+struct FeTubeSpec {
+    BeamModel beam;
+    int modes = 14;
+    double modal_damping = 0.0;  // damping ratio of every mode
+    std::vector<LooseSupport> supports;
+    std::vector<NodalForce> forces;
+};
+
+class FeTube {
+public:
+    using State = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 2 * kMaxModes, 1>;  // q, q'
+    struct Memory {
+        std::array<SupportMemory, kMaxSupports> support{};
+    };
+    struct Evaluation {
+        State dxdt;
+        std::array<SupportEval, kMaxSupports> support{};
+        std::array<Eigen::Vector2d, kMaxSupports> node_x{}, node_v{};  // support nodes (y, z)
+        int supports = 0;
+        bool ok() const {
+            for (int i = 0; i < supports; ++i)
+                if (!support[static_cast<std::size_t>(i)].ok) return false;
+            return true;
+        }
+    };
+
+    // Builds the modes (throws std::invalid_argument on a bad model).
+    FeTube(const FeTubeSpec& spec, InertiaScheme scheme);
+
+    Evaluation evaluate(double t, const State& x, const Memory& mem, double h) const;
+    Memory commit(const Evaluation& ev) const;
+
+    int modes() const { return static_cast<int>(omega_.size()); }
+    int support_count() const { return static_cast<int>(supports_.size()); }
+    const Modes& mode_data() const { return modes_; }
+    const Support& support(int i) const { return supports_[static_cast<std::size_t>(i)]; }
+    const FeTubeSpec& spec() const { return spec_; }
+    // Modal state of a nodal displacement field is not needed: runs start from rest.
+    State rest_state() const { return State::Zero(2 * modes()); }
+
+private:
+    using Row2 = Eigen::Matrix<double, 2, Eigen::Dynamic, 0, 2, kMaxModes>;
+    FeTubeSpec spec_;
+    Modes modes_;
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxModes, 1> omega_, two_zeta_omega_;
+    std::vector<Support> supports_;
+    std::vector<Row2> support_rows_;   // (y, z) rows of the mode shapes at each support node
+    std::vector<Eigen::Matrix2d> support_mobility_;
+    std::vector<Eigen::Matrix<double, 1, Eigen::Dynamic, 1, 1, kMaxModes>> force_rows_;
+};
+
+}  // namespace hxtube

@@ -1,0 +1,66 @@
+#include "hxtube/fe_tube.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace hxtube {
+
+FeTube::FeTube(const FeTubeSpec& spec, InertiaScheme scheme) : spec_(spec) {
+    if (spec.modes < 1 || spec.modes > kMaxModes)
+        throw std::invalid_argument("modes must be 1.." + std::to_string(kMaxModes));
+    if (static_cast<int>(spec.supports.size()) > kMaxSupports)
+        throw std::invalid_argument("at most " + std::to_string(kMaxSupports) + " loose supports");
+    const AssembledBeam a = assemble(spec.beam);
+    modes_ = natural_modes(spec.beam, a, spec.modes);
+    const int nm = static_cast<int>(modes_.omega_rad_per_s.size());
+    omega_ = modes_.omega_rad_per_s;
+    two_zeta_omega_ = 2.0 * spec.modal_damping * omega_;
+    auto rows = [&](int node) {
+        if (node < 0 || node >= spec.beam.nodes()) throw std::invalid_argument("node " + std::to_string(node) + " is not on the tube");
+        Row2 r(2, nm);
+        r.row(0) = modes_.shape.row(6 * node + 1);
+        r.row(1) = modes_.shape.row(6 * node + 2);
+        return r;
+    };
+    for (const LooseSupport& s : spec.supports) {
+        supports_.emplace_back(s.params, s.fluid, s.film, scheme);
+        support_rows_.push_back(rows(s.node));
+        support_mobility_.push_back(support_rows_.back() * support_rows_.back().transpose());
+    }
+    for (const NodalForce& f : spec.forces) force_rows_.push_back(rows(f.node).row(f.harmonic.direction));
+}
+
+FeTube::Evaluation FeTube::evaluate(double t, const State& x, const Memory& mem, double h) const {
+    const int nm = modes();
+    Evaluation ev;
+    ev.supports = support_count();
+    ev.dxdt.resize(2 * nm);
+    const auto q = x.head(nm), qd = x.tail(nm);
+    // Modal accelerations without the supports, then each support's force added in turn: a
+    // support sees the forces of those before it (one Gauss-Seidel sweep) and its own through
+    // its mobility C = Phi_s Phi_s^T.
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxModes, 1> qdd =
+        -(two_zeta_omega_.array() * qd.array() + omega_.array().square() * q.array()).matrix();
+    for (std::size_t i = 0; i < force_rows_.size(); ++i)
+        qdd += force_rows_[i].transpose() * spec_.forces[i].harmonic(t);
+    for (std::size_t s = 0; s < supports_.size(); ++s) {
+        const Row2& R = support_rows_[s];
+        ev.node_x[s] = R * q;
+        ev.node_v[s] = R * qd;
+        TubeResponse r{R * qdd, support_mobility_[s]};
+        ev.support[s] = supports_[s].evaluate(ev.node_x[s], ev.node_v[s], r, mem.support[s], h);
+        qdd += R.transpose() * ev.support[s].F;
+    }
+    ev.dxdt << qd, qdd;
+    return ev;
+}
+
+FeTube::Memory FeTube::commit(const Evaluation& ev) const {
+    Memory m;
+    const auto qdd = ev.dxdt.tail(modes());
+    for (std::size_t s = 0; s < supports_.size(); ++s)
+        m.support[s] = Support::commit(ev.support[s], support_rows_[s] * qdd);
+    return m;
+}
+
+}  // namespace hxtube

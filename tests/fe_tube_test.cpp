@@ -1,0 +1,178 @@
+// The finite-element tube: frequencies against closed forms, M-orthonormal modes, modal
+// superposition against direct integration, Case 3.
+#include <doctest/doctest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <numbers>
+
+#include "hxtube/fe_tube.hpp"
+#include "hxtube/integrate.hpp"
+#include "run_config.hpp"
+#include "test_support.hpp"
+
+using namespace hxtube;
+using std::numbers::pi;
+
+namespace {
+
+// A straight tube with x and rx held, y and z held at the ends (pinned) or with the end
+// rotations held too (clamped).
+BeamModel tube(double length, int elements, bool clamped, bool timoshenko) {
+    BeamModel m;
+    m.length_m = length;
+    m.elements = elements;
+    m.shear_deformation = m.rotary_inertia = timoshenko;
+    for (int n = 0; n < m.nodes(); ++n) {
+        m.constraints.push_back({n, 0});
+        m.constraints.push_back({n, 3});
+    }
+    for (int n : {0, elements}) {
+        m.constraints.push_back({n, 1});
+        m.constraints.push_back({n, 2});
+        if (clamped) {
+            m.constraints.push_back({n, 4});
+            m.constraints.push_back({n, 5});
+        }
+    }
+    return m;
+}
+
+// Bending frequencies of the y plane, ascending.
+std::vector<double> y_plane_Hz(const BeamModel& m, int count) {
+    const AssembledBeam a = assemble(m);
+    const Modes md = natural_modes(m, a, 4 * count);
+    std::vector<double> f;
+    for (int i = 0; i < md.omega_rad_per_s.size() && static_cast<int>(f.size()) < count; ++i)
+        if (md.plane[static_cast<std::size_t>(i)] == 'y') f.push_back(md.omega_rad_per_s[i] / (2 * pi));
+    return f;
+}
+
+}  // namespace
+
+TEST_CASE("slender tube, 20 elements: first 3 bending frequencies within 0.5 % of Euler-Bernoulli") {
+    const BeamModel ss = tube(1.5, 20, false, false), cc = tube(1.5, 20, true, false);
+    const TubeSection& s = ss.section;
+    const double c = std::sqrt(s.E_Pa * s.I() / s.mass_per_length()) / (2 * pi * 1.5 * 1.5);
+    const std::vector<double> fss = y_plane_Hz(ss, 3), fcc = y_plane_Hz(cc, 3);
+    const double beta_cc[3] = {4.730041, 7.853205, 10.995608};
+    for (int n = 0; n < 3; ++n) {
+        CHECK(fss[static_cast<std::size_t>(n)] == doctest::Approx(c * std::pow((n + 1) * pi, 2)).epsilon(0.005));
+        CHECK(fcc[static_cast<std::size_t>(n)] == doctest::Approx(c * beta_cc[n] * beta_cc[n]).epsilon(0.005));
+    }
+}
+
+TEST_CASE("stubby tube: Timoshenko elements within 1 % of the Timoshenko closed form") {
+    const double L = 0.08;  // L/D = 5
+    const BeamModel m = tube(L, 20, false, true);
+    const TubeSection& s = m.section;
+    const double EI = s.E_Pa * s.I(), kGA = s.shear_coefficient() * s.G() * s.area();
+    const double mA = s.mass_per_length(), rI = s.density_kg_per_m3 * s.I();
+    const std::vector<double> f = y_plane_Hz(m, 3);
+    for (int n = 1; n <= 3; ++n) {
+        // Simply supported: w = W sin kx, psi = P cos kx, the lower root of
+        // (kGA k^2 - mA w^2)(EI k^2 + kGA - rI w^2) = (kGA k)^2 in w^2.
+        const double k = n * pi / L;
+        const double a = mA * rI, b = -(mA * (EI * k * k + kGA) + rI * kGA * k * k), c = kGA * k * k * EI * k * k;
+        const double w2 = (-b - std::sqrt(b * b - 4 * a * c)) / (2 * a);
+        const double eb = k * k * std::sqrt(EI / mA);
+        CHECK(std::sqrt(w2) < 0.95 * eb);  // shear and rotary inertia matter here: 1 % tells them apart
+        CHECK(f[static_cast<std::size_t>(n - 1)] == doctest::Approx(std::sqrt(w2) / (2 * pi)).epsilon(0.01));
+    }
+}
+
+TEST_CASE("mode shapes are orthonormal in the mass matrix and diagonalise the stiffness") {
+    const BeamModel m = tube(0.6, 20, false, true);
+    const AssembledBeam a = assemble(m);
+    const Modes md = natural_modes(m, a, 0);
+    Eigen::MatrixXd phi(a.kept.size(), md.omega_rad_per_s.size());
+    for (std::size_t i = 0; i < a.kept.size(); ++i) phi.row(static_cast<Eigen::Index>(i)) = md.shape.row(a.kept[i]);
+    const Eigen::MatrixXd I = phi.transpose() * a.M * phi;
+    const Eigen::MatrixXd W = phi.transpose() * a.K * phi;
+    CHECK((I - Eigen::MatrixXd::Identity(I.rows(), I.cols())).cwiseAbs().maxCoeff() < 1e-9);
+    const Eigen::VectorXd w2 = md.omega_rad_per_s.array().square();
+    CHECK((W - Eigen::MatrixXd(w2.asDiagonal())).cwiseAbs().maxCoeff() < 1e-9 * w2.maxCoeff());
+    CHECK(a.kept.size() == 80);
+}
+
+TEST_CASE("modal superposition with all modes equals direct integration of the full model") {
+    // Linear (no loose support): RK4 commutes with the modal transformation, so the two agree
+    // to rounding, not just to the step's truncation error.
+    FeTubeSpec spec;
+    spec.beam = tube(0.6, 10, false, true);
+    const AssembledBeam a = assemble(spec.beam);
+    spec.modes = static_cast<int>(a.kept.size());
+    Harmonic h;
+    h.direction = 0;
+    h.amplitude_N = 50;
+    h.frequency_Hz = 300;
+    spec.forces = {{3, h}};
+    const FeTube modal(spec, InertiaScheme::exact_added_mass);
+    const double dt = 1e-6;
+    const int steps = 2000;
+    Trajectory<FeTube> tr = start_trajectory(modal, modal.rest_state(), 0.0);
+    advance(modal, Rk4<FeTube>{}, tr, steps, dt, [](const auto&) {});
+    const Eigen::VectorXd q = tr.x.head(modal.modes());
+    const double y_modal = modal.mode_data().shape.row(6 * 5 + 1).dot(q);
+
+    // Direct: M u'' + K u = F on the kept DOF, RK4 with the same step.
+    const Eigen::Index n = static_cast<Eigen::Index>(a.kept.size());
+    const Eigen::MatrixXd Minv = a.M.inverse();
+    Eigen::Index fdof = -1, odof = -1;
+    for (Eigen::Index i = 0; i < n; ++i) {
+        if (a.kept[static_cast<std::size_t>(i)] == 6 * 3 + 1) fdof = i;
+        if (a.kept[static_cast<std::size_t>(i)] == 6 * 5 + 1) odof = i;
+    }
+    auto f = [&](double t, const Eigen::VectorXd& x) {
+        Eigen::VectorXd F = Eigen::VectorXd::Zero(n);
+        F[fdof] = h(t);
+        Eigen::VectorXd d(2 * n);
+        d << x.tail(n), Minv * (F - a.K * x.head(n));
+        return d;
+    };
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * n);
+    for (int i = 0; i < steps; ++i) {
+        const double t = i * dt;
+        const Eigen::VectorXd k1 = f(t, x), k2 = f(t + dt / 2, x + dt / 2 * k1), k3 = f(t + dt / 2, x + dt / 2 * k2),
+                              k4 = f(t + dt, x + dt * k3);
+        x += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+    CHECK(std::abs(x[odof]) > 1e-7);
+    CHECK(y_modal == doctest::Approx(x[odof]).epsilon(1e-8));
+}
+
+TEST_CASE("Case 3 (configs/case3.json): three significant contacts at the support node") {
+    const RunConfig c = parse_run_config(read_json_file(test::source_path("configs/case3.json")));
+    REQUIRE(c.spec.fe);
+    CHECK(assemble(c.spec.fe->beam).kept.size() == 80);
+    RunSpec s = c.spec;
+    s.keep_history = false;
+    const RunResult r = run_single(s);
+    REQUIRE(r.ok());
+    REQUIRE(r.support_metrics.size() == 1);
+    int significant = 0;
+    for (const ImpactRecord& im : r.metrics.impacts) significant += im.peak_force_N > 500.0;
+    CHECK(significant == 3);
+}
+
+TEST_CASE("fe tube config errors") {
+    auto path = [](const nlohmann::json& j) {
+        try { parse_run_config(j); } catch (const ConfigError& e) { return e.path(); }
+        return std::string("(none)");
+    };
+    const nlohmann::json fe = {{"tube", {{"model", "fe"}}}, {"supports", {{{"node", 10}}}}};
+    CHECK(path(fe) == "(none)");
+    nlohmann::json j = fe;
+    j["excitation"] = {{{"direction", "y"}, {"amplitude_N", 1.0}}};
+    CHECK(path(j) == "/excitation/0/node");
+    j = fe;
+    j.erase("supports");
+    CHECK(path(j) == "/supports");
+    j = fe;
+    j["supports"][0]["node"] = 99;
+    CHECK(path(j) == "/supports/0/node");
+    j = fe;
+    j["tube"]["constraints"] = {{{"nodes", "all"}, {"dofs", {"q"}}}};
+    CHECK(path(j) == "/tube/constraints/0/dofs");
+    CHECK(path({{"supports", {{{"node", 1}}}}}) == "/supports");  // 2-DOF has one support
+}
