@@ -27,6 +27,15 @@ void transient(const SweepPoint& p, PointResult& out, std::string& failure) {
     row["mean_impact_duration_s"] = number(m.impacts.empty() ? NAN : duration / static_cast<double>(m.impacts.size()));
     row["transient_steps"] = r.integration.steps;
     out.impacts = m.impacts;
+    for (std::size_t i = 0; i < r.support_metrics.size(); ++i) {
+        const ImpactMetrics& s = r.support_metrics[i];
+        out.supports.push_back({{"point_id", p.id}, {"support_index", i}, {"node", p.spec.fe->supports[i].node},
+                                {"max_normal_force_N", number(s.max_normal_force_N)},
+                                {"max_tangential_force_N", number(s.max_tangential_force_N)},
+                                {"contact_count", s.contact_count}, {"contact_time_fraction", number(s.contact_time_fraction)},
+                                {"wear_work_rate_W", number(s.wear_work_rate_W)},
+                                {"rms_impact_force_N", number(s.impacts.empty() ? NAN : s.rms_impact_force_N)}});
+    }
     if (!r.ok()) failure = std::string("transient: ") + describe(r.integration.status);
 }
 
@@ -85,6 +94,7 @@ nlohmann::json to_json(const PointResult& r) {
         im.push_back({x.start_s, x.duration_s, x.peak_force_N, x.impulse_N_s, x.impact_velocity_m_per_s});
     auto& h = j["ratio_history"] = nlohmann::json::array();
     for (const ModelRatioSample& x : r.ratio_history) h.push_back({x.t_s, x.short_N, x.finite_N});
+    j["supports"] = r.supports;
     return j;
 }
 
@@ -98,6 +108,7 @@ PointResult point_result_from_json(const nlohmann::json& j) {
         r.impacts.push_back({x[0].get<double>(), x[1].get<double>(), x[2].get<double>(), x[3].get<double>(), x[4].get<double>()});
     for (const auto& x : j.at("ratio_history"))
         r.ratio_history.push_back({x[0].get<double>(), x[1].get<double>(), x[2].get<double>()});
+    r.supports = j.value("supports", nlohmann::json::array());
     return r;
 }
 

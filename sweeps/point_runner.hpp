@@ -15,6 +15,7 @@ struct PointResult {
     std::vector<FrequencyPoint> curve;
     std::vector<ImpactRecord> impacts;
     std::vector<ModelRatioSample> ratio_history;
+    nlohmann::json supports = nlohmann::json::array();  // rows of /supports (finite-element tube)
 };
 
 PointResult run_point(const SweepPlan& plan, const SweepPoint& point);

@@ -1,5 +1,6 @@
 #include "results_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fmt/format.h>
@@ -101,6 +102,7 @@ void write_results_snapshot(const std::string& path, const SweepPlan& plan,
     std::int64_t failed = 0;
     std::vector<const json*> rows;
     std::vector<json> curve_rows, impact_rows, ratio_rows;
+    std::vector<const json*> support_rows;
     for (const auto& [id, r] : done) {
         rows.push_back(&r.row);
         failed += r.row.value("status", "") != "ok";
@@ -111,6 +113,7 @@ void write_results_snapshot(const std::string& path, const SweepPlan& plan,
             impact_rows.push_back({{"point_id", id}, {"start_s", x.start_s}, {"duration_s", x.duration_s},
                                    {"peak_force_N", x.peak_force_N}, {"impulse_N_s", x.impulse_N_s},
                                    {"impact_velocity_m_per_s", x.impact_velocity_m_per_s}});
+        for (const json& s : r.supports) support_rows.push_back(&s);
         for (const ModelRatioSample& x : r.ratio_history)
             ratio_rows.push_back({{"point_id", id}, {"t_s", x.t_s}, {"short_N", x.short_N}, {"finite_N", x.finite_N}});
     }
@@ -142,6 +145,9 @@ void write_results_snapshot(const std::string& path, const SweepPlan& plan,
                     ds["frequency_response"]["description"]);
     if (plan.analyses.transient)
         write_table(root, "impacts", columns_of(ds["impacts"]["fields"]), pointers(impact_rows), ds["impacts"]["description"]);
+    const bool any_fe = std::any_of(plan.points.begin(), plan.points.end(), [](const SweepPoint& p) { return p.spec.fe.has_value(); });
+    if (plan.analyses.transient && any_fe)
+        write_table(root, "supports", columns_of(ds["supports"]["fields"]), support_rows, ds["supports"]["description"]);
     if (plan.analyses.model_ratio && plan.analyses.model_ratio->history_every > 0)
         write_table(root, "model_ratio_history", columns_of(ds["model_ratio_history"]["fields"]), pointers(ratio_rows),
                     ds["model_ratio_history"]["description"]);
