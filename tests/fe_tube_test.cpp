@@ -4,10 +4,14 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include "hxtube/fe_tube.hpp"
 #include "hxtube/integrate.hpp"
+#include "results_file.hpp"
 #include "run_config.hpp"
 #include "test_support.hpp"
 
@@ -175,4 +179,22 @@ TEST_CASE("fe tube config errors") {
     j["tube"]["constraints"] = {{{"nodes", "all"}, {"dofs", {"q"}}}};
     CHECK(path(j) == "/tube/constraints/0/dofs");
     CHECK(path({{"supports", {{{"node", 1}}}}}) == "/supports");  // 2-DOF has one support
+}
+
+TEST_CASE("multi-span sweep: one /supports row per loose support, with its node") {
+    nlohmann::json j = read_json_file(test::source_path("configs/multispan.json"));
+    j["base"]["integration"]["duration_s"] = 0.03;
+    j["base"]["metrics"]["window_start_s"] = 0.0;
+    j["axes"][0]["values"] = {0.2e-3, 0.3e-3};
+    const auto dir = std::filesystem::temp_directory_path() / "hxtube_fe_test";
+    std::filesystem::create_directories(dir);
+    const std::string cfg = (dir / "ms.json").string(), out = (dir / "ms.h5").string();
+    std::ofstream(cfg) << j.dump();
+    REQUIRE(WEXITSTATUS(std::system((std::string(HXTUBE_BINARY) + " sweep " + cfg + " --out " + out + " --force -q").c_str())) == 0);
+    const Table t = read_table(out, "supports");
+    REQUIRE(t.rows == 6);
+    const int node = t.index("node"), wear = t.index("wear_work_rate_W");
+    CHECK(t.numbers[node][0] == 10);
+    CHECK(t.numbers[node][2] == 30);
+    for (std::size_t r = 0; r < t.rows; ++r) CHECK(t.numbers[wear][r] >= 0);
 }
