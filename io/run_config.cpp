@@ -7,6 +7,9 @@ namespace hxtube {
 
 namespace {
 
+// About 12 steps per contact period (w dt = 0.5). Case 1 at K = 16e6 N/m uses w dt = 0.008.
+constexpr double kMaxContactPhasePerStep = 0.5;
+
 int dof_index(ConfigNode& n, const std::string& key, const std::string& name) {
     static const char* names[6] = {"x", "y", "z", "rx", "ry", "rz"};
     for (int i = 0; i < 6; ++i)
@@ -209,6 +212,14 @@ RunConfig parse_run_config(const nlohmann::json& doc) {
     s.integration.duration_s = integ.number("duration_s", s.integration.duration_s, positive());
     s.integration.dt_s = integ.number("dt_s", s.integration.dt_s, {0.0, s.integration.duration_s, true, false});
     integ.finish();
+    // Fixed-step RK4 is unstable beyond w dt = 2.8; contact must be resolved well inside that.
+    // The 2-DOF tube on its contact spring is the stiffest oscillator the step must follow.
+    if (!s.fe) {
+        const double w = std::sqrt((s.tube.stiffness_N_per_m + s.support.K_N_per_m) / s.tube.mass_kg);
+        if (w * s.integration.dt_s > kMaxContactPhasePerStep)
+            integ.fail("dt_s", fmt::format("a step resolving the contact oscillation: sqrt((k + K)/m) dt <= {} "
+                                           "(dt <= {:.3g} s here)", kMaxContactPhasePerStep, kMaxContactPhasePerStep / w));
+    }
 
     ConfigNode metrics = root.object("metrics");
     s.metrics_window_start_s = metrics.number("window_start_s", 0.0, closed(0.0, s.integration.duration_s));

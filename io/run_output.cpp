@@ -14,6 +14,7 @@ nlohmann::json metrics_json(const ImpactMetrics& m) {
     nlohmann::json j;
     j["max_normal_force_N"] = m.max_normal_force_N;
     j["max_tangential_force_N"] = m.max_tangential_force_N;
+    j["max_penetration_m"] = m.max_penetration_m;
     j["normal_force_at_roughness_entry_N"] = num(m.normal_force_at_roughness_entry_N);
     j["contact_count"] = m.contact_count;
     j["sliding_reversal_count"] = m.sliding_reversal_count;

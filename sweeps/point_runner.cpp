@@ -15,6 +15,7 @@ void transient(const SweepPoint& p, PointResult& out, std::string& failure) {
     nlohmann::json& row = out.row;
     row["max_normal_force_N"] = number(m.max_normal_force_N);
     row["max_tangential_force_N"] = number(m.max_tangential_force_N);
+    row["max_penetration_m"] = number(m.max_penetration_m);
     row["normal_force_at_roughness_entry_N"] = number(m.normal_force_at_roughness_entry_N);
     row["contact_count"] = m.contact_count;
     row["sliding_reversal_count"] = m.sliding_reversal_count;

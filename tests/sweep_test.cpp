@@ -219,11 +219,16 @@ TEST_CASE("kill -9 mid-sweep leaves a readable file; --resume computes only the 
 }
 
 TEST_CASE("a point that fails numerically is recorded with its reason and the sweep goes on") {
-    json j = small_sweep();
-    // A step far too large for a stiff contact: the wall balance or the state breaks down.
-    j["axes"] = {{{"path", "/integration/dt_s"}, {"values", {1e-6, 2e-3}}}};
-    j["base"]["integration"]["duration_s"] = 0.02;
-    j["base"]["support"] = {{"K_N_per_m", 1e9}};
+    // A set from the randomised stress test whose wall balance has no root in the physical
+    // range (a 52 um clearance, a film 800 times as viscous as water), beside a sound one.
+    json j = json::parse(R"({"base": {"support": {"clearance_m": 5.23781e-05, "K_N_per_m": 204819, "beta_s_per_m": 1.136,
+        "length_over_diameter": 1.864, "friction": {"mu0": 0.5231}}, "fluid": {"density_kg_per_m3": 16.0301},
+        "initial": {"y_m": 3.7605793e-05, "z_m": -6.2846913e-06, "vy_m_per_s": -0.115141, "vz_m_per_s": 0.346706},
+        "excitation": [{"direction": "y", "amplitude_N": 115.989, "frequency_Hz": 64.3223, "phase_rad": 4.15587},
+                       {"direction": "z", "amplitude_N": 58.3363, "frequency_Hz": 130.304, "phase_rad": 1.18748}],
+        "integration": {"dt_s": 1e-06, "duration_s": 0.001}},
+      "axes": [{"path": "/fluid/viscosity_Pa_s", "values": [0.001, 0.805246]}],
+      "analyses": {"transient": {}}})");
     const std::string cfg = write_config("fail.json", j), out = scratch("fail.h5").string();
     REQUIRE(sh(binary() + " sweep " + cfg + " --out " + out + " --force -q") == 0);
     const Table t = read_table(out, "points");
@@ -231,7 +236,7 @@ TEST_CASE("a point that fails numerically is recorded with its reason and the sw
     const int s = t.index("status"), why = t.index("failure");
     CHECK(t.strings[s][0] == "ok");
     CHECK(t.strings[s][1] == "failed");
-    CHECK(t.strings[why][1].size() > 5);
+    CHECK(t.strings[why][1].find("Newton") != std::string::npos);
 }
 
 TEST_CASE("query: filters, selects, sorts; bad columns and expressions exit 2") {

@@ -25,7 +25,7 @@ Settled settle(const RunSpec& base, const FrequencyResponseOptions& o, double f,
     const double period = 1.0 / f;
     const auto per_cycle = static_cast<std::int64_t>(std::ceil(period / spec.integration.dt_s - 1e-9));
     const double dt = period / static_cast<double>(per_cycle);
-    restart(sys, tr, 0.0);
+    restart(sys, tr, 0.0, dt);
 
     Settled out;
     out.point.frequency_Hz = f;
@@ -101,7 +101,7 @@ FrequencyResponse frequency_response(const RunSpec& base, const FrequencyRespons
         if (done.count(f)) return true;
         // Warm start from the nearest frequency below (the sweep goes upward), else the base start.
         auto it = done.lower_bound(f);
-        Trajectory<Tube2Dof> from = it == done.begin() ? start_trajectory(start_sys, base.initial, 0.0)
+        Trajectory<Tube2Dof> from = it == done.begin() ? start_trajectory(start_sys, base.initial, 0.0, base.integration.dt_s)
                                                          : std::prev(it)->second.end;
         Settled s = settle(base, o, f, std::move(from));
         fr.steps += s.run.steps;

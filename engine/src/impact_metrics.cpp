@@ -16,6 +16,7 @@ void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
     if (std::isnan(t_first_)) t_first_ = t;
     m_.max_normal_force_N = std::max(m_.max_normal_force_N, -s.Fn);
     m_.max_tangential_force_N = std::max(m_.max_tangential_force_N, std::abs(s.Ft));
+    if (contact) m_.max_penetration_m = std::max(m_.max_penetration_m, s.Xw);
 
     if (have_prev_) {
         const double step = std::min(dt, t - t_last_);

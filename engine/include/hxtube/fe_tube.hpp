@@ -43,6 +43,11 @@ public:
     using State = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 2 * kMaxModes, 1>;  // q, q'
     struct Memory {
         std::array<SupportMemory, kMaxSupports> support{};
+        Memory undeformed() const {
+            Memory m;
+            for (std::size_t i = 0; i < support.size(); ++i) m.support[i] = support[i].undeformed();
+            return m;
+        }
     };
     struct Evaluation {
         State dxdt;

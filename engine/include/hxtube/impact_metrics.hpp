@@ -21,6 +21,7 @@ struct ImpactRecord {
 struct ImpactMetrics {
     double max_normal_force_N = 0;      // peak compressive normal force (squeeze or contact)
     double max_tangential_force_N = 0;  // peak |Ft|
+    double max_penetration_m = 0;       // largest solid deflection Xw in contact
     double normal_force_at_roughness_entry_N = std::numeric_limits<double>::quiet_NaN();
     std::int64_t contact_count = 0;
     std::int64_t sliding_reversal_count = 0;

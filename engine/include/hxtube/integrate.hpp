@@ -32,24 +32,28 @@ struct IntegrateResult {
     std::int64_t steps = 0;
 };
 
-// Re-evaluates the trajectory's state under `sys` at time t with the memory it has (h = 0: the
-// wall rate held), e.g. at the start or after the excitation changed.
+// Re-evaluates the trajectory's state under `sys` at time t, e.g. at the start or after the
+// excitation changed. The wall balance is solved as if the memory had been accepted `h0` earlier
+// (one step): the wall may then move with the tube, which keeps the balance well posed however
+// fast the tube starts (holding the wall rate at its remembered value is not: at high speed no
+// deflection in the physical range balances the film).
 template <class System>
-void restart(const System& sys, Trajectory<System>& tr, double t) {
+void restart(const System& sys, Trajectory<System>& tr, double t, double h0) {
     tr.t = t;
-    tr.ev = sys.evaluate(t, tr.x, tr.mem, 0.0);
+    tr.ev = sys.evaluate(t, tr.x, tr.mem, h0);
     tr.mem = sys.commit(tr.ev);
 }
 
-// The initial state with its static wall balance (no wall rate); evaluated twice so that the
-// lagged scheme starts from a consistent acceleration.
+// The initial state, the wall undeformed one step before; evaluated twice so that the lagged
+// scheme starts from a consistent acceleration.
 template <class System>
-Trajectory<System> start_trajectory(const System& sys, const typename System::State& x0, double t0) {
+Trajectory<System> start_trajectory(const System& sys, const typename System::State& x0, double t0, double h0) {
     Trajectory<System> tr;
     tr.x = x0;
     tr.mem = {};
-    restart(sys, tr, t0);
-    restart(sys, tr, t0);
+    restart(sys, tr, t0, h0);
+    tr.mem = tr.mem.undeformed();  // keep only the acceleration just found
+    restart(sys, tr, t0, h0);
     return tr;
 }
 
@@ -76,7 +80,7 @@ template <class System, class Stepper, class Observer>
 IntegrateResult integrate_const(const System& sys, const Stepper& stepper,
                                 const typename System::State& x0, double t0, double t1, double dt,
                                 Observer&& observe) {
-    Trajectory<System> tr = start_trajectory(sys, x0, t0);
+    Trajectory<System> tr = start_trajectory(sys, x0, t0, dt);
     observe(Sample<typename System::State, typename System::Evaluation>{t0, 0.0, tr.x, tr.ev});
     const auto n = static_cast<std::int64_t>(std::llround((t1 - t0) / dt));
     return advance(sys, stepper, tr, n, dt, observe);

@@ -32,6 +32,13 @@ struct SupportMemory {
     bool in_contact = false;
     double mu_k = 0;            // kinetic friction of the current contact, fixed at its onset
     Eigen::Vector2d a_lag = Eigen::Vector2d::Zero();  // accepted acceleration (lagged scheme)
+
+    // The same acceleration with an undeformed wall and no contact (a start).
+    SupportMemory undeformed() const {
+        SupportMemory m;
+        m.a_lag = a_lag;
+        return m;
+    }
 };
 
 struct SupportEval {
@@ -55,7 +62,7 @@ public:
     Support(const SupportParams& s, const FluidParams& f, const FilmParams& film,
             InertiaScheme scheme);
 
-    // h: time since `mem` was accepted (h = 0: initial state, wall rate held at mem.Xw_film_dot).
+    // h > 0: time since `mem` was accepted (h = 0 holds the wall rate at mem.Xw_film_dot).
     SupportEval evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v, const TubeResponse& r,
                          const SupportMemory& mem, double h) const;
 

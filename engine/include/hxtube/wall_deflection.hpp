@@ -51,6 +51,11 @@ WallSolve solve_wall_deflection(Residual&& R, double guess, double lo, double hi
         x = next; fx = R(x);
     }
     out.Xw = x;
+    // Converging onto the far end means R stayed negative up to it: the balance has no root in
+    // the physical range, which must not pass as one. Converging onto the closing end (lo) is a
+    // result: the film cannot keep the wall off, its thickness goes to zero and the asperities
+    // take over.
+    if (out.converged && !(x < hi - 1e-9 * (hi - lo))) out.converged = false;
     return out;
 }
 

@@ -1,0 +1,111 @@
+// Randomised stability stress test over the physical ranges of issue 6: no crash, no NaN, no
+// penetration beyond the energy bound, every failure with its reason. HXTUBE_STRESS_N sets the
+// number of parameter sets (default 10000; the benchmark's long mode uses more).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <random>
+#include <string>
+
+#include "test_support.hpp"
+
+using namespace hxtube;
+
+namespace {
+
+struct Draw {
+    RunSpec spec;
+    double energy_in = 0;  // initial energy plus the most work the force can do
+};
+
+Draw draw(std::mt19937_64& rng) {
+    auto uni = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+    auto logu = [&](double a, double b) { return std::exp(uni(std::log(a), std::log(b))); };
+    Draw d;
+    RunSpec& s = d.spec;
+    s.support.clearance_m = logu(0.05e-3, 1e-3);
+    s.support.K_N_per_m = logu(1e5, 1e9);
+    s.fluid.viscosity_Pa_s = logu(1e-4, 1.0);
+    s.fluid.density_kg_per_m3 = uni(0, 2000);
+    s.support.beta_s_per_m = uni(0, 2);
+    s.support.friction.mu0 = uni(0, 1);
+    s.support.length_over_diameter = uni(0.1, 2.0);
+    const double F = uni(0, 1000), f = uni(5, 500);
+    s.excitation.harmonics = {Harmonic{0, F * uni(0, 1), f, uni(0, 6.3)}, Harmonic{1, F * uni(0, 1), f * uni(0.3, 3), uni(0, 6.3)}};
+    // Any state inside the clearance: radius up to 0.999 Cr, speed up to 1 m/s.
+    const double r = s.support.clearance_m * std::sqrt(uni(0, 1)) * 0.999, a = uni(0, 6.3);
+    const double v = uni(0, 1), b = uni(0, 6.3);
+    s.initial << r * std::cos(a), r * std::sin(a), v * std::cos(b), v * std::sin(b);
+    // The step the config validation asks for (w dt <= 0.5), and a few periods of the tube.
+    const double w = std::sqrt((s.tube.stiffness_N_per_m + s.support.K_N_per_m) / s.tube.mass_kg);
+    s.integration.dt_s = std::min(1e-6, 0.5 / w);
+    s.integration.duration_s = 1000 * s.integration.dt_s;
+    s.keep_history = false;
+    const double m = s.tube.mass_kg, k = s.tube.stiffness_N_per_m;
+    // Work of the force: at most |F| times the path, which the speed bound of this energy limits;
+    // bounded crudely by |F| * (v0 + |F| T / m) * T.
+    const double T = s.integration.duration_s, Fmax = std::abs(s.excitation.harmonics[0].amplitude_N) +
+                                                      std::abs(s.excitation.harmonics[1].amplitude_N);
+    // The fluid moving with the tube carries kinetic energy too: its added mass near the wall
+    // can exceed the tube's.
+    const FilmGeometry g{s.support.R(), s.support.clearance_m, s.support.L()};
+    const FilmForce f0 = short_film(g, s.fluid, r, 0.0, 0.0);
+    const double vn = v * std::cos(b - a), vt = v * std::sin(b - a);
+    // A start inside the contact zone has its solid spring compressed already.
+    const double Xc0 = std::max(0.0, r - s.support.clearance_m + s.support.hr() + s.support.hs());
+    d.energy_in = 0.5 * m * v * v + 0.5 * (f0.Mn * vn * vn + f0.Mt * vt * vt) + 0.5 * k * r * r +
+                  0.5 * s.support.K_N_per_m * Xc0 * Xc0 + Fmax * (v + Fmax * T / m) * T;
+    return d;
+}
+
+}  // namespace
+
+TEST_CASE("randomised stress: 10000 parameter sets over the physical ranges") {
+    const char* env = std::getenv("HXTUBE_STRESS_N");
+    const long n = env ? std::atol(env) : 10000;
+    std::mt19937_64 rng(20261213);
+    long failed = 0, over_bound = 0;
+    std::map<std::string, long> reasons;
+    double worst_without_inertia = 0, worst_with_inertia = 0;
+    for (long i = 0; i < n; ++i) {
+        const Draw d = draw(rng);
+        // Each set twice: as drawn, and without the fluid's inertia (rho = 0).
+        for (const bool inertia : {true, false}) {
+            RunSpec spec = d.spec;
+            if (!inertia) spec.fluid.density_kg_per_m3 = 0;
+            const RunResult r = run_single(spec);
+            const ImpactMetrics& m = r.metrics;
+            if (!r.ok()) {
+                ++failed;
+                ++reasons[describe(r.integration.status)];
+                continue;
+            }
+            CAPTURE(i);
+            CAPTURE(inertia);
+            REQUIRE(std::isfinite(m.max_normal_force_N));
+            REQUIRE(std::isfinite(m.max_tangential_force_N));
+            REQUIRE(std::isfinite(m.wear_work_rate_W));
+            REQUIRE(std::isfinite(m.max_penetration_m));
+            // Penetration: the solid spring cannot store more than twice the energy that came in.
+            const double ratio = 0.5 * spec.support.K_N_per_m * m.max_penetration_m * m.max_penetration_m / d.energy_in;
+            if (inertia) {
+                worst_with_inertia = std::max(worst_with_inertia, ratio);
+                over_bound += ratio > 2.0;
+            } else {
+                worst_without_inertia = std::max(worst_without_inertia, ratio);
+                CHECK(ratio <= 2.0);
+            }
+        }
+    }
+    MESSAGE(n << " sets x 2, " << failed << " failed; stored/input energy at most " << worst_without_inertia
+              << " without fluid inertia, " << worst_with_inertia << " with it (" << over_bound << " over 2)");
+    for (const auto& [why, count] : reasons) MESSAGE("  " << count << " x " << why);
+    // Failures are recorded with their reason, and rare: under 2 % of the 2n runs.
+    CHECK(failed <= 2 * n / 50);
+    // Known defect (docs/STABILITY.md): with fluid inertia, very low viscosity and a very stiff
+    // contact, the backward-differenced wall acceleration feeds energy in and the peak does not
+    // converge with dt. This guards against it spreading until the wall is integrated as a state.
+    CHECK(over_bound <= n / 1000);
+}
