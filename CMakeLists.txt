@@ -9,6 +9,14 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# AddressSanitizer and UndefinedBehaviorSanitizer for the whole build (tools/run_tests.sh runs
+# the suite a second time with them).
+option(HXTUBE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(HXTUBE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
@@ -54,3 +62,13 @@ target_compile_definitions(hxtube_tests PRIVATE HXTUBE_SOURCE_DIR="${CMAKE_SOURC
                            HXTUBE_BINARY="$<TARGET_FILE:hxtube>")
 add_dependencies(hxtube_tests hxtube)
 doctest_discover_tests(hxtube_tests)
+
+# libFuzzer target for the config parsers (needs clang): docs/STABILITY.md.
+option(HXTUBE_FUZZ "Build the libFuzzer config-parser target (clang only)" OFF)
+if(HXTUBE_FUZZ)
+  add_executable(config_fuzzer tests/fuzz/config_fuzzer.cpp io/config_reader.cpp io/run_config.cpp ${ENGINE_SOURCES})
+  target_include_directories(config_fuzzer PRIVATE engine/include io)
+  target_link_libraries(config_fuzzer PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
+  target_compile_options(config_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(config_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+endif()

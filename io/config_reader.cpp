@@ -179,7 +179,8 @@ void apply_overrides(nlohmann::json& doc, const std::vector<std::string>& sets) 
 nlohmann::json parse_json_text(const std::string& text, const std::string& origin) {
     try {
         return nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
+        // parse_error, and out_of_range for a number no double can hold (found by the fuzzer).
         throw ConfigError("/", fmt::format("config error in {}: not valid JSON ({})", origin, e.what()));
     }
 }

@@ -76,3 +76,8 @@ TEST_CASE("hxtube run on a bad config exits 2 and writes nothing") {
     std::ofstream(cfg) << "{ not json";
     CHECK(WEXITSTATUS(std::system(cmd.c_str())) == 2);
 }
+
+TEST_CASE("regression, fuzzer crash b9cbc4c6: a JSON number no double can hold is a config error") {
+    CHECK_THROWS_AS(parse_json_text("[\n 6569E5555555555\n]", "test"), ConfigError);
+    CHECK_THROWS_AS(parse_run_config(parse_json_text(R"({"support": {"K_N_per_m": 1e999}})", "test")), ConfigError);
+}

@@ -1,8 +1,25 @@
 #!/usr/bin/env bash
-# The whole test suite from a fresh Debian 12 machine: dependencies, build, ctest.
+# The whole test suite from a fresh Debian 12 machine: dependencies, build, ctest; then the
+# suite again under AddressSanitizer and UndefinedBehaviorSanitizer, and a short libFuzzer run
+# on the config parser.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/build.sh
 # Open MPI refuses root without these; CI runs as root on 2 cores.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-ctest --test-dir build --output-on-failure -j "$(nproc)"
+jobs=$(nproc --all)
+ctest --test-dir build --output-on-failure -j "$jobs"
+
+# Sanitizers. Open MPI's own allocations are not ours to report: leak detection off.
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHXTUBE_SANITIZE=ON > /dev/null
+cmake --build build-asan -j "$jobs"
+ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-asan --output-on-failure -j "$jobs"
+
+# Fuzz the config parser for 30 s from the shipped configs and the regression corpus.
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHXTUBE_FUZZ=ON > /dev/null
+cmake --build build-fuzz --target config_fuzzer -j "$jobs"
+corpus=$(mktemp -d)
+cp configs/*.json tests/fuzz/corpus/* "$corpus"/
+(cd "$corpus" && "$OLDPWD/build-fuzz/config_fuzzer" -max_total_time=30 -max_len=4096 "$corpus" 2>&1 | tail -2)
+rm -rf "$corpus"
