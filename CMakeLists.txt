@@ -13,7 +13,8 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # the suite a second time with them).
 option(HXTUBE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(HXTUBE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -g1: line tables for the reports without the compile time of full debug info.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -54,14 +55,18 @@ add_executable(hxtube ${CLI_SOURCES})
 target_link_libraries(hxtube PRIVATE hxtube_io CLI11::CLI11)
 
 enable_testing()
-include(doctest)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
 add_executable(hxtube_tests tests/main.cpp ${TEST_SOURCES})
 target_link_libraries(hxtube_tests PRIVATE hxtube_io doctest::doctest)
 target_compile_definitions(hxtube_tests PRIVATE HXTUBE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            HXTUBE_BINARY="$<TARGET_FILE:hxtube>")
 add_dependencies(hxtube_tests hxtube)
-doctest_discover_tests(hxtube_tests)
+# One ctest entry per test file (doctest's --source-file filter): test-case names may contain
+# commas and semicolons, which a name filter would split.
+foreach(src ${TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_test(NAME ${name} COMMAND hxtube_tests --source-file=*${name}.cpp)
+endforeach()
 
 # libFuzzer target for the config parsers (needs clang): docs/STABILITY.md.
 option(HXTUBE_FUZZ "Build the libFuzzer config-parser target (clang only)" OFF)
