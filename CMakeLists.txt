@@ -13,8 +13,8 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # the suite a second time with them).
 option(HXTUBE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(HXTUBE_SANITIZE)
-  # -g1: line tables for the reports without the compile time of full debug info.
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g1)
+  # -g1: line tables for the reports; -O1: half the compile time of -O2, still fast enough to run.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g1 -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

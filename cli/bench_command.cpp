@@ -2,10 +2,12 @@
 #include <fmt/format.h>
 #include <iostream>
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "commands.hpp"
 #include "hxtube/kernel_benchmark.hpp"
+#include "hxtube/work_precision.hpp"
 #include "config_reader.hpp"
 #include "run_config.hpp"
 
@@ -90,6 +92,74 @@ void register_bench(CLI::App& app) {
         for (const auto& r : rows)
             fmt::print("  {:5}  {:7.1f}  {:6.2f}x\n", r["modes"].get<int>(), r["ns_per_step"].get<double>(),
                        r["ns_per_step"].get<double>() / ref);
+        return 0;
+    });
+
+    // Work against precision for both RK4 schemes on Case 1, Case 2 and one frequency point.
+    struct WpArgs { bool json = false; int repeats = 5; bool quick = false; };
+    auto wp = std::make_shared<WpArgs>();
+    CLI::App* wps = bench->add_subcommand("work-precision", "error against CPU time for each scheme and step");
+    wps->add_option("--repeats", wp->repeats, "timings per point; the minimum is reported")->check(CLI::Range(1, 1000));
+    wps->add_flag("--json", wp->json, "print one JSON object");
+    wps->add_flag("--quick", wp->quick, "fewer steps and a narrower frequency band (a smoke run)");
+    add_command(wps, [wp] {
+        RunSpec c1;
+        c1.initial << 0.17e-3, 0.0, 0.0, 0.34;
+        c1.integration.duration_s = 0.02;
+        RunSpec c2;
+        c2.initial << 0.1e-3, 0.0, 0.0, 0.1;
+        c2.excitation.harmonics = {Harmonic{0, 10.0, 90.0}, Harmonic{1, 20.0, 26.0}};
+        c2.integration.duration_s = 0.024;
+        RunSpec fr;
+        fr.excitation.harmonics = {Harmonic{1, 0.6, 85.0}};
+        FrequencyResponseOptions fo;
+        fo.f_start_Hz = 80;
+        fo.f_stop_Hz = 88;
+        fo.num = wp->quick ? 5 : 9;
+        fo.refine_levels = 1;
+        const std::vector<double> dts = wp->quick ? std::vector<double>{8e-6, 4e-6}
+                                                  : std::vector<double>{8e-6, 4e-6, 2e-6, 1e-6, 5e-7, 2.5e-7};
+        const std::vector<double> fdts = wp->quick ? std::vector<double>{8e-6} : std::vector<double>{1.6e-5, 8e-6, 4e-6, 2e-6};
+        std::vector<WorkPrecisionCase> cases{work_precision_transient("case1", c1, dts, wp->repeats),
+                                             work_precision_transient("case2", c2, dts, wp->repeats),
+                                             work_precision_frequency("frequency_response_0.6N", fr, fo, fdts, wp->repeats)};
+        const double paper = cpu_at_error(cases[0], "rk4_lagged (paper)", &WorkPrecisionPoint::peak_normal, 1e-4);
+        const double ours = cpu_at_error(cases[0], "rk4_added_mass", &WorkPrecisionPoint::peak_normal, 1e-4);
+        const double best = std::isnan(ours) ? paper : (std::isnan(paper) ? ours : std::min(ours, paper));
+        nlohmann::json out{{"speedup_at_1e-4", paper / best}, {"cases", nlohmann::json::array()}};
+        auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+        for (const WorkPrecisionCase& c : cases) {
+            nlohmann::json cj{{"name", c.name}, {"reference_dt_s", c.reference_dt_s},
+                              {"reference_self_change", num(c.reference_self_change)}, {"points", nlohmann::json::array()}};
+            for (const WorkPrecisionPoint& p : c.points)
+                cj["points"].push_back({{"scheme", p.scheme}, {"dt_s", p.dt_s}, {"cpu_s", p.cpu_s},
+                                        {"force_evaluations", p.force_evaluations},
+                                        {"newton_per_evaluation", p.newton_per_evaluation},
+                                        {"peak_normal", num(p.peak_normal)}, {"peak_tangential", num(p.peak_tangential)},
+                                        {"wear", num(p.wear)}, {"trajectory_l2", num(p.trajectory_l2)},
+                                        {"entry_time_s", num(p.entry_time_s)}, {"exit_time_s", num(p.exit_time_s)},
+                                        {"zeta", num(p.zeta)}, {"resonance", num(p.resonance)}});
+            out["cases"].push_back(cj);
+        }
+        if (wp->json) {
+            std::cout << out.dump() << '\n';
+            return 0;
+        }
+        for (const WorkPrecisionCase& c : cases) {
+            fmt::print("{}: reference dt {:.3g} s, which itself moves by {:.2g} when halved\n", c.name, c.reference_dt_s,
+                       c.reference_self_change);
+            const bool freq = c.name.rfind("frequency", 0) == 0;
+            if (freq) fmt::print("  {:<20} {:>9} {:>10} {:>10} {:>10}\n", "scheme", "dt_s", "cpu_s", "zeta", "f_n");
+            else fmt::print("  {:<20} {:>9} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "scheme", "dt_s", "cpu_s",
+                            "peak Fn", "peak Ft", "wear", "traj L2", "entry s", "newton/ev");
+            for (const WorkPrecisionPoint& p : c.points) {
+                if (freq) fmt::print("  {:<20} {:9.3g} {:10.4g} {:10.2e} {:10.2e}\n", p.scheme, p.dt_s, p.cpu_s, p.zeta, p.resonance);
+                else fmt::print("  {:<20} {:9.3g} {:10.4g} {:10.2e} {:10.2e} {:10.2e} {:10.2e} {:10.2e} {:10.2f}\n", p.scheme,
+                                p.dt_s, p.cpu_s, p.peak_normal, p.peak_tangential, p.wear, p.trajectory_l2, p.entry_time_s,
+                                p.newton_per_evaluation);
+            }
+        }
+        fmt::print("speedup_at_1e-4 (Case 1 peak Fn, paper scheme / best): {:.3g}\n", paper / best);
         return 0;
     });
 }

@@ -1,0 +1,161 @@
+#include "hxtube/work_precision.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace hxtube {
+
+namespace {
+
+double now_s() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+const char* scheme_name(Scheme s) { return s == Scheme::rk4_lagged ? "rk4_lagged (paper)" : "rk4_added_mass"; }
+
+// One transient run with the trajectory sampled every `sample_s` (a multiple of every step).
+struct Measured {
+    RunResult run;
+    std::vector<Eigen::Vector2d> samples;
+    double newton_per_evaluation = 0;
+};
+
+Measured measure(const RunSpec& spec, double sample_s) {
+    Measured m;
+    const Tube2Dof sys = make_tube_2dof(spec);
+    const auto every = std::max<std::int64_t>(1, std::llround(sample_s / spec.integration.dt_s));
+    std::int64_t k = 0, newton = 0, evals = 0;
+    m.samples.reserve(static_cast<std::size_t>(spec.integration.duration_s / sample_s) + 2);
+    ImpactMetricsOptions mo;
+    mo.clearance_m = spec.support.clearance_m;
+    mo.roughness_entry_radius_m = spec.support.clearance_m - spec.support.hs() - spec.support.hr();
+    ImpactMetricsObserver metrics(mo);
+    auto observe = [&](const auto& s) {
+        metrics(s);
+        newton += s.ev.support.newton_iterations;
+        ++evals;
+        if (k++ % every == 0) m.samples.push_back(s.x.template head<2>());
+    };
+    m.run.integration = integrate_const(sys, Rk4<Tube2Dof>{}, spec.initial, 0.0, spec.integration.duration_s,
+                                        spec.integration.dt_s, observe);
+    m.run.metrics = metrics.result();
+    m.newton_per_evaluation = static_cast<double>(newton) / static_cast<double>(std::max<std::int64_t>(1, evals));
+    return m;
+}
+
+double rel(double x, double ref) { return std::abs(x - ref) / std::max(std::abs(ref), 1e-300); }
+
+void compare(WorkPrecisionPoint& p, const Measured& m, const Measured& ref) {
+    const ImpactMetrics &a = m.run.metrics, &b = ref.run.metrics;
+    p.peak_normal = rel(a.max_normal_force_N, b.max_normal_force_N);
+    p.peak_tangential = rel(a.max_tangential_force_N, b.max_tangential_force_N);
+    p.wear = rel(a.wear_work_rate_W, b.wear_work_rate_W);
+    if (!a.impacts.empty() && !b.impacts.empty()) {
+        p.entry_time_s = std::abs(a.impacts[0].start_s - b.impacts[0].start_s);
+        p.exit_time_s = std::abs(a.impacts[0].start_s + a.impacts[0].duration_s - b.impacts[0].start_s - b.impacts[0].duration_s);
+    }
+    const std::size_t n = std::min(m.samples.size(), ref.samples.size());
+    double num = 0, scale = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        num += (m.samples[i] - ref.samples[i]).squaredNorm();
+        scale = std::max(scale, ref.samples[i].norm());
+    }
+    p.trajectory_l2 = n ? std::sqrt(num / static_cast<double>(n)) / scale : NAN;
+}
+
+template <class F>
+double min_time(int repeats, F&& f) {
+    double best = INFINITY;
+    for (int r = 0; r < repeats; ++r) {
+        const double t0 = now_s();
+        f();
+        best = std::min(best, now_s() - t0);
+    }
+    return best;
+}
+
+}  // namespace
+
+WorkPrecisionCase work_precision_transient(const std::string& name, const RunSpec& spec0,
+                                           const std::vector<double>& dts, int repeats) {
+    WorkPrecisionCase c;
+    c.name = name;
+    const double coarsest = *std::max_element(dts.begin(), dts.end());
+    c.reference_dt_s = *std::min_element(dts.begin(), dts.end()) / 16;
+    RunSpec spec = spec0;
+    spec.keep_history = false;
+    spec.integration.scheme = Scheme::rk4_added_mass;
+    spec.integration.dt_s = c.reference_dt_s;
+    const Measured ref = measure(spec, coarsest);
+    spec.integration.dt_s = c.reference_dt_s / 2;
+    const Measured ref2 = measure(spec, coarsest);
+    WorkPrecisionPoint self;
+    compare(self, ref, ref2);
+    c.reference_self_change = std::max({self.peak_normal, self.peak_tangential, self.wear});
+    for (Scheme s : {Scheme::rk4_lagged, Scheme::rk4_added_mass})
+        for (double dt : dts) {
+            RunSpec r = spec0;
+            r.keep_history = false;
+            r.integration.scheme = s;
+            r.integration.dt_s = dt;
+            WorkPrecisionPoint p;
+            p.scheme = scheme_name(s);
+            p.dt_s = dt;
+            Measured m;
+            p.cpu_s = min_time(repeats, [&] { m = measure(r, coarsest); });
+            p.force_evaluations = 4 * m.run.integration.steps + 2;
+            p.newton_per_evaluation = m.newton_per_evaluation;
+            if (m.run.ok()) compare(p, m, ref);
+            c.points.push_back(p);
+        }
+    return c;
+}
+
+WorkPrecisionCase work_precision_frequency(const std::string& name, const RunSpec& spec0,
+                                           const FrequencyResponseOptions& o, const std::vector<double>& dts,
+                                           int repeats) {
+    WorkPrecisionCase c;
+    c.name = name;
+    c.reference_dt_s = *std::min_element(dts.begin(), dts.end()) / 8;
+    RunSpec spec = spec0;
+    spec.integration.dt_s = c.reference_dt_s;
+    const FrequencyResponse ref = frequency_response(spec, o);
+    spec.integration.dt_s = c.reference_dt_s / 2;
+    const FrequencyResponse ref2 = frequency_response(spec, o);
+    c.reference_self_change = std::max(rel(ref2.zeta, ref.zeta), rel(ref2.resonant_frequency_Hz, ref.resonant_frequency_Hz));
+    for (Scheme s : {Scheme::rk4_lagged, Scheme::rk4_added_mass})
+        for (double dt : dts) {
+            RunSpec r = spec0;
+            r.integration.scheme = s;
+            r.integration.dt_s = dt;
+            WorkPrecisionPoint p;
+            p.scheme = scheme_name(s);
+            p.dt_s = dt;
+            FrequencyResponse fr;
+            p.cpu_s = min_time(repeats, [&] { fr = frequency_response(r, o); });
+            p.force_evaluations = 4 * fr.steps;
+            p.zeta = rel(fr.zeta, ref.zeta);
+            p.resonance = rel(fr.resonant_frequency_Hz, ref.resonant_frequency_Hz);
+            c.points.push_back(p);
+        }
+    return c;
+}
+
+double cpu_at_error(const WorkPrecisionCase& c, const std::string& scheme, double WorkPrecisionPoint::*error,
+                    double target) {
+    std::vector<const WorkPrecisionPoint*> pts;
+    for (const WorkPrecisionPoint& p : c.points)
+        if (p.scheme == scheme && std::isfinite(p.*error) && p.*error > 0) pts.push_back(&p);
+    std::sort(pts.begin(), pts.end(), [](auto* a, auto* b) { return a->cpu_s < b->cpu_s; });
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+        const double e0 = pts[i]->*error, e1 = pts[i + 1]->*error;
+        if ((e0 - target) * (e1 - target) <= 0 && e0 != e1) {
+            const double w = (std::log(target) - std::log(e0)) / (std::log(e1) - std::log(e0));
+            return std::exp(std::log(pts[i]->cpu_s) + w * (std::log(pts[i + 1]->cpu_s) - std::log(pts[i]->cpu_s)));
+        }
+    }
+    return NAN;
+}
+
+}  // namespace hxtube
