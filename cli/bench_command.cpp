@@ -126,8 +126,9 @@ void register_bench(CLI::App& app) {
         const double paper = cpu_at_error(cases[0], "rk4_lagged (paper)", &WorkPrecisionPoint::peak_normal, 1e-4);
         const double ours = cpu_at_error(cases[0], "rk4_added_mass", &WorkPrecisionPoint::peak_normal, 1e-4);
         const double best = std::isnan(ours) ? paper : (std::isnan(paper) ? ours : std::min(ours, paper));
-        nlohmann::json out{{"speedup_at_1e-4", paper / best}, {"cases", nlohmann::json::array()}};
         auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+        // null when a scheme's curve does not reach 1e-4 within the steps measured.
+        nlohmann::json out{{"speedup_at_1e-4", num(paper / best)}, {"cases", nlohmann::json::array()}};
         for (const WorkPrecisionCase& c : cases) {
             nlohmann::json cj{{"name", c.name}, {"reference_dt_s", c.reference_dt_s},
                               {"reference_self_change", num(c.reference_self_change)}, {"points", nlohmann::json::array()}};

@@ -34,7 +34,9 @@ def main():
         ax.set_title(case["name"])
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=8)
-    fig.suptitle(f"work-precision; speedup at 1e-4 (Case 1): {data['speedup_at_1e-4']:.3g}")
+    sp = data["speedup_at_1e-4"]
+    sp = "not reached by both schemes" if sp is None else f"{sp:.3g}"
+    fig.suptitle(f"work-precision; speedup at 1e-4 (Case 1 peak Fn): {sp}")
     fig.tight_layout()
     fig.savefig(a.out, dpi=130)
     print(a.out)
