@@ -42,10 +42,6 @@ Handle create_group(hid_t parent, const std::string& name) {
             H5Gclose};
 }
 
-Handle open_group(hid_t parent, const std::string& name) {
-    return {check(H5Gopen2(parent, name.c_str(), H5P_DEFAULT), "open group " + name), H5Gclose};
-}
-
 bool exists(hid_t parent, const std::string& name) { return H5Lexists(parent, name.c_str(), H5P_DEFAULT) > 0; }
 
 void write_attribute(hid_t obj, const std::string& name, const std::string& value) {
@@ -125,16 +121,6 @@ void write_column(hid_t parent, const std::string& name, const std::vector<doubl
                                H5P_DEFAULT), "create dataset " + name), H5Dclose);
     if (n > 0) check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write", name);
     write_attribute(ds.get(), "unit", unit);
-}
-
-std::vector<double> read_column(hid_t parent, const std::string& name) {
-    Handle ds(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "open dataset " + name), H5Dclose);
-    Handle space(H5Dget_space(ds.get()), H5Sclose);
-    hsize_t n = 0;
-    H5Sget_simple_extent_dims(space.get(), &n, nullptr);
-    std::vector<double> out(n);
-    if (n > 0) check(H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read", name);
-    return out;
 }
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), partial_(path_ + ".partial") {

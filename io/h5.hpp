@@ -31,7 +31,6 @@ private:
 Handle create_file(const std::string& path);
 Handle open_file_read(const std::string& path);
 Handle create_group(hid_t parent, const std::string& name);
-Handle open_group(hid_t parent, const std::string& name);
 bool exists(hid_t parent, const std::string& name);
 
 void write_attribute(hid_t obj, const std::string& name, const std::string& value);
@@ -44,7 +43,6 @@ std::string read_attribute_text(hid_t obj, const std::string& name);
 // A 1-D double dataset with a "unit" attribute.
 void write_column(hid_t parent, const std::string& name, const std::vector<double>& data,
                   const std::string& unit);
-std::vector<double> read_column(hid_t parent, const std::string& name);
 
 // Writes `path` through `path.partial` and renames on success: a reader never sees half a file.
 class AtomicFile {

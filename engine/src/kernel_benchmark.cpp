@@ -36,19 +36,20 @@ KernelTiming benchmark_kernel(RunSpec spec, int repeats) {
     const double h = 0.5 * spec.integration.dt_s;
     const int inner = 20;
     double best_eval = std::numeric_limits<double>::infinity();
-    double sink = 0, iterations = 0;
+    volatile double sink = 0;  // keeps the evaluations from being optimised away
+    double iterations = 0;
     for (int r = 0; r < repeats; ++r) {
         iterations = 0;
         const auto t0 = std::chrono::steady_clock::now();
         for (int i = 0; i < inner; ++i)
             for (const Point& p : points) {
                 const auto ev = sys.evaluate(p.t, p.x, p.mem, h);
-                sink += ev.dxdt[2];
+                sink = sink + ev.dxdt[2];
                 iterations += ev.support.newton_iterations;
             }
         best_eval = std::min(best_eval, seconds_since(t0) / (inner * static_cast<double>(points.size())));
     }
-    out.ns_per_force_evaluation = best_eval * 1e9 + 0.0 * sink;
+    out.ns_per_force_evaluation = best_eval * 1e9;
     out.mean_newton_iterations = iterations / (inner * static_cast<double>(points.size()));
 
     double best_run = std::numeric_limits<double>::infinity();

@@ -70,9 +70,7 @@ public:
     int modes() const { return static_cast<int>(omega_.size()); }
     int support_count() const { return static_cast<int>(supports_.size()); }
     const Modes& mode_data() const { return modes_; }
-    const Support& support(int i) const { return supports_[static_cast<std::size_t>(i)]; }
-    const FeTubeSpec& spec() const { return spec_; }
-    // Modal state of a nodal displacement field is not needed: runs start from rest.
+    // Runs start from rest (the paper's Case 3 does).
     State rest_state() const { return State::Zero(2 * modes()); }
 
 private:

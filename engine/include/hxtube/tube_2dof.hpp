@@ -43,9 +43,6 @@ public:
 
     static Memory commit(const Evaluation& ev) { return Support::commit(ev.support, ev.dxdt.tail<2>()); }
 
-    const Support& support() const { return support_; }
-    const Tube2DofParams& params() const { return p_; }
-
 private:
     Tube2DofParams p_;
     Support support_;
