@@ -75,6 +75,24 @@ double min_time(int repeats, F&& f) {
     return best;
 }
 
+// Both schemes at every step: `measure(run spec, point)` fills in a point's time and errors.
+template <class Measure>
+void for_each_scheme_and_step(const RunSpec& spec0, const std::vector<double>& dts, WorkPrecisionCase& c,
+                              Measure&& measure_point) {
+    for (Scheme s : {Scheme::rk4_lagged, Scheme::rk4_added_mass})
+        for (double dt : dts) {
+            RunSpec r = spec0;
+            r.keep_history = false;
+            r.integration.scheme = s;
+            r.integration.dt_s = dt;
+            WorkPrecisionPoint p;
+            p.scheme = scheme_name(s);
+            p.dt_s = dt;
+            measure_point(r, p);
+            c.points.push_back(p);
+        }
+}
+
 }  // namespace
 
 WorkPrecisionCase work_precision_transient(const std::string& name, const RunSpec& spec0,
@@ -93,22 +111,13 @@ WorkPrecisionCase work_precision_transient(const std::string& name, const RunSpe
     WorkPrecisionPoint self;
     compare(self, ref, ref2);
     c.reference_self_change = std::max({self.peak_normal, self.peak_tangential, self.wear});
-    for (Scheme s : {Scheme::rk4_lagged, Scheme::rk4_added_mass})
-        for (double dt : dts) {
-            RunSpec r = spec0;
-            r.keep_history = false;
-            r.integration.scheme = s;
-            r.integration.dt_s = dt;
-            WorkPrecisionPoint p;
-            p.scheme = scheme_name(s);
-            p.dt_s = dt;
-            Measured m;
-            p.cpu_s = min_time(repeats, [&] { m = measure(r, coarsest); });
-            p.force_evaluations = 4 * m.run.integration.steps + 2;
-            p.newton_per_evaluation = m.newton_per_evaluation;
-            if (m.run.ok()) compare(p, m, ref);
-            c.points.push_back(p);
-        }
+    for_each_scheme_and_step(spec0, dts, c, [&](const RunSpec& r, WorkPrecisionPoint& p) {
+        Measured m;
+        p.cpu_s = min_time(repeats, [&] { m = measure(r, coarsest); });
+        p.force_evaluations = 4 * m.run.integration.steps + 2;
+        p.newton_per_evaluation = m.newton_per_evaluation;
+        if (m.run.ok()) compare(p, m, ref);
+    });
     return c;
 }
 
@@ -124,21 +133,13 @@ WorkPrecisionCase work_precision_frequency(const std::string& name, const RunSpe
     spec.integration.dt_s = c.reference_dt_s / 2;
     const FrequencyResponse ref2 = frequency_response(spec, o);
     c.reference_self_change = std::max(rel(ref2.zeta, ref.zeta), rel(ref2.resonant_frequency_Hz, ref.resonant_frequency_Hz));
-    for (Scheme s : {Scheme::rk4_lagged, Scheme::rk4_added_mass})
-        for (double dt : dts) {
-            RunSpec r = spec0;
-            r.integration.scheme = s;
-            r.integration.dt_s = dt;
-            WorkPrecisionPoint p;
-            p.scheme = scheme_name(s);
-            p.dt_s = dt;
-            FrequencyResponse fr;
-            p.cpu_s = min_time(repeats, [&] { fr = frequency_response(r, o); });
-            p.force_evaluations = 4 * fr.steps;
-            p.zeta = rel(fr.zeta, ref.zeta);
-            p.resonance = rel(fr.resonant_frequency_Hz, ref.resonant_frequency_Hz);
-            c.points.push_back(p);
-        }
+    for_each_scheme_and_step(spec0, dts, c, [&](const RunSpec& r, WorkPrecisionPoint& p) {
+        FrequencyResponse fr;
+        p.cpu_s = min_time(repeats, [&] { fr = frequency_response(r, o); });
+        p.force_evaluations = 4 * fr.steps;
+        p.zeta = rel(fr.zeta, ref.zeta);
+        p.resonance = rel(fr.resonant_frequency_Hz, ref.resonant_frequency_Hz);
+    });
     return c;
 }
 
