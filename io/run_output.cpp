@@ -82,10 +82,9 @@ void write_run_file(const std::string& path, const RunConfig& cfg, const RunResu
             write_support(g.get(), i < r.support_histories.size() ? &r.support_histories[i] : nullptr, r.support_metrics[i]);
         }
     }
-    if (cfg.spec.fe) {
-        const FeTube tube(*cfg.spec.fe, inertia_scheme(cfg.spec));
+    if (r.modes) {
         h5::Handle g = h5::create_group(file.id(), "modes");
-        const Modes& m = tube.mode_data();
+        const Modes& m = *r.modes;
         std::vector<double> f, plane;
         for (int i = 0; i < m.omega_rad_per_s.size(); ++i) {
             f.push_back(m.omega_rad_per_s[i] / (2 * 3.141592653589793));

@@ -22,11 +22,6 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 
-def f_keys(path):
-    with h5py.File(path, "r") as f:
-        return list(f.keys())
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run")
@@ -38,9 +33,10 @@ def main():
 
     with h5py.File(a.run, "r") as f:
         cfg = json.loads(f.attrs["config_json"])
-        group = f"supports/{a.support}/history" if "supports" in f else "history"
+        fe = "supports" in f
+        group = f"supports/{a.support}/history" if fe else "history"
         h = {k: f[group][k][()] for k in f[group]}
-    s = cfg["supports"][a.support] if "supports" in f_keys(a.run) else cfg["support"]
+    s = cfg["supports"][a.support] if fe else cfg["support"]
     Cr = s["clearance_m"]
     hs = 0.5 * s["length_over_diameter"] * s["hole_diameter_m"] * math.tan(math.radians(s["inclination_deg"]))
     hr = s["roughness_m"]

@@ -139,8 +139,8 @@ FrequencyResponse frequency_response(const RunSpec& base, const FrequencyRespons
         fr.zeta = fr.half_power_low_Hz = fr.half_power_high_Hz = NAN;
         half_power_damping(fr);
     }
-    for (const FrequencyPoint& p : fr.curve)
-        if (!p.steady) fr.zeta_status = fr.zeta_status == "ok" ? "no steady state at some frequency" : fr.zeta_status;
+    const bool all_steady = std::all_of(fr.curve.begin(), fr.curve.end(), [](const FrequencyPoint& p) { return p.steady; });
+    if (!all_steady && fr.zeta_status == "ok") fr.zeta_status = "no steady state at some frequency";
     return fr;
 }
 

@@ -32,6 +32,7 @@ RunResult run_fe(const RunSpec& spec, std::chrono::steady_clock::time_point star
     const FeTube sys(*spec.fe, inertia_scheme(spec));
     std::vector<ImpactMetricsObserver> metrics;
     RunResult out;
+    out.modes = sys.mode_data();
     for (const LooseSupport& s : spec.fe->supports) {
         metrics.emplace_back(metrics_options(spec, s.params));
         if (spec.keep_history) out.support_histories.emplace_back(spec.history_every, step_count(spec) + 1);

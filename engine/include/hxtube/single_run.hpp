@@ -48,6 +48,7 @@ struct RunResult {
     // Every support of a finite-element tube (the first is also in metrics and history).
     std::vector<ImpactMetrics> support_metrics;
     std::vector<History> support_histories;
+    std::optional<Modes> modes;  // of a finite-element tube, as the run used them
     double wall_time_s = 0;
     bool ok() const { return integration.status == StepStatus::ok; }
 };
