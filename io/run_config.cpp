@@ -1,6 +1,8 @@
 #include "run_config.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <fmt/format.h>
 
 namespace hxtube {
@@ -17,17 +19,7 @@ int dof_index(ConfigNode& n, const std::string& key, const std::string& name) {
     n.fail(key, "DOF names among \"x\", \"y\", \"z\", \"rx\", \"ry\", \"rz\"");
 }
 
-// The finite-element tube (docs/FE_TUBE.md); the loose supports and forces are read elsewhere.
-void read_fe_tube(ConfigNode& n, FeTubeSpec& fe) {
-    BeamModel& b = fe.beam;
-    b.length_m = n.number("length_m", b.length_m, positive());
-    b.elements = static_cast<int>(n.integer("elements", b.elements, 1, 2000));
-    b.shear_deformation = n.boolean("shear_deformation", true);
-    b.rotary_inertia = n.boolean("rotary_inertia", true);
-    fe.modes = static_cast<int>(n.integer("modes", fe.modes, 1, kMaxModes));
-    fe.modal_damping = n.number("modal_damping", fe.modal_damping, {0.0, 1.0, false, true});
-    ConfigNode sec = n.object("section");
-    TubeSection& s = b.section;
+void read_section(ConfigNode sec, TubeSection& s) {
     s.outer_diameter_m = sec.number("outer_diameter_m", s.outer_diameter_m, positive());
     s.wall_thickness_m = sec.number("wall_thickness_m", s.wall_thickness_m, {0.0, 0.5 * s.outer_diameter_m, true, false});
     s.E_Pa = sec.number("E_Pa", s.E_Pa, positive());
@@ -37,6 +29,41 @@ void read_fe_tube(ConfigNode& n, FeTubeSpec& fe) {
     s.external_fluid_density_kg_per_m3 = sec.number("external_fluid_density_kg_per_m3", s.external_fluid_density_kg_per_m3, non_negative());
     s.added_mass_coefficient = sec.number("added_mass_coefficient", s.added_mass_coefficient, non_negative());
     sec.finish();
+}
+
+// The 6-DOF tube (docs/MODEL.md): every DOF from a simply supported span, then any DOF's own
+// values; rotations take rotational units.
+void read_tube_6dof(ConfigNode& n, Tube6DofParams& p) {
+    TubeSection section;
+    read_section(n.object("section"), section);
+    const double span = n.number("span_m", 0.6, positive());
+    p = simply_supported_midspan(section, span, n.number("damping_ratio", 0.0, closed(0.0, 1.0)));
+    ConfigNode dofs = n.object("dofs");
+    static const char* names[6] = {"x", "y", "z", "rx", "ry", "rz"};
+    for (std::size_t i = 0; i < 6; ++i) {
+        if (!dofs.has(names[i])) continue;
+        ConfigNode d = dofs.object(names[i]);
+        const bool rot = i >= 3;
+        p.mass[i] = d.number(rot ? "inertia_kg_m2" : "mass_kg", p.mass[i], positive());
+        p.stiffness[i] = d.number(rot ? "stiffness_N_m_per_rad" : "stiffness_N_per_m", p.stiffness[i], non_negative());
+        p.damping[i] = d.number(rot ? "damping_N_m_s_per_rad" : "damping_N_s_per_m", p.damping[i], non_negative());
+        p.held[i] = d.boolean("held", false);
+        if (p.held[i] && (i == 1 || i == 2)) d.fail("held", "false: y and z carry the support");
+        d.finish();
+    }
+    dofs.finish();
+}
+
+// The finite-element tube (docs/FE_TUBE.md); the loose supports and forces are read elsewhere.
+void read_fe_tube(ConfigNode& n, FeTubeSpec& fe) {
+    BeamModel& b = fe.beam;
+    b.length_m = n.number("length_m", b.length_m, positive());
+    b.elements = static_cast<int>(n.integer("elements", b.elements, 1, 2000));
+    b.shear_deformation = n.boolean("shear_deformation", true);
+    b.rotary_inertia = n.boolean("rotary_inertia", true);
+    fe.modes = static_cast<int>(n.integer("modes", fe.modes, 1, kMaxModes));
+    fe.modal_damping = n.number("modal_damping", fe.modal_damping, {0.0, 1.0, false, true});
+    read_section(n.object("section"), b.section);
     for (ConfigNode& c : n.objects("constraints")) {
         std::vector<int> nodes;
         const nlohmann::json* nj = c.raw("nodes");
@@ -66,9 +93,13 @@ void read_fe_tube(ConfigNode& n, FeTubeSpec& fe) {
 
 void read_tube(ConfigNode n, RunSpec& spec) {
     Tube2DofParams& t = spec.tube;
-    if (n.choice("model", "2dof", {"2dof", "fe"}) == "fe") {
+    const std::string model = n.choice("model", "2dof", {"2dof", "6dof", "fe"});
+    if (model == "fe") {
         spec.fe.emplace();
         read_fe_tube(n, *spec.fe);
+    } else if (model == "6dof") {
+        spec.tube6.emplace();
+        read_tube_6dof(n, *spec.tube6);
     } else {
         t.mass_kg = n.number("mass_kg", t.mass_kg, positive());
         t.stiffness_N_per_m = n.number("stiffness_N_per_m", t.stiffness_N_per_m, non_negative());
@@ -86,6 +117,13 @@ void read_friction(ConfigNode n, FrictionParams& f) {
 }
 
 void read_support(ConfigNode n, SupportParams& s) {
+    const std::string type = n.choice("type", "circular", {"circular", "dry_circular", "flat_bar"});
+    s.geometry = type == "flat_bar" ? SupportGeometry::flat_bar : SupportGeometry::circular;
+    s.wet = type == "circular";
+    if (s.geometry == SupportGeometry::flat_bar)
+        s.bar_normal_deg = n.number("bar_normal_deg", s.bar_normal_deg, any_number());
+    else if (n.has("bar_normal_deg"))
+        n.fail("bar_normal_deg", "no \"bar_normal_deg\": it is for \"type\": \"flat_bar\"");
     s.hole_diameter_m = n.number("hole_diameter_m", s.hole_diameter_m, positive());
     s.clearance_m = n.number("clearance_m", s.clearance_m, positive());
     if (s.clearance_m >= s.R()) n.fail("clearance_m", fmt::format("a clearance below the hole radius {:g} m", s.R()));
@@ -170,8 +208,7 @@ void read_fe_supports(const nlohmann::json& doc, nlohmann::json& resolved, RunSp
         LooseSupport s;
         s.node = static_cast<int>(n.integer("node", -1, 0, spec.fe->beam.nodes() - 1));
         if (s.node < 0) n.fail("node", fmt::format("the support's node, 0..{}", spec.fe->beam.nodes() - 1));
-        const bool dry = n.choice("type", "circular", {"circular", "dry_circular"}) == "dry_circular";
-        s.fluid = dry ? FluidParams{0.0, 0.0} : spec.fluid;
+        s.fluid = spec.fluid;
         s.film = spec.film;
         read_support(std::move(n), s.params);
         spec.fe->supports.push_back(s);
@@ -196,9 +233,13 @@ RunConfig parse_run_config(const nlohmann::json& doc) {
     ConfigNode init = root.object("initial");
     s.initial << init.number("y_m", 0.0, any_number()), init.number("z_m", 0.0, any_number()),
         init.number("vy_m_per_s", 0.0, any_number()), init.number("vz_m_per_s", 0.0, any_number());
-    if (s.initial.head<2>().norm() >= s.support.clearance_m)
-        init.fail("y_m", fmt::format("an initial position inside the clearance (|(y, z)| < {:g} m)",
-                                     s.support.clearance_m));
+    const bool bars = s.support.geometry == SupportGeometry::flat_bar;
+    const double angle = s.support.bar_normal_deg * std::numbers::pi / 180.0;
+    const double reach = bars ? std::abs(s.initial[0] * std::cos(angle) + s.initial[1] * std::sin(angle))
+                              : s.initial.head<2>().norm();
+    if (reach >= s.support.clearance_m)
+        init.fail("y_m", fmt::format("an initial position inside the clearance ({} < {:g} m)",
+                                     bars ? "distance along the bars' normal" : "|(y, z)|", s.support.clearance_m));
     init.finish();
 
     read_excitation(root.objects("excitation"), s);
@@ -215,7 +256,9 @@ RunConfig parse_run_config(const nlohmann::json& doc) {
     // Fixed-step RK4 is unstable beyond w dt = 2.8; contact must be resolved well inside that.
     // The 2-DOF tube on its contact spring is the stiffest oscillator the step must follow.
     if (!s.fe) {
-        const double w = std::sqrt((s.tube.stiffness_N_per_m + s.support.K_N_per_m) / s.tube.mass_kg);
+        const double k = s.tube6 ? std::max(s.tube6->stiffness[1], s.tube6->stiffness[2]) : s.tube.stiffness_N_per_m;
+        const double m = s.tube6 ? std::min(s.tube6->mass[1], s.tube6->mass[2]) : s.tube.mass_kg;
+        const double w = std::sqrt((k + s.support.K_N_per_m) / m);
         if (w * s.integration.dt_s > kMaxContactPhasePerStep)
             integ.fail("dt_s", fmt::format("a step resolving the contact oscillation: sqrt((k + K)/m) dt <= {} "
                                            "(dt <= {:.3g} s here)", kMaxContactPhasePerStep, kMaxContactPhasePerStep / w));

@@ -259,6 +259,15 @@ SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir) {
             plan.points.push_back(std::move(p));
         }
     }
+    // Both analyses drive the paper's 2-DOF tube (a stepped sine on its one mode; eq. 23's
+    // diametral motion).
+    for (const auto& [name, on] : {std::pair{"frequency_response", plan.analyses.frequency_response.has_value()},
+                                   std::pair{"model_ratio", plan.analyses.model_ratio.has_value()}})
+        for (const SweepPoint& p : plan.points)
+            if (on && (p.spec.fe || p.spec.tube6))
+                throw ConfigError(std::string("/analyses/") + name,
+                                  fmt::format("config error at /analyses/{}: point {} has tube.model \"{}\"; this analysis "
+                                              "runs the 2-DOF tube (tube.model \"2dof\")", name, p.id, p.spec.fe ? "fe" : "6dof"));
     if (plan.analyses.model_ratio)
         for (const SweepPoint& p : plan.points)
             if (!is_diametral(p.spec))

@@ -37,18 +37,32 @@ TEST_CASE("stick-slip friction switches on the static limit and the velocity ban
     FrictionParams p;
     const double mu = 0.4, Fn = 100.0;
     SUBCASE("inside the band, a holdable force sticks") {
-        const FrictionForce f = stick_slip_friction(p, mu, Fn, 1e-6, 25.0);
+        const FrictionForce f = stick_slip_friction(p, mu, Fn, {1e-6, 0.0}, {25.0, 0.0});
         CHECK(f.stick);
-        CHECK(f.F == 25.0);
+        CHECK(f.F[0] == 25.0);
     }
     SUBCASE("inside the band, beyond mu_s |Fn|, it slips against the applied force") {
-        const FrictionForce f = stick_slip_friction(p, mu, Fn, -1e-6, 55.0);
+        const FrictionForce f = stick_slip_friction(p, mu, Fn, {-1e-6, 0.0}, {55.0, 0.0});
         CHECK_FALSE(f.stick);
-        CHECK(f.F == doctest::Approx(40.0));
+        CHECK(f.F[0] == 40.0);
     }
     SUBCASE("outside the band it is Coulomb against the slip velocity") {
-        CHECK(stick_slip_friction(p, mu, Fn, 0.1, 1.0).F == doctest::Approx(-40.0));
-        CHECK(stick_slip_friction(p, mu, Fn, -0.1, 1.0).F == doctest::Approx(40.0));
+        CHECK(stick_slip_friction(p, mu, Fn, {0.1, 0.0}, {1.0, 0.0}).F[0] == -40.0);
+        CHECK(stick_slip_friction(p, mu, Fn, {-0.1, 0.0}, {1.0, 0.0}).F[0] == 40.0);
+    }
+    SUBCASE("with axial slip the kinetic force opposes the 2-D slip velocity, magnitude mu |Fn|") {
+        const FrictionForce f = stick_slip_friction(p, mu, Fn, {0.03, -0.04}, {0.0, 0.0});
+        CHECK_FALSE(f.stick);
+        CHECK(f.F.norm() == doctest::Approx(40.0));
+        CHECK(f.F[0] == doctest::Approx(-24.0));
+        CHECK(f.F[1] == doctest::Approx(32.0));
+    }
+    SUBCASE("sticking is decided on the 2-D holding force, not per component") {
+        // Each component (30 N) is within mu |Fn| = 40 N, their resultant (42.4 N) is not.
+        const FrictionForce f = stick_slip_friction(p, mu, Fn, {1e-6, 1e-6}, {30.0, 30.0});
+        CHECK_FALSE(f.stick);
+        CHECK(f.F.norm() == doctest::Approx(40.0));
+        CHECK(f.F[0] == doctest::Approx(f.F[1]));
     }
 }
 

@@ -77,7 +77,7 @@ AssembledBeam assemble(const BeamModel& m) {
             K(i, i) += kk; K(j, j) += kk; K(i, j) -= kk; K(j, i) -= kk;
             M(i, i) += 2 * mm; M(j, j) += 2 * mm; M(i, j) += mm; M(j, i) += mm;
         };
-        add2(0, E * A / L, s.mass_per_length() * L / 6);
+        add2(0, E * A / L, s.wall_mass_per_length() * L / 6);
         add2(3, G * J / L, s.density_kg_per_m3 * J * L / 6);
         // x-y plane: (v, rz); x-z plane: (w, ry) with ry = -dw/dx.
         const int xy[4] = {a + 1, a + 5, b + 1, b + 5}, xz[4] = {a + 2, a + 4, b + 2, b + 4};

@@ -11,19 +11,21 @@ double roughness_blend(double h, double hs, double hr) {
     return 0.5 + 0.5 * (2.0 - std::abs(g)) * g;
 }
 
-double impact_angle_friction(const FrictionParams& p, double vn, double vt) {
+double impact_angle_friction(const FrictionParams& p, double vn, double slip_speed) {
     // An onset without approach (vn <= 0: grazing, or pulled on by suction) has theta_i = 90 deg.
     if (vn <= 0) return p.mu0;
-    const double theta_deg = std::atan2(std::abs(vt), vn) * 180.0 / std::numbers::pi;
+    const double theta_deg = std::atan2(std::abs(slip_speed), vn) * 180.0 / std::numbers::pi;
     return p.mu0 * std::min(theta_deg / p.full_angle_deg, 1.0);
 }
 
-FrictionForce stick_slip_friction(const FrictionParams& p, double mu_k, double Fn_abs, double v_slip,
-                                  double f_stick) {
+FrictionForce stick_slip_friction(const FrictionParams& p, double mu_k, double Fn_abs,
+                                  const Eigen::Vector2d& v_slip, const Eigen::Vector2d& f_stick) {
     const double kinetic = mu_k * Fn_abs;
-    if (std::abs(v_slip) >= p.stick_velocity_m_per_s) return {v_slip > 0 ? -kinetic : kinetic, false};
-    if (std::abs(f_stick) <= p.static_over_kinetic * kinetic) return {f_stick, true};
-    return {f_stick > 0 ? kinetic : -kinetic, false};
+    const double speed = v_slip.norm();
+    if (speed >= p.stick_velocity_m_per_s) return {-kinetic * (v_slip / speed), false};
+    const double hold = f_stick.norm();
+    if (hold <= p.static_over_kinetic * kinetic) return {f_stick, true};
+    return {kinetic * (f_stick / hold), false};
 }
 
 }  // namespace hxtube

@@ -12,7 +12,7 @@ void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
     // two wall balances agree to rounding and the label flickers with no force change.
     const bool contact = s.zone != Zone::fluid && s.Fn_contact < 0;
     const double Fc = contact ? -s.Fn_contact : 0.0;
-    const double wear = contact ? std::abs(s.Fn_contact) * std::abs(s.vt) : 0.0;
+    const double wear = contact ? std::abs(s.Fn_contact) * s.v_slip : 0.0;
     if (std::isnan(t_first_)) t_first_ = t;
     m_.max_normal_force_N = std::max(m_.max_normal_force_N, -s.Fn);
     m_.max_tangential_force_N = std::max(m_.max_tangential_force_N, std::abs(s.Ft));

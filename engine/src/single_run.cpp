@@ -12,6 +12,10 @@ Tube2Dof make_tube_2dof(const RunSpec& spec) {
     return Tube2Dof(spec.tube, Support(spec.support, spec.fluid, spec.film, inertia_scheme(spec)), spec.excitation);
 }
 
+Tube6Dof make_tube_6dof(const RunSpec& spec) {
+    return Tube6Dof(*spec.tube6, Support(spec.support, spec.fluid, spec.film, inertia_scheme(spec)), spec.excitation);
+}
+
 namespace {
 
 ImpactMetricsOptions metrics_options(const RunSpec& spec, const SupportParams& s) {
@@ -53,24 +57,41 @@ RunResult run_fe(const RunSpec& spec, std::chrono::steady_clock::time_point star
     return out;
 }
 
+// A tube with one support whose node is the state's (2-DOF, 6-DOF); `node` maps the state to
+// the support node's (y, z, vy, vz).
+template <class System, class NodeOf>
+RunResult run_lumped(const System& sys, const typename System::State& x0, const RunSpec& spec, NodeOf node) {
+    ImpactMetricsObserver metrics(metrics_options(spec, spec.support));
+    RunResult out;
+    if (spec.keep_history) out.history.emplace(spec.history_every, step_count(spec) + 1);
+    auto observe = [&](const auto& sample) {
+        metrics(sample);
+        if (out.history) {
+            const Eigen::Vector4d u = node(sample.x);
+            out.history->record(sample.t, u.template head<2>(), u.template tail<2>(), sample.ev.support);
+        }
+    };
+    out.integration = integrate_const(sys, Rk4<System>{}, x0, 0.0, spec.integration.duration_s,
+                                      spec.integration.dt_s, observe);
+    out.metrics = metrics.result();
+    return out;
+}
+
 }  // namespace
 
 RunResult run_single(const RunSpec& spec) {
     const auto start = std::chrono::steady_clock::now();
     if (spec.fe) return run_fe(spec, start);
-    const Tube2Dof sys = make_tube_2dof(spec);
-    ImpactMetricsObserver metrics(metrics_options(spec, spec.support));
-
     RunResult out;
-    const auto steps = step_count(spec);
-    if (spec.keep_history) out.history.emplace(spec.history_every, steps + 1);
-    auto observe = [&](const auto& sample) {
-        metrics(sample);
-        if (out.history) (*out.history)(sample);
-    };
-    out.integration = integrate_const(sys, Rk4<Tube2Dof>{}, spec.initial, 0.0,
-                                      spec.integration.duration_s, spec.integration.dt_s, observe);
-    out.metrics = metrics.result();
+    if (spec.tube6) {
+        out = run_lumped(make_tube_6dof(spec), Tube6Dof::state_from_yz(spec.initial), spec,
+                         [](const Tube6Dof::State& x) -> Eigen::Vector4d {
+                             return {x[1], x[2], x[7], x[8]};
+                         });
+    } else {
+        out = run_lumped(make_tube_2dof(spec), spec.initial, spec,
+                         [](const Tube2Dof::State& x) -> Eigen::Vector4d { return x; });
+    }
     out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return out;
 }

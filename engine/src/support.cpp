@@ -1,7 +1,9 @@
 #include "hxtube/support.hpp"
 
+#include <Eigen/LU>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "hxtube/contact.hpp"
 
@@ -19,7 +21,11 @@ Support::Support(const SupportParams& s, const FluidParams& f, const FilmParams&
       film_scale_(film.model == FilmModel::short_length_modified
                       ? fmod_factor(s.length_over_diameter, film.fmod)
                       : 1.0),
-      hs_(s.hs()), hr_(s.hr()), max_suction_(s.max_suction_N()) {
+      hs_(s.hs()), hr_(s.hr()), max_suction_(s.max_suction_N()),
+      has_film_(s.wet && s.geometry == SupportGeometry::circular &&
+                (f.density_kg_per_m3 > 0 || f.viscosity_Pa_s > 0)),
+      bar_normal_(std::cos(s.bar_normal_deg * std::numbers::pi / 180.0),
+                  std::sin(s.bar_normal_deg * std::numbers::pi / 180.0)) {
     // The wall balance to 1e-9 N: far below any force of interest, far above rounding of K Xw.
     newton_.residual_tol = 1e-9;
 }
@@ -30,26 +36,102 @@ FilmForce Support::film(double e, double vn, double vt) const {
     return F;
 }
 
+namespace {
+
+// The friction w that stops the contact point, A + B w = 0. A direction in which the tube
+// cannot move (no mobility: the 2-DOF tube's axis, a held DOF) needs none.
+Eigen::Vector2d holding_force(const Eigen::Matrix2d& B, const Eigen::Vector2d& A) {
+    const bool circ = B(0, 0) > 0, axial = B(1, 1) > 0;
+    if (circ && axial && B.determinant() > 1e-12 * B(0, 0) * B(1, 1)) return -(B.inverse() * A);
+    Eigen::Vector2d w = Eigen::Vector2d::Zero();
+    if (circ) w[0] = -A[0] / B(0, 0);
+    if (axial) w[1] = -A[1] / B(1, 1);
+    return w;
+}
+
+}  // namespace
+
+Support::Friction Support::friction(const Eigen::Vector2d& n, const Eigen::Vector2d& t,
+                                    const Eigen::Vector2d& slip, const TubeResponse& r,
+                                    const FilmForce& F, double Fn, double alt, double mu_k,
+                                    double blend) const {
+    // Generalised coordinates (y, z | x, rx, ry, rz) of the support node. Friction acts at the
+    // contact point, r n from the axis: per newton along t it pushes the centre along t and
+    // twists the tube by r about X; per newton along X it pushes the tube axially and bends it
+    // by (r nz, -r ny) about (Y, Z). The slip velocity is G^T u'.
+    using Vec6 = Eigen::Matrix<double, 6, 1>;
+    Eigen::Matrix<double, 6, 6> C = Eigen::Matrix<double, 6, 6>::Zero();
+    Vec6 a0 = Vec6::Zero();
+    C.topLeftCorner<2, 2>() = r.mobility;
+    a0.head<2>() = r.a_free;
+    if (r.extra) {
+        C.topRightCorner<2, 4>() = r.extra->cross;
+        C.bottomLeftCorner<4, 2>() = r.extra->cross.transpose();
+        C.bottomRightCorner<4, 4>() = r.extra->mobility;
+        a0.tail<4>() = r.extra->a_free;
+    }
+    const double rt = s_.tube_radius();
+    Vec6 N, T;
+    N << n, 0, 0, 0, 0;
+    T << t, 0, 0, 0, 0;
+    Eigen::Matrix<double, 6, 2> G;
+    G.col(0) << t, 0, rt, 0, 0;
+    G.col(1) << 0, 0, 1, 0, rt * n.y(), -rt * n.x();
+    const Vec6 CN = C * N, CT = C * T;
+
+    // The tangential film force, phi0 + phi w, once the friction w is applied: the exact
+    // scheme solves its added mass with the tube's response, the lagged one does not.
+    double phi0;
+    Eigen::RowVector2d phi = Eigen::RowVector2d::Zero();
+    if (scheme_ == InertiaScheme::lagged) {
+        phi0 = F.tangential(alt);
+    } else {
+        const double D = 1.0 + F.Mt * T.dot(CT);
+        phi0 = (F.Ft0 - F.Mt * (a0.dot(T) + T.dot(CN) * Fn)) / D;
+        phi = -F.Mt / D * (CT.transpose() * G);
+    }
+    if (blend <= 0) return {phi0, 0.0, Eigen::Vector4d::Zero(), false};
+    // Slip acceleration A + B w.
+    const Eigen::Matrix<double, 2, 6> GtC = G.transpose() * C;
+    const Eigen::Vector2d A = G.transpose() * a0 + GtC * N * Fn + GtC * T * phi0;
+    const Eigen::Matrix2d B = GtC * G + (GtC * T) * phi;
+    const FrictionForce fr =
+        stick_slip_friction(s_.friction, mu_k, std::abs(Fn), slip, holding_force(B, A) / blend);
+    const Eigen::Vector2d w = blend * fr.F;
+    return {phi0 + phi.dot(w) + w[0], w[1], G.bottomRows<4>() * w, fr.stick};
+}
+
 SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v,
                               const TubeResponse& r, const SupportMemory& mem, double h) const {
     SupportEval out;
-    const double e = x.norm();
-    // At e = 0 the film is isotropic (eq. 18), so any normal is right.
-    const Eigen::Vector2d n = e > 0 ? Eigen::Vector2d(x / e) : Eigen::Vector2d(1, 0);
+    // n: from the support's centre toward the wall the tube is nearer to; e: the distance along it.
+    double e;
+    Eigen::Vector2d n;
+    if (s_.geometry == SupportGeometry::flat_bar) {
+        const double d = x.dot(bar_normal_);
+        e = std::abs(d);
+        n = d >= 0 ? bar_normal_ : Eigen::Vector2d(-bar_normal_);
+    } else {
+        e = x.norm();
+        // At e = 0 the film is isotropic (eq. 18), so any normal is right.
+        n = e > 0 ? Eigen::Vector2d(x / e) : Eigen::Vector2d(1, 0);
+    }
     const Eigen::Vector2d t(-n.y(), n.x());
     const double vn = v.dot(n), vt = v.dot(t);
+    // The surface's velocity at the contact point: circumferential (with the spin about X) and
+    // axial (with the rocking about Y and Z).
+    Eigen::Vector2d slip(vt, 0.0);
+    if (r.extra) {
+        const Eigen::Vector4d& u = r.extra->v;
+        const double rt = s_.tube_radius();
+        slip += Eigen::Vector2d(rt * u[1], u[0] + rt * (u[2] * n.y() - u[3] * n.x()));
+    }
     const double a0n = r.a_free.dot(n), a0t = r.a_free.dot(t);
     const double Cnn = n.dot(r.mobility * n), Cnt = n.dot(r.mobility * t);
     const double Ctn = t.dot(r.mobility * n), Ctt = t.dot(r.mobility * t);
     const bool lagged = scheme_ == InertiaScheme::lagged;
     const double aln = mem.a_lag.dot(n), alt = mem.a_lag.dot(t);
     const double Cr = s_.clearance_m, K = s_.K_N_per_m, beta = s_.beta_s_per_m;
-
-    // Tangential film force once the normal force is known; `friction` is p Fctt.
-    auto tangential = [&](const FilmForce& F, double Fn, double friction) {
-        if (lagged) return F.tangential(alt) + friction;
-        return (F.Ft0 + friction - F.Mt * (a0t + Ctn * Fn)) / (1.0 + F.Mt * Ctt);
-    };
 
     // Fluid zone: normal and tangential film forces for a trial wall deflection, the wall rates
     // by backward differences from the accepted memory (the paper's section 4.1).
@@ -59,7 +141,7 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
         const double Xw_ddot = h > 0 ? (Xw_dot - mem.Xw_film_dot) / h : 0.0;
         const double ee = e - Xw;
         const FilmForce F = film(ee, vn - Xw_dot, vt);
-        double Fn;
+        double Fn, Ft;
         if (lagged) {
             Fn = F.normal(aln - Xw_ddot);
         } else {
@@ -75,27 +157,35 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
         // the iteration when a violent motion deflects the wall past the centre, and the
         // residual's jump there would pass for a root.
         if (Fn > max_suction_) Fn = max_suction_;
-        return {Fn, tangential(F, Fn, 0.0), Xw_dot};
-    };
-    Trial last{};
-    double last_Xw = std::numeric_limits<double>::quiet_NaN();
-    auto residual = [&](double Xw) {
-        last = fluid_trial(Xw);
-        last_Xw = Xw;
-        return K * Xw + 1.5 * beta * K * std::abs(Xw) * last.Xw_dot + last.Fn;
+        Ft = lagged ? F.tangential(alt) : (F.Ft0 - F.Mt * (a0t + Ctn * Fn)) / (1.0 + F.Mt * Ctt);
+        return {Fn, Ft, Xw_dot};
     };
 
-    const double lo = e - Cr * (1.0 - kClosure), hi = e + Cr * (1.0 - kClosure);
-    double guess = h > 0 ? mem.Xw_film + mem.Xw_film_dot * h : mem.Xw_film;
-    if (!(guess > lo && guess < hi)) guess = e;  // effective centre at the hole centre
-    const WallSolve ws = solve_wall_deflection(residual, guess, lo, hi, newton_);
+    // Without a film nothing deflects the wall: the balance K Xw (1 + 1.5 beta Xw') = 0 has the
+    // root Xw = 0, which the iteration would find to 1e-9 N / K.
+    WallSolve ws{0.0, 0, true};
+    Trial film_balance{0.0, 0.0, 0.0};
+    if (has_film_) {
+        Trial last{};
+        double last_Xw = std::numeric_limits<double>::quiet_NaN();
+        auto residual = [&](double Xw) {
+            last = fluid_trial(Xw);
+            last_Xw = Xw;
+            return K * Xw + 1.5 * beta * K * std::abs(Xw) * last.Xw_dot + last.Fn;
+        };
+        const double lo = e - Cr * (1.0 - kClosure), hi = e + Cr * (1.0 - kClosure);
+        double guess = h > 0 ? mem.Xw_film + mem.Xw_film_dot * h : mem.Xw_film;
+        if (!(guess > lo && guess < hi)) guess = e;  // effective centre at the hole centre
+        ws = solve_wall_deflection(residual, guess, lo, hi, newton_);
+        film_balance = last_Xw == ws.Xw ? last : fluid_trial(ws.Xw);
+    }
     out.newton_iterations = ws.iterations;
     out.ok = ws.converged;
 
     const double hs = hs_, hr = hr_;
     const double Xw_contact = e - Cr + hr + hs;  // eq. (14)
-    const Trial film_balance = last_Xw == ws.Xw ? last : fluid_trial(ws.Xw);
     out.e = e; out.vn = vn; out.vt = vt;
+    out.v_slip = slip.norm();
     out.Xw_film = ws.Xw; out.Xw_film_dot = film_balance.Xw_dot;
     out.hx = Cr - e + ws.Xw;
     // The asperities engage when they would push the wall further than the film does, i.e. when
@@ -112,24 +202,14 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
         out.Xw = Xw_contact; out.Xw_dot = vn;
         out.Fn = out.Fn_contact = hunt_crossley(K, beta, Xw_contact, vn);
         out.blend = roughness_blend(gap, hs, hr);
-        out.mu_k = mem.in_contact ? mem.mu_k : impact_angle_friction(s_.friction, vn, vt);
+        out.mu_k = mem.in_contact ? mem.mu_k : impact_angle_friction(s_.friction, vn, out.v_slip);
         // With the wall riding on the asperities the film thickness stays hr + hs and its
         // squeeze rate is zero; only the tangential film force remains.
         const bool frozen = s_.contact_tangential_film == ContactTangentialFilm::paper_frozen &&
                             out.zone == Zone::full_contact;
-        const FilmForce F = film(frozen ? Cr - hs : Cr - hr - hs, 0.0, vt);
-        if (out.blend > 0) {
-            // The friction that makes the tangential acceleration vanish.
-            const double Ft_hold = Ctt > 0 ? -(a0t + Ctn * out.Fn) / Ctt
-                                           : std::numeric_limits<double>::infinity();
-            const double film_hold = lagged ? F.tangential(alt) : F.Ft0;
-            const FrictionForce fr = stick_slip_friction(s_.friction, out.mu_k, std::abs(out.Fn), vt,
-                                                         (Ft_hold - film_hold) / out.blend);
-            out.stick = fr.stick;
-            out.Ft = tangential(F, out.Fn, out.blend * fr.F);
-        } else {
-            out.Ft = tangential(F, out.Fn, 0.0);
-        }
+        const FilmForce F = has_film_ ? film(frozen ? Cr - hs : Cr - hr - hs, 0.0, vt) : FilmForce{};
+        const Friction fr = friction(n, t, slip, r, F, out.Fn, alt, out.mu_k, out.blend);
+        out.Ft = fr.Ft; out.Fa = fr.Fa; out.F_extra = fr.F_extra; out.stick = fr.stick;
     }
     out.F = out.Fn * n + out.Ft * t;
     return out;

@@ -30,6 +30,8 @@ struct TubeSection {
     double shear_coefficient() const;  // Cowper's kappa for a hollow circle
     // Translating mass per length: wall, fluid inside, hydrodynamic mass outside.
     double mass_per_length() const;
+    // Along the axis only the wall moves: the fluids slip past it.
+    double wall_mass_per_length() const { return density_kg_per_m3 * area(); }
 };
 
 // DOF order per node: 0 x, 1 y, 2 z, 3 rx, 4 ry, 5 rz.

@@ -1,4 +1,4 @@
-// Observer: a decimated time history of a 2-DOF run, column by column, in memory. Capacity is
+// Observer: a decimated time history of one support, column by column, in memory. Capacity is
 // reserved up front so the step loop does not allocate.
 #pragma once
 
@@ -17,19 +17,14 @@ struct HistoryColumn {
 
 class History {
 public:
-    static constexpr std::array<HistoryColumn, 14> columns{{
+    static constexpr std::array<HistoryColumn, 16> columns{{
         {"t", "s"}, {"y", "m"}, {"z", "m"}, {"vy", "m/s"}, {"vz", "m/s"}, {"Xw", "m"},
         {"zone", "0 fluid, 1 transition, 2 full contact"}, {"stick", "1 sticking"},
-        {"Fn", "N"}, {"Ft", "N"}, {"Fy", "N"}, {"Fz", "N"}, {"vt", "m/s"}, {"hx", "m"}}};
+        {"Fn", "N"}, {"Ft", "N"}, {"Fy", "N"}, {"Fz", "N"}, {"vt", "m/s"}, {"hx", "m"},
+        {"Fa", "N"}, {"v_slip", "m/s"}}};
 
     History(std::int64_t every, std::int64_t expected_samples) : every_(every < 1 ? 1 : every) {
         for (auto& c : data_) c.reserve(static_cast<std::size_t>(expected_samples / every_ + 2));
-    }
-
-    // The 2-DOF tube: its state is the support node's.
-    template <class SampleT>
-    void operator()(const SampleT& sm) {
-        record(sm.t, sm.x.template head<2>(), sm.x.template tail<2>(), sm.ev.support);
     }
 
     // One support: the node's position and velocity relative to the hole centre.
@@ -37,7 +32,8 @@ public:
         if (count_++ % every_ != 0) return;
         const std::array<double, columns.size()> row{
             t, x[0], x[1], v[0], v[1], s.Xw, static_cast<double>(s.zone),
-            s.stick ? 1.0 : 0.0, s.Fn, s.Ft, s.F[0], s.F[1], s.vt, s.hx};
+            s.stick ? 1.0 : 0.0, s.Fn, s.Ft, s.F[0], s.F[1], s.vt, s.hx,
+            s.Fa, s.v_slip};
         for (std::size_t i = 0; i < row.size(); ++i) data_[i].push_back(row[i]);
     }
 

@@ -25,6 +25,11 @@ enum class ContactTangentialFilm { continuous, paper_frozen };
 // lets go, so the whole friction force appears in one step.
 enum class ContactZoneGap { film, geometric };
 
+// The support's shape. A circular drilled hole confines the tube in every direction; a pair of
+// flat bars (anti-vibration bars) at +-Cr from the centred tube confines it along one normal
+// only. The paper computes no squeeze film for non-circular supports, so flat bars are dry.
+enum class SupportGeometry { circular, flat_bar };
+
 struct FmodCoefficients {
     double b = 0.0037;  // eq. (24), linear coefficient of L/D
     double c = 0.43;    // eq. (24), quadratic coefficient of L/D
@@ -50,7 +55,12 @@ struct SupportParams {
     FrictionParams friction;
     ContactTangentialFilm contact_tangential_film = ContactTangentialFilm::continuous;
     ContactZoneGap contact_zone_gap = ContactZoneGap::film;
+    SupportGeometry geometry = SupportGeometry::circular;
+    bool wet = true;                    // false: no squeeze film (contact and friction only)
+    double bar_normal_deg = 0.0;        // flat bars: their normal's angle from Y toward Z
 
+    // For flat bars D is read as the tube diameter plus 2 Cr, so R() - Cr is the tube radius for
+    // every geometry.
     double R() const { return 0.5 * hole_diameter_m; }
     double L() const { return length_over_diameter * hole_diameter_m; }
     double tube_radius() const { return R() - clearance_m; }

@@ -12,6 +12,7 @@
 #include "hxtube/integrate.hpp"
 #include "hxtube/parameters.hpp"
 #include "hxtube/tube_2dof.hpp"
+#include "hxtube/tube_6dof.hpp"
 
 namespace hxtube {
 
@@ -28,6 +29,7 @@ struct IntegrationParams {
 
 struct RunSpec {
     Tube2DofParams tube;
+    std::optional<Tube6DofParams> tube6;  // set: the 6-DOF tube of eq. (21) instead of `tube`
     std::optional<FeTubeSpec> fe;  // set: the finite-element tube with its own supports and forces
     SupportParams support;
     FluidParams fluid;
@@ -54,6 +56,7 @@ struct RunResult {
 };
 
 Tube2Dof make_tube_2dof(const RunSpec& spec);
+Tube6Dof make_tube_6dof(const RunSpec& spec);
 InertiaScheme inertia_scheme(const RunSpec& spec);
 
 RunResult run_single(const RunSpec& spec);

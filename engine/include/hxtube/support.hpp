@@ -12,11 +12,23 @@ namespace hxtube {
 
 enum class Zone : int { fluid = 0, transition = 1, full_contact = 2 };
 
+// The support node's other degrees of freedom, in the order x, rx, ry, rz: what friction at the
+// contact point needs from a tube that has them (6-DOF, finite elements). Generalised forces
+// on them are (Fx, Mx, My, Mz).
+struct NodeExtraDofs {
+    Eigen::Vector4d v = Eigen::Vector4d::Zero();       // vx (m/s), wx, wy, wz (rad/s)
+    Eigen::Vector4d a_free = Eigen::Vector4d::Zero();  // their accelerations without the support
+    Eigen::Matrix4d mobility = Eigen::Matrix4d::Zero();          // their response to (Fx, Mx, My, Mz)
+    Eigen::Matrix<double, 2, 4> cross = Eigen::Matrix<double, 2, 4>::Zero();  // (y, z) response to them
+};
+
 // How the tube's acceleration at the support responds to the support force: a = a_free + C F.
-// For the 2-DOF tube C = I/m; for a modal model C sums the support node's mode shapes.
+// For the 2-DOF tube C = I/m; for a modal model C sums the support node's mode shapes. `extra`
+// is null for a tube that only moves in Y and Z: friction then acts at the tube's centre.
 struct TubeResponse {
     Eigen::Vector2d a_free = Eigen::Vector2d::Zero();
     Eigen::Matrix2d mobility = Eigen::Matrix2d::Zero();
+    const NodeExtraDofs* extra = nullptr;
 };
 
 // The fluid inertia either enters exactly (solved with the tube's response) or, as in the
@@ -45,6 +57,9 @@ struct SupportEval {
     Eigen::Vector2d F = Eigen::Vector2d::Zero();  // force on the tube, global (y, z), N
     double Fn = 0, Ft = 0;      // along n (outward; > 0 is suction) and t, N
     double Fn_contact = 0;      // solid part of the normal force, N
+    double Fa = 0;              // axial friction force, N (tubes with an x DOF)
+    Eigen::Vector4d F_extra = Eigen::Vector4d::Zero();  // (Fx N, Mx, My, Mz N m) on the extra DOF
+    double v_slip = 0;          // speed of the tube's surface over the support at the contact, m/s
     double Xw = 0, Xw_dot = 0;  // wall deflection, m, and rate, m/s
     double Xw_film = 0, Xw_film_dot = 0;  // eq. (9) deflection and rate
     double hx = 0;              // film thickness of the eq. (9) balance, Cr - e + Xw_film, m
@@ -73,6 +88,10 @@ public:
 
 private:
     FilmForce film(double e, double vn, double vt) const;
+    struct Friction { double Ft, Fa; Eigen::Vector4d F_extra; bool stick; };
+    Friction friction(const Eigen::Vector2d& n, const Eigen::Vector2d& t, const Eigen::Vector2d& v,
+                      const TubeResponse& r, const FilmForce& F, double Fn, double alt, double mu_k,
+                      double blend) const;
 
     SupportParams s_;
     FluidParams fluid_;
@@ -80,6 +99,8 @@ private:
     FilmGeometry geom_;
     InertiaScheme scheme_;
     double film_scale_, hs_, hr_, max_suction_;
+    bool has_film_;             // false: the film force is zero and the wall balance is Xw = 0
+    Eigen::Vector2d bar_normal_;
     WallSolverOptions newton_;
 };
 

@@ -1,0 +1,52 @@
+// The paper's 6-DOF test tube, eq. (21): one mass-damper-spring per DOF (x, y, z, rx, ry, rz) of
+// the support node, the squeeze film on Y and Z only, friction at the contact point on all six.
+// A System like Tube2Dof; with x, rx, ry and rz held it is Tube2Dof to the last bit.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+
+#include "hxtube/beam_fe.hpp"
+#include "hxtube/excitation.hpp"
+#include "hxtube/support.hpp"
+
+namespace hxtube {
+
+// Per DOF, in the order x, y, z, rx, ry, rz: mass (kg, or kg m^2 for a rotation), stiffness
+// (N/m, N m/rad) and damping (N s/m, N m s/rad). A held DOF stays at rest.
+struct Tube6DofParams {
+    std::array<double, 6> mass{}, stiffness{}, damping{};
+    std::array<bool, 6> held{};
+};
+
+// The support at the middle of a simply supported span (docs/MODEL.md, "6-DOF tube"): each DOF
+// is the first mode of the span that moves it, normalised to unit amplitude there. `zeta` is
+// the damping ratio of every DOF (the paper's "additional constant damping factor").
+Tube6DofParams simply_supported_midspan(const TubeSection& section, double span_m, double zeta);
+
+class Tube6Dof {
+public:
+    using State = Eigen::Matrix<double, 12, 1>;  // u (x, y, z, rx, ry, rz), then u'
+    using Memory = SupportMemory;
+    struct Evaluation {
+        State dxdt;
+        SupportEval support;
+        bool ok() const { return support.ok; }
+    };
+
+    Tube6Dof(const Tube6DofParams& p, Support support, Excitation excitation);
+
+    Evaluation evaluate(double t, const State& x, const Memory& mem, double h) const;
+    static Memory commit(const Evaluation& ev) {
+        return Support::commit(ev.support, ev.dxdt.segment<2>(7));
+    }
+    static State state_from_yz(const Eigen::Vector4d& yz_state);
+
+private:
+    Tube6DofParams p_;
+    std::array<double, 6> inv_mass_{};  // 0 at held DOF
+    Support support_;
+    Excitation excitation_;
+};
+
+}  // namespace hxtube
