@@ -1,4 +1,4 @@
-// `hxtube run CONFIG`: one tube, one support; a run file and a summary.
+// `hxtube run CONFIG`: one tube and its supports; a run file and a summary.
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
@@ -28,6 +28,16 @@ void print_human(const nlohmann::json& s, const std::string& out) {
     fmt::print("sliding reversals            {}\n", s["sliding_reversal_count"].get<long>());
     fmt::print("contact time fraction        {}\n", num("contact_time_fraction"));
     fmt::print("wear work rate               {} W\n", num("wear_work_rate_W"));
+    if (s.contains("supports") && s["supports"].size() > 1) {
+        fmt::print("per support (the lines above are support 0's):\n{:>8} {:>14} {:>9} {:>14} {:>14}\n", "support", "peak Fn (N)",
+                   "contacts", "contact frac.", "wear (W)");
+        for (std::size_t i = 0; i < s["supports"].size(); ++i) {
+            const nlohmann::json& m = s["supports"][i];
+            fmt::print("{:>8} {:>14.4g} {:>9} {:>14.4g} {:>14.4g}\n", i, m["max_normal_force_N"].get<double>(),
+                       m["contact_count"].get<long>(), m["contact_time_fraction"].get<double>(),
+                       m["wear_work_rate_W"].get<double>());
+        }
+    }
     fmt::print("steps                        {} in {} s\n", s["steps"].get<long>(), num("wall_time_s"));
     fmt::print("written                      {}\n", out);
 }

@@ -48,7 +48,11 @@ const nlohmann::json* ConfigNode::lookup(const std::string& key) {
 
 bool ConfigNode::has(const std::string& key) const { return source_ && source_->contains(key); }
 
-const nlohmann::json* ConfigNode::raw(const std::string& key) { return lookup(key); }
+const nlohmann::json* ConfigNode::raw(const std::string& key) {
+    const nlohmann::json* v = lookup(key);
+    if (v) (*resolved_)[key] = *v;  // resolved as given; the caller checks it
+    return v;
+}
 
 double ConfigNode::number(const std::string& key, double fallback, const Range& r) {
     const nlohmann::json* v = lookup(key);

@@ -272,6 +272,16 @@ RunConfig parse_run_config(const nlohmann::json& doc) {
     ConfigNode output = root.object("output");
     s.keep_history = output.boolean("history", true);
     s.history_every = output.integer("history_every", 10, 1, 1'000'000'000);
+    if (const nlohmann::json* nodes = output.raw("node_histories")) {
+        const std::string expected = s.fe ? fmt::format("a list of node indices 0..{}", s.fe->beam.nodes() - 1)
+                                          : std::string("no \"node_histories\": only the fe tube has nodes");
+        if (!s.fe || !nodes->is_array()) output.fail("node_histories", expected);
+        for (const auto& v : *nodes) {
+            if (!v.is_number_integer() || v.get<int>() < 0 || v.get<int>() >= s.fe->beam.nodes())
+                output.fail("node_histories", expected);
+            s.fe->history_nodes.push_back(v.get<int>());
+        }
+    }
     output.finish();
     root.finish();
     return out;

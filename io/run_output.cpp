@@ -82,6 +82,15 @@ void write_run_file(const std::string& path, const RunConfig& cfg, const RunResu
             write_support(g.get(), i < r.support_histories.size() ? &r.support_histories[i] : nullptr, r.support_metrics[i]);
         }
     }
+    if (!r.node_histories.empty()) {
+        h5::Handle all = h5::create_group(file.id(), "nodes");
+        for (const NodeHistory& n : r.node_histories) {
+            h5::Handle g = h5::create_group(all.get(), std::to_string(n.node()));
+            for (std::size_t i = 0; i < NodeHistory::columns.size(); ++i)
+                h5::write_column(g.get(), std::string(NodeHistory::columns[i].name), n.column(i),
+                                 std::string(NodeHistory::columns[i].unit));
+        }
+    }
     if (r.modes) {
         h5::Handle g = h5::create_group(file.id(), "modes");
         const Modes& m = *r.modes;

@@ -198,3 +198,66 @@ TEST_CASE("multi-span sweep: one /supports row per loose support, with its node"
     CHECK(t.numbers[node][2] == 30);
     for (std::size_t r = 0; r < t.rows; ++r) CHECK(t.numbers[wear][r] >= 0);
 }
+
+TEST_CASE("fe tube: friction on every DOF of the support node dissipates exactly mu_k |Fn| |v_slip|") {
+    // Ends pinned and held axially and in torsion, so the interior nodes slide, twist and rock;
+    // a dry, elastic support (beta = 0) off the middle. Once the drive stops, the tube's modal
+    // energy plus the contact spring's loses only what friction at the contact point's slip
+    // velocity takes: a wrong lever arm or sign in any moment would show here.
+    FeTubeSpec fe;
+    fe.beam = tube(0.6, 20, false, true);
+    fe.beam.constraints.clear();
+    for (int n : {0, 20})
+        for (int d : {0, 1, 2, 3}) fe.beam.constraints.push_back({n, d});
+    fe.modes = 30;
+    LooseSupport s;
+    s.node = 7;
+    s.params.wet = false;
+    s.params.beta_s_per_m = 0.0;
+    fe.supports = {s};
+    Harmonic y, z;
+    y.direction = 0; y.amplitude_N = 300.0; y.waveform = Harmonic::Waveform::cosine; y.frequency_Hz = 100; y.duration_s = 1e-3;
+    z.direction = 1; z.amplitude_N = -600.0; z.frequency_Hz = 400; z.duration_s = 1e-3;
+    fe.forces = {{5, y}, {5, z}};
+    const FeTube sys(fe, InertiaScheme::exact_added_mass);
+    const auto& w = sys.mode_data().omega_rad_per_s;
+    const int nm = sys.modes();
+    const double K = s.params.K_N_per_m, t_free = 1.1e-3, dt = 2.5e-7;
+    double E_start = 0, E_end = 0, friction_work = 0, last_loss = 0, sliding_time = 0;
+    bool have = false;
+    integrate_const(sys, Rk4<FeTube>{}, sys.rest_state(), 0.0, 6e-3, dt, [&](const auto& sm) {
+        const SupportEval& ev = sm.ev.support[0];
+        const auto q = sm.x.head(nm), qd = sm.x.tail(nm);
+        const double spring = ev.zone != Zone::fluid ? 0.5 * K * ev.Xw * ev.Xw : 0.0;
+        const double E = 0.5 * qd.squaredNorm() + 0.5 * (w.array().square() * q.array().square()).sum() + spring;
+        const double loss = ev.zone != Zone::fluid && !ev.stick ? ev.blend * ev.mu_k * std::abs(ev.Fn) * ev.v_slip : 0.0;
+        if (sm.t < t_free) return;
+        if (!have) { E_start = E; have = true; }
+        else friction_work += 0.5 * (loss + last_loss) * dt;
+        if (loss > 0) sliding_time += dt;
+        E_end = E;
+        last_loss = loss;
+    });
+    REQUIRE(sliding_time > 1e-4);
+    CHECK(friction_work > 0.05 * E_start);
+    CHECK(E_start - E_end == doctest::Approx(friction_work).epsilon(0.02));
+}
+
+TEST_CASE("node histories: a support node's recorded y and z are the support's, flat bars and all") {
+    const RunConfig c = parse_run_config(read_json_file(test::source_path("configs/avb_span.json")));
+    RunSpec s = c.spec;
+    s.integration.duration_s = 0.02;
+    s.fe->history_nodes = {10, 30};
+    const RunResult r = run_single(s);
+    REQUIRE(r.ok());
+    REQUIRE(r.node_histories.size() == 2);
+    for (std::size_t i = 0; i < 2; ++i) {
+        CHECK(r.node_histories[i].node() == s.fe->supports[i].node);
+        CHECK(r.node_histories[i].column(2) == r.support_histories[i].column(1));  // y
+        CHECK(r.node_histories[i].column(3) == r.support_histories[i].column(2));  // z
+    }
+    CHECK(r.support_metrics[1].contact_count > 0);  // the flat bars are hit
+    nlohmann::json j = read_json_file(test::source_path("configs/case1.json"));
+    j["output"]["node_histories"] = {1};
+    CHECK_THROWS_AS(parse_run_config(j), ConfigError);
+}

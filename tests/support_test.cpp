@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "hxtube/single_run.hpp"
@@ -134,5 +135,36 @@ TEST_CASE("stick-slip: a tangential pull below mu_s |Fn| sticks, above it slides
                 CHECK(std::abs(tr.Ft[i]) == doctest::Approx(0.4 * std::abs(tr.Fn[i])).epsilon(1e-9));
         }
         CHECK(vmax > 1e-2);
+    }
+}
+
+TEST_CASE("flat bars: contact only along their normal, and the same physics for any bar angle") {
+    RunSpec spec = test::case1();
+    spec.support.geometry = SupportGeometry::flat_bar;
+    spec.support.wet = false;
+    spec.integration.duration_s = 0.01;
+    SUBCASE("motion along the bars never touches them") {
+        spec.initial << 0.0, 0.15e-3, 0.0, 1.0;  // 1.9 mm amplitude along Z, bars normal to Y
+        const Trace tr = trace(spec);
+        for (std::size_t i = 0; i < tr.t.size(); ++i) {
+            CHECK(tr.zone[i] == 0);
+            CHECK(tr.Fn[i] == 0.0);
+        }
+    }
+    SUBCASE("rotating bars and motion together changes nothing but rounding") {
+        spec.initial << 0.0, 0.0, 0.3, 0.2;
+        const Trace a = trace(spec);
+        const double angle = 30.0, c = std::cos(angle * std::numbers::pi / 180), s = std::sin(angle * std::numbers::pi / 180);
+        spec.support.bar_normal_deg = angle;
+        spec.initial << 0.0, 0.0, c * 0.3 - s * 0.2, s * 0.3 + c * 0.2;
+        const Trace b = trace(spec);
+        int contact = 0;
+        for (std::size_t i = 0; i < a.t.size(); ++i) {
+            CHECK(a.zone[i] == b.zone[i]);
+            CHECK(b.Fn[i] == doctest::Approx(a.Fn[i]).epsilon(1e-6).scale(1.0));
+            CHECK(b.Ft[i] == doctest::Approx(a.Ft[i]).epsilon(1e-6).scale(1.0));
+            contact += a.zone[i] != 0;
+        }
+        CHECK(contact > 100);
     }
 }

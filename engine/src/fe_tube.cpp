@@ -15,19 +15,24 @@ FeTube::FeTube(const FeTubeSpec& spec, InertiaScheme scheme) : spec_(spec) {
     const int nm = static_cast<int>(modes_.omega_rad_per_s.size());
     omega_ = modes_.omega_rad_per_s;
     two_zeta_omega_ = 2.0 * spec.modal_damping * omega_;
-    auto rows = [&](int node) {
-        if (node < 0 || node >= spec.beam.nodes()) throw std::invalid_argument("node " + std::to_string(node) + " is not on the tube");
-        Row2 r(2, nm);
-        r.row(0) = modes_.shape.row(6 * node + 1);
-        r.row(1) = modes_.shape.row(6 * node + 2);
-        return r;
-    };
+    for (int node : spec.history_nodes) node_rows(node);  // checks the node
     for (const LooseSupport& s : spec.supports) {
         supports_.emplace_back(s.params, s.fluid, s.film, scheme);
-        support_rows_.push_back(rows(s.node));
-        support_mobility_.push_back(support_rows_.back() * support_rows_.back().transpose());
+        const Row6 all = node_rows(s.node);
+        support_rows_.push_back(all.middleRows<2>(1));
+        const Row2& R = support_rows_.back();
+        support_mobility_.push_back(R * R.transpose());
+        Row4 E(4, nm);
+        E << all.row(0), all.bottomRows<3>();
+        if (E.isZero(0.0)) support_extra_.emplace_back();
+        else support_extra_.push_back(ExtraRows{E, E * E.transpose(), R * E.transpose()});
     }
-    for (const NodalForce& f : spec.forces) force_rows_.push_back(rows(f.node).row(f.harmonic.direction));
+    for (const NodalForce& f : spec.forces) force_rows_.push_back(node_rows(f.node).row(1 + f.harmonic.direction));
+}
+
+FeTube::Row6 FeTube::node_rows(int node) const {
+    if (node < 0 || node >= spec_.beam.nodes()) throw std::invalid_argument("node " + std::to_string(node) + " is not on the tube");
+    return modes_.shape.middleRows<6>(6 * node);
 }
 
 FeTube::Evaluation FeTube::evaluate(double t, const State& x, const Memory& mem, double h) const {
@@ -47,9 +52,19 @@ FeTube::Evaluation FeTube::evaluate(double t, const State& x, const Memory& mem,
         const Row2& R = support_rows_[s];
         ev.node_x[s] = R * q;
         ev.node_v[s] = R * qd;
-        TubeResponse r{R * qdd, support_mobility_[s]};
+        TubeResponse r{R * qdd, support_mobility_[s], nullptr};
+        NodeExtraDofs extra;
+        const std::optional<ExtraRows>& E = support_extra_[s];
+        if (E) {
+            extra.v = E->rows * qd;
+            extra.a_free = E->rows * qdd;
+            extra.mobility = E->mobility;
+            extra.cross = E->cross;
+            r.extra = &extra;
+        }
         ev.support[s] = supports_[s].evaluate(ev.node_x[s], ev.node_v[s], r, mem.support[s], h);
         qdd += R.transpose() * ev.support[s].F;
+        if (E) qdd += E->rows.transpose() * ev.support[s].F_extra;
     }
     ev.dxdt << qd, qdd;
     return ev;

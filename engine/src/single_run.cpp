@@ -41,7 +41,10 @@ RunResult run_fe(const RunSpec& spec, std::chrono::steady_clock::time_point star
         metrics.emplace_back(metrics_options(spec, s.params));
         if (spec.keep_history) out.support_histories.emplace_back(spec.history_every, step_count(spec) + 1);
     }
+    if (spec.keep_history)
+        for (int node : spec.fe->history_nodes) out.node_histories.emplace_back(sys, node, spec.history_every, step_count(spec) + 1);
     auto observe = [&](const auto& sm) {
+        for (NodeHistory& h : out.node_histories) h.record(sm.t, sm.x.head(sys.modes()));
         for (int i = 0; i < sys.support_count(); ++i) {
             const auto k = static_cast<std::size_t>(i);
             metrics[k].observe(sm.t, sm.dt, sm.ev.support[k]);

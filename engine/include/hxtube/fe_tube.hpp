@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "hxtube/beam_fe.hpp"
@@ -36,6 +37,7 @@ struct FeTubeSpec {
     double modal_damping = 0.0;  // damping ratio of every mode
     std::vector<LooseSupport> supports;
     std::vector<NodalForce> forces;
+    std::vector<int> history_nodes;  // nodes whose six displacements the run records
 };
 
 class FeTube {
@@ -73,14 +75,27 @@ public:
     // Runs start from rest (the paper's Case 3 does).
     State rest_state() const { return State::Zero(2 * modes()); }
 
+    using Row6 = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxModes>;
+    // A node's (x, y, z, rx, ry, rz) rows of the mode shapes: its displacements are Row6 * q.
+    Row6 node_rows(int node) const;
+
 private:
     using Row2 = Eigen::Matrix<double, 2, Eigen::Dynamic, 0, 2, kMaxModes>;
+    using Row4 = Eigen::Matrix<double, 4, Eigen::Dynamic, 0, 4, kMaxModes>;
+    // What friction at a support moves besides y and z: its node's (x, rx, ry, rz) rows, their
+    // mobility and their coupling to (y, z); absent when all four are held.
+    struct ExtraRows {
+        Row4 rows;
+        Eigen::Matrix4d mobility;
+        Eigen::Matrix<double, 2, 4> cross;
+    };
     FeTubeSpec spec_;
     Modes modes_;
     Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxModes, 1> omega_, two_zeta_omega_;
     std::vector<Support> supports_;
     std::vector<Row2> support_rows_;   // (y, z) rows of the mode shapes at each support node
     std::vector<Eigen::Matrix2d> support_mobility_;
+    std::vector<std::optional<ExtraRows>> support_extra_;
     std::vector<Eigen::Matrix<double, 1, Eigen::Dynamic, 1, 1, kMaxModes>> force_rows_;
 };
 

@@ -10,6 +10,7 @@
 #include "hxtube/history.hpp"
 #include "hxtube/impact_metrics.hpp"
 #include "hxtube/integrate.hpp"
+#include "hxtube/node_history.hpp"
 #include "hxtube/parameters.hpp"
 #include "hxtube/tube_2dof.hpp"
 #include "hxtube/tube_6dof.hpp"
@@ -50,6 +51,7 @@ struct RunResult {
     // Every support of a finite-element tube (the first is also in metrics and history).
     std::vector<ImpactMetrics> support_metrics;
     std::vector<History> support_histories;
+    std::vector<NodeHistory> node_histories;  // the nodes FeTubeSpec::history_nodes asks for
     std::optional<Modes> modes;  // of a finite-element tube, as the run used them
     double wall_time_s = 0;
     bool ok() const { return integration.status == StepStatus::ok; }

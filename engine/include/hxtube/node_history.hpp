@@ -1,0 +1,43 @@
+// Observer: decimated displacement histories of chosen nodes of a finite-element tube, from the
+// modal coordinates (u = Phi_node q). Capacity is reserved up front.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "hxtube/fe_tube.hpp"
+#include "hxtube/history.hpp"
+
+namespace hxtube {
+
+class NodeHistory {
+public:
+    static constexpr std::array<HistoryColumn, 7> columns{{
+        {"t", "s"}, {"x", "m"}, {"y", "m"}, {"z", "m"}, {"rx", "rad"}, {"ry", "rad"}, {"rz", "rad"}}};
+
+    NodeHistory(const FeTube& tube, int node, std::int64_t every, std::int64_t expected_samples)
+        : node_(node), rows_(tube.node_rows(node)), every_(every < 1 ? 1 : every) {
+        for (auto& c : data_) c.reserve(static_cast<std::size_t>(expected_samples / every_ + 2));
+    }
+
+    template <class Modal>
+    void record(double t, const Modal& q) {
+        if (count_++ % every_ != 0) return;
+        const Eigen::Matrix<double, 6, 1> u = rows_ * q;
+        data_[0].push_back(t);
+        for (int i = 0; i < 6; ++i) data_[static_cast<std::size_t>(i + 1)].push_back(u[i]);
+    }
+
+    int node() const { return node_; }
+    const std::vector<double>& column(std::size_t i) const { return data_[i]; }
+    std::size_t size() const { return data_[0].size(); }
+
+private:
+    int node_;
+    FeTube::Row6 rows_;
+    std::int64_t every_, count_ = 0;
+    std::array<std::vector<double>, columns.size()> data_;
+};
+
+}  // namespace hxtube
