@@ -9,7 +9,29 @@ namespace hxtube {
 namespace {
 nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
-void transient(const SweepPoint& p, PointResult& out, std::string& failure) {
+// The metrics that get an error estimate, as their columns are named.
+struct EstimatedMetric {
+    const char* column;
+    double ImpactMetrics::*value;
+};
+constexpr EstimatedMetric kEstimated[] = {
+    {"max_normal_force_N", &ImpactMetrics::max_normal_force_N},
+    {"max_tangential_force_N", &ImpactMetrics::max_tangential_force_N},
+    {"wear_work_rate_W", &ImpactMetrics::wear_work_rate_W},
+    {"contact_time_fraction", &ImpactMetrics::contact_time_fraction}};
+
+// Richardson's estimate for a first-order scheme (both RK4 schemes are, docs/PERFORMANCE.md):
+// the error of m(dt) is m(dt) - m(0) ~ 2 (m(dt) - m(dt/2)).
+void error_estimate(const SweepPoint& p, const ImpactMetrics& coarse, PointResult& out) {
+    RunSpec fine = p.spec;
+    fine.integration.dt_s *= 0.5;
+    const RunResult r = run_single(fine);
+    for (const EstimatedMetric& e : kEstimated)
+        out.row[std::string(e.column) + "_error"] =
+            number(r.ok() ? 2.0 * std::abs(coarse.*e.value - r.metrics.*e.value) : NAN);
+}
+
+void transient(const SweepPoint& p, bool estimate, PointResult& out, std::string& failure) {
     const RunResult r = run_single(p.spec);
     const ImpactMetrics& m = r.metrics;
     nlohmann::json& row = out.row;
@@ -38,6 +60,7 @@ void transient(const SweepPoint& p, PointResult& out, std::string& failure) {
                                 {"rms_impact_force_N", number(s.impacts.empty() ? NAN : s.rms_impact_force_N)}});
     }
     if (!r.ok()) failure = std::string("transient: ") + describe(r.integration.status);
+    else if (estimate) error_estimate(p, m, out);
 }
 
 void frequency(const SweepPoint& p, const FrequencyResponseOptions& o, PointResult& out, std::string& failure) {
@@ -73,7 +96,7 @@ PointResult run_point(const SweepPlan& plan, const SweepPoint& p) {
     for (std::size_t i = 0; i < plan.params.size(); ++i) out.row[plan.params[i].name] = number(p.params[i]);
     std::string failure;
     try {
-        if (plan.analyses.transient) transient(p, out, failure);
+        if (plan.analyses.transient) transient(p, plan.analyses.transient_error_estimate, out, failure);
         if (plan.analyses.frequency_response && failure.empty())
             frequency(p, *plan.analyses.frequency_response, out, failure);
         if (plan.analyses.model_ratio && failure.empty()) ratio(p, *plan.analyses.model_ratio, out, failure);

@@ -114,6 +114,7 @@ std::string unit_from_key(const std::string& key) {
 std::vector<std::string> Analyses::names() const {
     std::vector<std::string> n;
     if (transient) n.push_back("transient");
+    if (transient && transient_error_estimate) n.push_back("transient_error_estimate");
     if (frequency_response) n.push_back("frequency_response");
     if (model_ratio) n.push_back("model_ratio");
     return n;
@@ -186,7 +187,9 @@ SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir) {
     ConfigNode an = root.object("analyses");
     if (an.has("transient")) {
         plan.analyses.transient = true;
-        an.object("transient").finish();
+        ConfigNode t = an.object("transient");
+        plan.analyses.transient_error_estimate = t.boolean("error_estimate", false);
+        t.finish();
     }
     if (an.has("frequency_response")) plan.analyses.frequency_response = read_frequency_response(an.object("frequency_response"), base);
     if (an.has("model_ratio")) {

@@ -29,6 +29,8 @@ struct SweepPoint {
 
 struct Analyses {
     bool transient = false;
+    // Each transient point again at dt/2; the key metrics get an error estimate beside them.
+    bool transient_error_estimate = false;
     std::optional<FrequencyResponseOptions> frequency_response;
     std::optional<ModelRatioOptions> model_ratio;
     std::vector<std::string> names() const;

@@ -16,6 +16,7 @@
 
 #include "config_reader.hpp"
 #include "h5.hpp"
+#include "point_runner.hpp"
 #include "results_file.hpp"
 #include "sweep_config.hpp"
 #include "test_support.hpp"
@@ -258,4 +259,32 @@ TEST_CASE("query: filters, selects, sorts; bad columns and expressions exit 2") 
     CHECK(sh(binary() + " query " + out + " --where \"mu0 >> \" 2>/dev/null") == 2);
     CHECK(sh(binary() + " query " + out + " --select nope 2>/dev/null") == 2);
     CHECK(sh(binary() + " query " + out + " --describe > /dev/null") == 0);
+}
+
+TEST_CASE("error estimates: 2 |m(dt) - m(dt/2)| tracks the true error of Case 1's metrics") {
+    json j;
+    j["base_config"] = test::source_path("configs/case1.json");
+    j["axes"] = {{{"path", "/integration/dt_s"}, {"values", {4e-6, 1e-6, 1.25e-7}}}};
+    j["analyses"] = {{"transient", {{"error_estimate", true}}}};
+    const SweepPlan plan = parse_sweep_config(j, ".");
+    std::vector<json> rows;
+    for (const SweepPoint& p : plan.points) rows.push_back(run_point(plan, p).row);
+    const json& ref = rows.back();  // the finest point is the reference
+    auto truth = [&](std::size_t i, const char* metric) {
+        return std::abs(rows[i][metric].get<double>() - ref[metric].get<double>());
+    };
+    // The peak force converges smoothly at first order: the estimate is the error within 2x, and
+    // the reference's own is under a fifth of the errors checked.
+    for (std::size_t i = 0; i < 2; ++i) {
+        const double e = rows[i]["max_normal_force_N_error"].get<double>(), t = truth(i, "max_normal_force_N");
+        CAPTURE(i);
+        CHECK(e > t / 2);
+        CHECK(e < t * 2);
+        CHECK(ref["max_normal_force_N_error"].get<double>() < 0.2 * t);
+    }
+    // The wear work rate jitters by ~1e-3 relative below dt = 1e-6 (stepped-over zone switches,
+    // docs/PERFORMANCE.md); at 4 us its first-order error dominates and the estimate holds.
+    const double e = rows[0]["wear_work_rate_W_error"].get<double>(), t = truth(0, "wear_work_rate_W");
+    CHECK(e > t / 3);
+    CHECK(e < t * 3);
 }
