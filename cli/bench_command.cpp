@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "hxtube/kernel_benchmark.hpp"
+#include "hxtube/skip_benchmark.hpp"
 #include "hxtube/work_precision.hpp"
 #include "config_reader.hpp"
 #include "run_config.hpp"
@@ -92,6 +93,32 @@ void register_bench(CLI::App& app) {
         for (const auto& r : rows)
             fmt::print("  {:5}  {:7.1f}  {:6.2f}x\n", r["modes"].get<int>(), r["ns_per_step"].get<double>(),
                        r["ns_per_step"].get<double>() / ref);
+        return 0;
+    });
+
+    // Each skip's speed-up and its effect on the results.
+    struct SkipArgs { bool json = false; int repeats = 5; bool quick = false; };
+    auto sk = std::make_shared<SkipArgs>();
+    CLI::App* sks = bench->add_subcommand("skips", "speed-up and effect of each piece of work a run leaves out");
+    sks->add_option("--repeats", sk->repeats, "timings per variant; the minimum is reported")->check(CLI::Range(1, 1000));
+    sks->add_flag("--json", sk->json, "print one JSON object");
+    sks->add_flag("--quick", sk->quick, "shorter runs (a smoke run)");
+    add_command(sks, [sk] {
+        const std::vector<SkipMeasurement> ms = benchmark_skips(sk->repeats, sk->quick);
+        if (sk->json) {
+            nlohmann::json j = nlohmann::json::array();
+            for (const SkipMeasurement& m : ms)
+                j.push_back({{"skip", m.name}, {"case", m.case_name}, {"cpu_with_skip_s", m.cpu_with_skip_s},
+                             {"cpu_without_skip_s", m.cpu_without_skip_s},
+                             {"speedup", m.cpu_without_skip_s / m.cpu_with_skip_s}, {"effect", m.effect},
+                             {"effect_measure", m.effect_measure}});
+            std::cout << j.dump() << '\n';
+            return 0;
+        }
+        for (const SkipMeasurement& m : ms)
+            fmt::print("{}\n  on {}: {:.4g} s with, {:.4g} s without: {:.2f}x; effect {:.3g} ({})\n", m.name, m.case_name,
+                       m.cpu_with_skip_s, m.cpu_without_skip_s, m.cpu_without_skip_s / m.cpu_with_skip_s, m.effect,
+                       m.effect_measure);
         return 0;
     });
 

@@ -168,3 +168,19 @@ TEST_CASE("flat bars: contact only along their normal, and the same physics for 
         CHECK(contact > 100);
     }
 }
+
+TEST_CASE("skipping the wall Newton without a film changes the forces by under 1e-6 N") {
+    RunSpec with = test::case1();
+    with.support.wet = false;
+    with.keep_history = true;
+    with.history_every = 1;
+    RunSpec without = with;
+    without.skips.dry_wall_balance = false;
+    const RunResult a = run_single(with), b = run_single(without);
+    REQUIRE(a.history->size() == b.history->size());
+    double d = 0;
+    for (std::size_t i = 0; i < a.history->size(); ++i) d = std::max(d, std::abs(a.history->column(8)[i] - b.history->column(8)[i]));
+    CHECK(d < 1e-6);
+    CHECK(a.metrics.contact_count == b.metrics.contact_count);
+    CHECK(a.metrics.contact_count > 0);
+}

@@ -5,7 +5,7 @@
 
 namespace hxtube {
 
-FeTube::FeTube(const FeTubeSpec& spec, InertiaScheme scheme) : spec_(spec) {
+FeTube::FeTube(const FeTubeSpec& spec, InertiaScheme scheme, SupportSkips skips) : spec_(spec) {
     if (spec.modes < 1 || spec.modes > kMaxModes)
         throw std::invalid_argument("modes must be 1.." + std::to_string(kMaxModes));
     if (static_cast<int>(spec.supports.size()) > kMaxSupports)
@@ -17,7 +17,7 @@ FeTube::FeTube(const FeTubeSpec& spec, InertiaScheme scheme) : spec_(spec) {
     two_zeta_omega_ = 2.0 * spec.modal_damping * omega_;
     for (int node : spec.history_nodes) node_rows(node);  // checks the node
     for (const LooseSupport& s : spec.supports) {
-        supports_.emplace_back(s.params, s.fluid, s.film, scheme);
+        supports_.emplace_back(s.params, s.fluid, s.film, scheme, skips);
         const Row6 all = node_rows(s.node);
         support_rows_.push_back(all.middleRows<2>(1));
         const Row2& R = support_rows_.back();

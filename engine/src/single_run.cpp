@@ -9,11 +9,11 @@ InertiaScheme inertia_scheme(const RunSpec& spec) {
 }
 
 Tube2Dof make_tube_2dof(const RunSpec& spec) {
-    return Tube2Dof(spec.tube, Support(spec.support, spec.fluid, spec.film, inertia_scheme(spec)), spec.excitation);
+    return Tube2Dof(spec.tube, Support(spec.support, spec.fluid, spec.film, inertia_scheme(spec), spec.skips), spec.excitation);
 }
 
 Tube6Dof make_tube_6dof(const RunSpec& spec) {
-    return Tube6Dof(*spec.tube6, Support(spec.support, spec.fluid, spec.film, inertia_scheme(spec)), spec.excitation);
+    return Tube6Dof(*spec.tube6, Support(spec.support, spec.fluid, spec.film, inertia_scheme(spec), spec.skips), spec.excitation);
 }
 
 namespace {
@@ -33,7 +33,7 @@ std::int64_t step_count(const RunSpec& spec) {
 }
 
 RunResult run_fe(const RunSpec& spec, std::chrono::steady_clock::time_point start) {
-    const FeTube sys(*spec.fe, inertia_scheme(spec));
+    const FeTube sys(*spec.fe, inertia_scheme(spec), spec.skips);
     std::vector<ImpactMetricsObserver> metrics;
     RunResult out;
     out.modes = sys.mode_data();

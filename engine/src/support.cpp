@@ -16,18 +16,18 @@ constexpr double kClosure = 1e-12;
 }  // namespace
 
 Support::Support(const SupportParams& s, const FluidParams& f, const FilmParams& film,
-                 InertiaScheme scheme)
-    : s_(s), fluid_(f), film_(film), geom_{s.R(), s.clearance_m, s.L()}, scheme_(scheme),
+                 InertiaScheme scheme, SupportSkips skips)
+    : s_(s), fluid_(s.wet && s.geometry == SupportGeometry::circular ? f : FluidParams{0.0, 0.0}), film_(film), geom_{s.R(), s.clearance_m, s.L()}, scheme_(scheme),
       film_scale_(film.model == FilmModel::short_length_modified
                       ? fmod_factor(s.length_over_diameter, film.fmod)
                       : 1.0),
       hs_(s.hs()), hr_(s.hr()), max_suction_(s.max_suction_N()),
-      has_film_(s.wet && s.geometry == SupportGeometry::circular &&
-                (f.density_kg_per_m3 > 0 || f.viscosity_Pa_s > 0)),
+      has_film_(fluid_.density_kg_per_m3 > 0 || fluid_.viscosity_Pa_s > 0),
       bar_normal_(std::cos(s.bar_normal_deg * std::numbers::pi / 180.0),
                   std::sin(s.bar_normal_deg * std::numbers::pi / 180.0)) {
     // The wall balance to 1e-9 N: far below any force of interest, far above rounding of K Xw.
     newton_.residual_tol = 1e-9;
+    solve_wall_ = has_film_ || !skips.dry_wall_balance;
 }
 
 FilmForce Support::film(double e, double vn, double vt) const {
@@ -165,7 +165,7 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
     // root Xw = 0, which the iteration would find to 1e-9 N / K.
     WallSolve ws{0.0, 0, true};
     Trial film_balance{0.0, 0.0, 0.0};
-    if (has_film_) {
+    if (solve_wall_) {
         Trial last{};
         double last_Xw = std::numeric_limits<double>::quiet_NaN();
         auto residual = [&](double Xw) {

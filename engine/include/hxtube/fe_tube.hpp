@@ -64,7 +64,7 @@ public:
     };
 
     // Builds the modes (throws std::invalid_argument on a bad model).
-    FeTube(const FeTubeSpec& spec, InertiaScheme scheme);
+    FeTube(const FeTubeSpec& spec, InertiaScheme scheme, SupportSkips skips = {});
 
     Evaluation evaluate(double t, const State& x, const Memory& mem, double h) const;
     Memory commit(const Evaluation& ev) const;

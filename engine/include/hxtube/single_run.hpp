@@ -42,6 +42,7 @@ struct RunSpec {
     double reversal_min_eccentricity = 0.5;
     bool keep_history = true;
     std::int64_t history_every = 10;
+    SupportSkips skips;  // on; off only to measure them (`hxtube bench skips`)
 };
 
 struct RunResult {

@@ -31,6 +31,12 @@ struct TubeResponse {
     const NodeExtraDofs* extra = nullptr;
 };
 
+// Work the support can leave out without changing its result (each measured by
+// `hxtube bench skips`, docs/PERFORMANCE.md); off only to measure them.
+struct SupportSkips {
+    bool dry_wall_balance = true;   // no film: Xw = 0 without a Newton iteration
+};
+
 // The fluid inertia either enters exactly (solved with the tube's response) or, as in the
 // paper's eq. (20), from the previous step's acceleration.
 enum class InertiaScheme { exact_added_mass, lagged };
@@ -75,7 +81,7 @@ struct SupportEval {
 class Support {
 public:
     Support(const SupportParams& s, const FluidParams& f, const FilmParams& film,
-            InertiaScheme scheme);
+            InertiaScheme scheme, SupportSkips skips = {});
 
     // h > 0: time since `mem` was accepted (h = 0 holds the wall rate at mem.Xw_film_dot).
     SupportEval evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v, const TubeResponse& r,
@@ -100,6 +106,7 @@ private:
     InertiaScheme scheme_;
     double film_scale_, hs_, hr_, max_suction_;
     bool has_film_;             // false: the film force is zero and the wall balance is Xw = 0
+    bool solve_wall_;           // run the wall Newton (with a film, or with the skip off)
     Eigen::Vector2d bar_normal_;
     WallSolverOptions newton_;
 };
