@@ -42,17 +42,36 @@ def main():
     hr = s["roughness_m"]
     keep = h["t"] <= a.t_end if a.t_end else np.ones_like(h["t"], dtype=bool)
     h = {k: v[keep] for k, v in h.items()}
-    e = np.hypot(h["y"], h["z"])
-    scale = np.where(e > 0, (e - h["Xw"]) / np.where(e > 0, e, 1.0), 0.0)
+    bars = s.get("type") == "flat_bar"
     mm = 1e3
+    # n: from the support centre toward the nearer wall; e: the distance along it.
+    if bars:
+        m = np.array([math.cos(math.radians(s["bar_normal_deg"])), math.sin(math.radians(s["bar_normal_deg"]))])
+        d = h["y"] * m[0] + h["z"] * m[1]
+        e = np.abs(d)
+        ny, nz = np.sign(d) * m[0], np.sign(d) * m[1]
+    else:
+        e = np.hypot(h["y"], h["z"])
+        safe = np.where(e > 0, e, 1.0)
+        ny, nz = h["y"] / safe, h["z"] / safe
+    wall_y, wall_z = h["y"] - h["Xw"] * ny, h["z"] - h["Xw"] * nz
 
     fig, ax = plt.subplots(1, 3, figsize=(16, 5.2))
     th = np.linspace(0, 2 * np.pi, 400)
+    reach = 1.1 * max(Cr, np.abs(h["y"]).max(), np.abs(h["z"]).max())
     for r, style, label in ((Cr, "-", "clearance $C_r$"), (Cr - hs, "--", "incline $C_r-h_s$"),
                             (Cr - hs - hr, ":", "roughness $C_r-h_s-h_r$")):
-        ax[0].plot(r * mm * np.cos(th), r * mm * np.sin(th), "k" + style, lw=0.8, label=label)
+        if bars:  # the two bars' faces, normal m, at +-r
+            for side in (1, -1):
+                c = side * r * m
+                ax[0].plot((c[0] - reach * m[1] * np.array([-1, 1])) * mm, (c[1] + reach * m[0] * np.array([-1, 1])) * mm,
+                           "k" + style, lw=0.8, label=label if side == 1 else None)
+        else:
+            ax[0].plot(r * mm * np.cos(th), r * mm * np.sin(th), "k" + style, lw=0.8, label=label)
     ax[0].plot(h["y"] * mm, h["z"] * mm, "-.", color="tab:blue", lw=0.8, label="tube centre")
-    ax[0].plot(h["y"] * scale * mm, h["z"] * scale * mm, "-", color="tab:red", lw=0.8, label="tube wall")
+    ax[0].plot(wall_y * mm, wall_z * mm, "-", color="tab:red", lw=0.8, label="tube wall")
+    ax[0].set_xlim(-reach * mm, reach * mm)
+    ax[0].set_ylim(-reach * mm, reach * mm)
     ax[0].set_aspect("equal")
     ax[0].set_xlabel("Y (mm)")
     ax[0].set_ylabel("Z (mm)")
@@ -61,6 +80,8 @@ def main():
 
     ax[1].plot(h["t"] * 1e3, h["Fn"], "-", lw=0.9, label="normal force $F_n$")
     ax[1].plot(h["t"] * 1e3, h["Ft"], "-.", lw=0.9, label="tangential force $F_t$")
+    if "Fa" in h and np.abs(h["Fa"]).max() > 0:
+        ax[1].plot(h["t"] * 1e3, h["Fa"], ":", lw=0.9, label="axial friction $F_a$")
     ax[1].set_xlabel("t (ms)")
     ax[1].set_ylabel("force (N)")
     ax[1].legend(fontsize=8)
@@ -70,7 +91,7 @@ def main():
     for r, style in ((Cr, "-"), (Cr - hs, "--"), (Cr - hs - hr, ":")):
         ax[2].axvline(r * mm, color="k", ls=style, lw=0.6)
     ax[2].set_xlim((Cr - 6 * (hs + hr)) * mm, (Cr + hr) * mm)
-    ax[2].set_xlabel("radial displacement e (mm)")
+    ax[2].set_xlabel("distance toward the wall e (mm)" if bars else "radial displacement e (mm)")
     ax[2].set_ylabel("normal force (N)")
     ax[2].set_title("(c) normal force against displacement")
     if a.title:
