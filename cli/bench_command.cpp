@@ -145,17 +145,38 @@ void register_bench(CLI::App& app) {
         fo.num = wp->quick ? 5 : 9;
         fo.refine_levels = 1;
         const std::vector<double> dts = wp->quick ? std::vector<double>{8e-6, 4e-6}
-                                                  : std::vector<double>{8e-6, 4e-6, 2e-6, 1e-6, 5e-7, 2.5e-7};
+                                                  : std::vector<double>{8e-6, 4e-6, 2e-6, 1e-6, 5e-7, 2.5e-7, 1.25e-7};
         const std::vector<double> fdts = wp->quick ? std::vector<double>{8e-6} : std::vector<double>{1.6e-5, 8e-6, 4e-6, 2e-6};
         std::vector<WorkPrecisionCase> cases{work_precision_transient("case1", c1, dts, wp->repeats),
                                              work_precision_transient("case2", c2, dts, wp->repeats),
                                              work_precision_frequency("frequency_response_0.6N", fr, fo, fdts, wp->repeats)};
-        const double paper = cpu_at_error(cases[0], "rk4_lagged (paper)", &WorkPrecisionPoint::peak_normal, 1e-4);
-        const double ours = cpu_at_error(cases[0], "rk4_added_mass", &WorkPrecisionPoint::peak_normal, 1e-4);
-        const double best = std::isnan(ours) ? paper : (std::isnan(paper) ? ours : std::min(ours, paper));
         auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
-        // null when a scheme's curve does not reach 1e-4 within the steps measured.
-        nlohmann::json out{{"speedup_at_1e-4", num(paper / best)}, {"cases", nlohmann::json::array()}};
+        // CPU time of each scheme at 1e-4 relative error in Case 1's peak normal force and wear
+        // work rate (null when its curve does not reach 1e-4 within the steps measured), and
+        // the paper's scheme's time over the best one's.
+        nlohmann::json at = nlohmann::json::object();
+        double paper = NAN, best = NAN, paper_wear = NAN, best_wear = NAN;
+        for (const char* scheme : {"rk4_lagged (paper)", "rk4_added_mass", "dopri5_events"}) {
+            const double fn = cpu_at_error(cases[0], scheme, &WorkPrecisionPoint::peak_normal, 1e-4);
+            const double wear = cpu_at_error(cases[0], scheme, &WorkPrecisionPoint::wear, 1e-4);
+            at[scheme] = {{"peak_normal", num(fn)}, {"wear", num(wear)}};
+            if (std::string(scheme) == "rk4_lagged (paper)") { paper = fn; paper_wear = wear; }
+            if (std::isfinite(fn) && !(fn >= best)) best = fn;
+            if (std::isfinite(wear) && !(wear >= best_wear)) best_wear = wear;
+        }
+        // When the paper's scheme does not reach 1e-4, its finest (slowest) point bounds the
+        // speed-up from below, if that point is still above 1e-4.
+        auto lower_bound = [&](double WorkPrecisionPoint::*error, double best_cpu) {
+            double cpu = 0, err = 0;
+            for (const WorkPrecisionPoint& p : cases[0].points)
+                if (p.scheme == "rk4_lagged (paper)" && p.cpu_s > cpu) { cpu = p.cpu_s; err = p.*error; }
+            return err > 1e-4 ? cpu / best_cpu : NAN;
+        };
+        nlohmann::json out{{"speedup_at_1e-4", num(paper / best)}, {"speedup_at_1e-4_wear", num(paper_wear / best_wear)},
+                           {"speedup_at_1e-4_lower_bound", num(std::isnan(paper) ? lower_bound(&WorkPrecisionPoint::peak_normal, best) : NAN)},
+                           {"speedup_at_1e-4_wear_lower_bound",
+                            num(std::isnan(paper_wear) ? lower_bound(&WorkPrecisionPoint::wear, best_wear) : NAN)},
+                           {"cpu_s_at_1e-4", at}, {"cases", nlohmann::json::array()}};
         for (const WorkPrecisionCase& c : cases) {
             nlohmann::json cj{{"name", c.name}, {"reference_dt_s", c.reference_dt_s},
                               {"reference_self_change", num(c.reference_self_change)}, {"points", nlohmann::json::array()}};
@@ -187,7 +208,11 @@ void register_bench(CLI::App& app) {
                                 p.newton_per_evaluation);
             }
         }
-        fmt::print("speedup_at_1e-4 (Case 1 peak Fn, paper scheme / best): {:.3g}\n", paper / best);
+        for (const auto& [scheme, v] : at.items())
+            fmt::print("{:<20} CPU at 1e-4 in Case 1: peak Fn {} s, wear {} s\n", scheme, v["peak_normal"].dump(), v["wear"].dump());
+        fmt::print("speedup_at_1e-4 (Case 1, paper scheme / best): peak Fn {}, wear {}; lower bounds where the paper's "
+                   "scheme does not reach 1e-4: {}, {}\n", out["speedup_at_1e-4"].dump(), out["speedup_at_1e-4_wear"].dump(),
+                   out["speedup_at_1e-4_lower_bound"].dump(), out["speedup_at_1e-4_wear_lower_bound"].dump());
         return 0;
     });
 }

@@ -246,16 +246,23 @@ RunConfig parse_run_config(const nlohmann::json& doc) {
     if (s.fe && s.initial.squaredNorm() > 0) init.fail("y_m", "an fe tube starting at rest (all initial values 0)");
 
     ConfigNode integ = root.object("integration");
-    s.integration.scheme = integ.choice("scheme", "rk4_added_mass", {"rk4_added_mass", "rk4_lagged"}) ==
-                                   "rk4_added_mass"
-                               ? Scheme::rk4_added_mass
-                               : Scheme::rk4_lagged;
+    const std::string scheme = integ.choice("scheme", "rk4_added_mass", {"rk4_added_mass", "rk4_lagged", "dopri5_events"});
+    s.integration.scheme = scheme == "rk4_added_mass" ? Scheme::rk4_added_mass
+                           : scheme == "rk4_lagged"   ? Scheme::rk4_lagged
+                                                      : Scheme::dopri5_events;
+    const bool adaptive = s.integration.scheme == Scheme::dopri5_events;
+    if (adaptive && s.fe) integ.fail("scheme", "\"rk4_added_mass\" or \"rk4_lagged\" for the fe tube (dopri5_events: 2dof, 6dof)");
     s.integration.duration_s = integ.number("duration_s", s.integration.duration_s, positive());
     s.integration.dt_s = integ.number("dt_s", s.integration.dt_s, {0.0, s.integration.duration_s, true, false});
+    for (const char* key : {"rtol", "event_time_tol_s"})
+        if (!adaptive && integ.has(key)) integ.fail(key, fmt::format("no \"{}\": it is for \"scheme\": \"dopri5_events\"", key));
+    s.integration.rtol = integ.number("rtol", s.integration.rtol, {1e-14, 1e-1, true, true});
+    s.integration.event_time_tol_s = integ.number("event_time_tol_s", s.integration.event_time_tol_s, positive());
     integ.finish();
     // Fixed-step RK4 is unstable beyond w dt = 2.8; contact must be resolved well inside that.
-    // The 2-DOF tube on its contact spring is the stiffest oscillator the step must follow.
-    if (!s.fe) {
+    // The 2-DOF tube on its contact spring is the stiffest oscillator the step must follow. The
+    // adaptive scheme's controller finds its own steps (dt_s is only its largest).
+    if (!s.fe && !adaptive) {
         const double k = s.tube6 ? std::max(s.tube6->stiffness[1], s.tube6->stiffness[2]) : s.tube.stiffness_N_per_m;
         const double m = s.tube6 ? std::min(s.tube6->mass[1], s.tube6->mass[2]) : s.tube.mass_kg;
         const double w = std::sqrt((k + s.support.K_N_per_m) / m);

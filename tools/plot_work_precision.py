@@ -24,19 +24,26 @@ def main():
     cases = data["cases"]
     fig, axes = plt.subplots(1, len(cases), figsize=(5.2 * len(cases), 4.4))
     for ax, case in zip(axes, cases):
-        key = "zeta" if case["name"].startswith("frequency") else "peak_normal"
-        for scheme in sorted({p["scheme"] for p in case["points"]}):
-            pts = [p for p in case["points"] if p["scheme"] == scheme and p[key]]
-            ax.loglog([p["cpu_s"] for p in pts], [p[key] for p in pts], "-o", ms=4, label=scheme)
+        freq = case["name"].startswith("frequency")
+        keys = [("zeta", "-o")] if freq else [("peak_normal", "-o"), ("wear", "--s")]
+        for i, scheme in enumerate(sorted({p["scheme"] for p in case["points"]})):
+            for key, style in keys:
+                pts = [p for p in case["points"] if p["scheme"] == scheme and p[key]]
+                ax.loglog([p["cpu_s"] for p in pts], [p[key] for p in pts], style, ms=3.5, color=f"C{i}",
+                          label=f"{scheme}, {key.replace('_', ' ')}")
         ax.axhline(1e-4, color="k", ls=":", lw=0.8)
         ax.set_xlabel("CPU time (s), min of repeats")
-        ax.set_ylabel(f"relative error, {key.replace('_', ' ')}")
+        ax.set_ylabel("relative error")
         ax.set_title(case["name"])
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=8)
-    sp = data["speedup_at_1e-4"]
-    sp = "not reached by both schemes" if sp is None else f"{sp:.3g}"
-    fig.suptitle(f"work-precision; speedup at 1e-4 (Case 1 peak Fn): {sp}")
+    def speedup(key):
+        if data.get(key) is not None:
+            return f"{data[key]:.3g}x"
+        lb = data.get(key + "_lower_bound")
+        return f"> {lb:.3g}x (paper's scheme does not reach 1e-4)" if lb is not None else "not reached"
+    fig.suptitle(f"work-precision; paper's scheme / best at 1e-4 in Case 1: peak Fn {speedup('speedup_at_1e-4')}, "
+                 f"wear {speedup('speedup_at_1e-4_wear')}", fontsize=10)
     fig.tight_layout()
     fig.savefig(a.out, dpi=130)
     print(a.out)

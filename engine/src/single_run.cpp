@@ -1,19 +1,33 @@
 #include "hxtube/single_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 namespace hxtube {
+
+AdaptiveOptions adaptive_options(const IntegrationParams& p) {
+    AdaptiveOptions o;
+    o.rtol = p.rtol;
+    o.max_step_s = p.dt_s;
+    o.initial_step_s = std::min(p.dt_s, 1e-6);
+    o.event_time_tol_s = p.event_time_tol_s;
+    return o;
+}
+
+WallRate wall_rate(const RunSpec& spec) {
+    return spec.integration.scheme == Scheme::dopri5_events ? WallRate::bdf2 : WallRate::backward_difference;
+}
 
 InertiaScheme inertia_scheme(const RunSpec& spec) {
     return spec.integration.scheme == Scheme::rk4_lagged ? InertiaScheme::lagged : InertiaScheme::exact_added_mass;
 }
 
 Tube2Dof make_tube_2dof(const RunSpec& spec) {
-    return Tube2Dof(spec.tube, Support(spec.support, spec.fluid, spec.film, inertia_scheme(spec), spec.skips), spec.excitation);
+    return Tube2Dof(spec.tube, Support(spec.support, spec.fluid, spec.film, inertia_scheme(spec), spec.skips, wall_rate(spec)), spec.excitation);
 }
 
 Tube6Dof make_tube_6dof(const RunSpec& spec) {
-    return Tube6Dof(*spec.tube6, Support(spec.support, spec.fluid, spec.film, inertia_scheme(spec), spec.skips), spec.excitation);
+    return Tube6Dof(*spec.tube6, Support(spec.support, spec.fluid, spec.film, inertia_scheme(spec), spec.skips, wall_rate(spec)), spec.excitation);
 }
 
 namespace {
@@ -74,8 +88,7 @@ RunResult run_lumped(const System& sys, const typename System::State& x0, const 
             out.history->record(sample.t, u.template head<2>(), u.template tail<2>(), sample.ev.support);
         }
     };
-    out.integration = integrate_const(sys, Rk4<System>{}, x0, 0.0, spec.integration.duration_s,
-                                      spec.integration.dt_s, observe);
+    out.integration = integrate_run(sys, x0, spec.integration, observe);
     out.metrics = metrics.result();
     return out;
 }

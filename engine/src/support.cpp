@@ -16,18 +16,20 @@ constexpr double kClosure = 1e-12;
 }  // namespace
 
 Support::Support(const SupportParams& s, const FluidParams& f, const FilmParams& film,
-                 InertiaScheme scheme, SupportSkips skips)
-    : s_(s), fluid_(s.wet && s.geometry == SupportGeometry::circular ? f : FluidParams{0.0, 0.0}), film_(film), geom_{s.R(), s.clearance_m, s.L()}, scheme_(scheme),
+                 InertiaScheme scheme, SupportSkips skips, WallRate wall_rate)
+    // Only a wet drilled hole has a film (the paper computes none for other shapes).
+    : s_(s), fluid_(s.wet && s.geometry == SupportGeometry::circular ? f : FluidParams{0.0, 0.0}),
+      film_(film), geom_{s.R(), s.clearance_m, s.L()}, scheme_(scheme),
       film_scale_(film.model == FilmModel::short_length_modified
                       ? fmod_factor(s.length_over_diameter, film.fmod)
                       : 1.0),
       hs_(s.hs()), hr_(s.hr()), max_suction_(s.max_suction_N()),
       has_film_(fluid_.density_kg_per_m3 > 0 || fluid_.viscosity_Pa_s > 0),
+      solve_wall_(has_film_ || !skips.dry_wall_balance), wall_rate_(wall_rate),
       bar_normal_(std::cos(s.bar_normal_deg * std::numbers::pi / 180.0),
                   std::sin(s.bar_normal_deg * std::numbers::pi / 180.0)) {
     // The wall balance to 1e-9 N: far below any force of interest, far above rounding of K Xw.
     newton_.residual_tol = 1e-9;
-    solve_wall_ = has_film_ || !skips.dry_wall_balance;
 }
 
 FilmForce Support::film(double e, double vn, double vt) const {
@@ -136,12 +138,24 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
     // Fluid zone: normal and tangential film forces for a trial wall deflection, the wall rates
     // by backward differences from the accepted memory (the paper's section 4.1).
     struct Trial { double Fn, Ft, Xw_dot; };
+    const double ratio = mem.step_before > 0 ? h / mem.step_before : 0.0;
+    const bool bdf2 = wall_rate_ == WallRate::bdf2 && h > 0 && ratio > 0 && ratio <= kBdf2MaxRatio;
     auto fluid_trial = [&](double Xw) -> Trial {
-        const double Xw_dot = h > 0 ? (Xw - mem.Xw_film) / h : mem.Xw_film_dot;
-        const double Xw_ddot = h > 0 ? (Xw_dot - mem.Xw_film_dot) / h : 0.0;
+        double Xw_dot, Xw_ddot;
+        if (bdf2) {
+            // BDF2 on the wall's deflection and on its rate, as a first-order system (X, X'):
+            // the slope at the end of the quadratic through the last two accepted values and
+            // this one, for each.
+            const double w = ratio, c0 = (1 + 2 * w) / (1 + w), c1 = -(1 + w), c2 = w * w / (1 + w);
+            Xw_dot = (c0 * Xw + c1 * mem.Xw_film + c2 * mem.Xw_film_before) / h;
+            Xw_ddot = (c0 * Xw_dot + c1 * mem.Xw_film_dot + c2 * mem.Xw_film_dot_before) / h;
+        } else {
+            Xw_dot = h > 0 ? (Xw - mem.Xw_film) / h : mem.Xw_film_dot;
+            Xw_ddot = h > 0 ? (Xw_dot - mem.Xw_film_dot) / h : 0.0;
+        }
         const double ee = e - Xw;
         const FilmForce F = film(ee, vn - Xw_dot, vt);
-        double Fn, Ft;
+        double Fn;
         if (lagged) {
             Fn = F.normal(aln - Xw_ddot);
         } else {
@@ -157,7 +171,7 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
         // the iteration when a violent motion deflects the wall past the centre, and the
         // residual's jump there would pass for a root.
         if (Fn > max_suction_) Fn = max_suction_;
-        Ft = lagged ? F.tangential(alt) : (F.Ft0 - F.Mt * (a0t + Ctn * Fn)) / (1.0 + F.Mt * Ctt);
+        const double Ft = lagged ? F.tangential(alt) : (F.Ft0 - F.Mt * (a0t + Ctn * Fn)) / (1.0 + F.Mt * Ctt);
         return {Fn, Ft, Xw_dot};
     };
 
@@ -187,6 +201,8 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
     out.e = e; out.vn = vn; out.vt = vt;
     out.v_slip = slip.norm();
     out.Xw_film = ws.Xw; out.Xw_film_dot = film_balance.Xw_dot;
+    out.memory_Xw_film = mem.Xw_film; out.memory_age = h;
+    out.memory_Xw_film_dot = mem.Xw_film_dot;
     out.hx = Cr - e + ws.Xw;
     // The asperities engage when they would push the wall further than the film does, i.e. when
     // the film balance's thickness hx falls to hr + hs; contact ends when the film again holds
@@ -219,6 +235,9 @@ SupportMemory Support::commit(const SupportEval& ev, const Eigen::Vector2d& a) {
     SupportMemory m;
     m.Xw_film = ev.Xw_film;
     m.Xw_film_dot = ev.Xw_film_dot;
+    m.Xw_film_before = ev.memory_Xw_film;
+    m.step_before = ev.memory_age;
+    m.Xw_film_dot_before = ev.memory_Xw_film_dot;
     m.in_contact = ev.zone != Zone::fluid;
     m.mu_k = ev.mu_k;
     m.a_lag = a;

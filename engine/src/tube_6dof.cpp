@@ -38,6 +38,16 @@ Tube6Dof::Tube6Dof(const Tube6DofParams& p, Support support, Excitation excitati
     for (std::size_t i = 0; i < 6; ++i) inv_mass_[i] = p.held[i] ? 0.0 : 1.0 / p.mass[i];
 }
 
+Tube6Dof::State Tube6Dof::typical_scale() const {
+    const SupportParams& sp = support_.params();
+    const double Cr = sp.clearance_m, angle = Cr / sp.tube_radius();
+    const double k = p_.stiffness[1] > 0 ? p_.stiffness[1] : sp.K_N_per_m;
+    const double w = std::sqrt(k / p_.mass[1]);
+    State s;
+    s << Cr, Cr, Cr, angle, angle, angle, Cr * w, Cr * w, Cr * w, angle * w, angle * w, angle * w;
+    return s;
+}
+
 Tube6Dof::State Tube6Dof::state_from_yz(const Eigen::Vector4d& yz) {
     State x = State::Zero();
     x.segment<2>(1) = yz.head<2>();

@@ -12,35 +12,62 @@ double now_s() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-const char* scheme_name(Scheme s) { return s == Scheme::rk4_lagged ? "rk4_lagged (paper)" : "rk4_added_mass"; }
+const char* scheme_name(Scheme s) {
+    switch (s) {
+        case Scheme::rk4_lagged: return "rk4_lagged (paper)";
+        case Scheme::rk4_added_mass: return "rk4_added_mass";
+        case Scheme::dopri5_events: return "dopri5_events";
+    }
+    return "?";
+}
 
-// One transient run with the trajectory sampled every `sample_s` (a multiple of every step).
+// One transient run with the trajectory sampled every `sample_s`, by cubic Hermite
+// interpolation between accepted steps (exact at the steps; fixed steps land on the samples).
 struct Measured {
     RunResult run;
     std::vector<Eigen::Vector2d> samples;
     double newton_per_evaluation = 0;
+    std::int64_t evaluations = 0;
 };
 
 Measured measure(const RunSpec& spec, double sample_s) {
     Measured m;
     const Tube2Dof sys = make_tube_2dof(spec);
-    const auto every = std::max<std::int64_t>(1, std::llround(sample_s / spec.integration.dt_s));
-    std::int64_t k = 0, newton = 0, evals = 0;
+    std::int64_t newton = 0, accepted = 0;
     m.samples.reserve(static_cast<std::size_t>(spec.integration.duration_s / sample_s) + 2);
     ImpactMetricsOptions mo;
     mo.clearance_m = spec.support.clearance_m;
     mo.roughness_entry_radius_m = spec.support.clearance_m - spec.support.hs() - spec.support.hr();
     ImpactMetricsObserver metrics(mo);
+    double t_prev = 0, next_sample = 0;
+    Tube2Dof::State x_prev = Tube2Dof::State::Zero(), d_prev = Tube2Dof::State::Zero();
     auto observe = [&](const auto& s) {
         metrics(s);
         newton += s.ev.support.newton_iterations;
-        ++evals;
-        if (k++ % every == 0) m.samples.push_back(s.x.template head<2>());
+        ++accepted;
+        const double tol = 1e-9 * sample_s;
+        while (next_sample <= s.t + tol) {
+            if (s.dt == 0 || std::abs(next_sample - s.t) <= tol) {
+                m.samples.push_back(s.x.template head<2>());
+            } else {
+                const double h = s.t - t_prev, u = (next_sample - t_prev) / h;
+                const double h00 = (1 + 2 * u) * (1 - u) * (1 - u), h10 = u * (1 - u) * (1 - u);
+                const double h01 = u * u * (3 - 2 * u), h11 = u * u * (u - 1);
+                m.samples.push_back(h00 * x_prev.head<2>() + h10 * h * d_prev.head<2>() +
+                                    h01 * s.x.template head<2>() + h11 * h * s.ev.dxdt.template head<2>());
+            }
+            next_sample += sample_s;
+        }
+        t_prev = s.t;
+        x_prev = s.x;
+        d_prev = s.ev.dxdt;
     };
-    m.run.integration = integrate_const(sys, Rk4<Tube2Dof>{}, spec.initial, 0.0, spec.integration.duration_s,
-                                        spec.integration.dt_s, observe);
+    AdaptiveCounters counters;
+    m.run.integration = integrate_run(sys, spec.initial, spec.integration, observe, &counters);
     m.run.metrics = metrics.result();
-    m.newton_per_evaluation = static_cast<double>(newton) / static_cast<double>(std::max<std::int64_t>(1, evals));
+    m.newton_per_evaluation = static_cast<double>(newton) / static_cast<double>(std::max<std::int64_t>(1, accepted));
+    m.evaluations = spec.integration.scheme == Scheme::dopri5_events ? counters.evaluations
+                                                                     : 4 * m.run.integration.steps + 2;
     return m;
 }
 
@@ -75,16 +102,18 @@ double min_time(int repeats, F&& f) {
     return best;
 }
 
-// Both schemes at every step: `measure(run spec, point)` fills in a point's time and errors.
+// Each scheme at every step (the adaptive one's largest step, at rtol 1e-8): `measure(run
+// spec, point)` fills in a point's time and errors.
 template <class Measure>
-void for_each_scheme_and_step(const RunSpec& spec0, const std::vector<double>& dts, WorkPrecisionCase& c,
-                              Measure&& measure_point) {
-    for (Scheme s : {Scheme::rk4_lagged, Scheme::rk4_added_mass})
+void for_each_scheme_and_step(const RunSpec& spec0, const std::vector<double>& dts, std::initializer_list<Scheme> schemes,
+                              WorkPrecisionCase& c, Measure&& measure_point) {
+    for (Scheme s : schemes)
         for (double dt : dts) {
             RunSpec r = spec0;
             r.keep_history = false;
             r.integration.scheme = s;
             r.integration.dt_s = dt;
+            r.integration.rtol = 1e-8;
             WorkPrecisionPoint p;
             p.scheme = scheme_name(s);
             p.dt_s = dt;
@@ -100,10 +129,12 @@ WorkPrecisionCase work_precision_transient(const std::string& name, const RunSpe
     WorkPrecisionCase c;
     c.name = name;
     const double coarsest = *std::max_element(dts.begin(), dts.end());
-    c.reference_dt_s = *std::min_element(dts.begin(), dts.end()) / 16;
+    // The reference is the converging-fastest scheme at an eighth of the finest step.
+    c.reference_dt_s = *std::min_element(dts.begin(), dts.end()) / 8;
     RunSpec spec = spec0;
     spec.keep_history = false;
-    spec.integration.scheme = Scheme::rk4_added_mass;
+    spec.integration.scheme = Scheme::dopri5_events;
+    spec.integration.rtol = 1e-10;
     spec.integration.dt_s = c.reference_dt_s;
     const Measured ref = measure(spec, coarsest);
     spec.integration.dt_s = c.reference_dt_s / 2;
@@ -111,10 +142,11 @@ WorkPrecisionCase work_precision_transient(const std::string& name, const RunSpe
     WorkPrecisionPoint self;
     compare(self, ref, ref2);
     c.reference_self_change = std::max({self.peak_normal, self.peak_tangential, self.wear});
-    for_each_scheme_and_step(spec0, dts, c, [&](const RunSpec& r, WorkPrecisionPoint& p) {
+    for_each_scheme_and_step(spec0, dts, {Scheme::rk4_lagged, Scheme::rk4_added_mass, Scheme::dopri5_events}, c,
+                             [&](const RunSpec& r, WorkPrecisionPoint& p) {
         Measured m;
         p.cpu_s = min_time(repeats, [&] { m = measure(r, coarsest); });
-        p.force_evaluations = 4 * m.run.integration.steps + 2;
+        p.force_evaluations = m.evaluations;
         p.newton_per_evaluation = m.newton_per_evaluation;
         if (m.run.ok()) compare(p, m, ref);
     });
@@ -133,7 +165,9 @@ WorkPrecisionCase work_precision_frequency(const std::string& name, const RunSpe
     spec.integration.dt_s = c.reference_dt_s / 2;
     const FrequencyResponse ref2 = frequency_response(spec, o);
     c.reference_self_change = std::max(rel(ref2.zeta, ref.zeta), rel(ref2.resonant_frequency_Hz, ref.resonant_frequency_Hz));
-    for_each_scheme_and_step(spec0, dts, c, [&](const RunSpec& r, WorkPrecisionPoint& p) {
+    // The stepped sine runs fixed steps (a whole number per cycle).
+    for_each_scheme_and_step(spec0, dts, {Scheme::rk4_lagged, Scheme::rk4_added_mass}, c,
+                             [&](const RunSpec& r, WorkPrecisionPoint& p) {
         FrequencyResponse fr;
         p.cpu_s = min_time(repeats, [&] { fr = frequency_response(r, o); });
         p.force_evaluations = 4 * fr.steps;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "hxtube/dopri5.hpp"
 #include "hxtube/rk4.hpp"
 
 namespace hxtube {
@@ -84,6 +85,80 @@ IntegrateResult integrate_const(const System& sys, const Stepper& stepper,
     observe(Sample<typename System::State, typename System::Evaluation>{t0, 0.0, tr.x, tr.ev});
     const auto n = static_cast<std::int64_t>(std::llround((t1 - t0) / dt));
     return advance(sys, stepper, tr, n, dt, observe);
+}
+
+// Adaptive steps from t0 to t1 (Dopri5, PI control, events). A step that fails (wall Newton,
+// non-finite state) or misses the tolerance is retried shorter; a step whose end is in another
+// discrete mode (System::mode) is cut back by bisection until the switch lies in a step of at
+// most event_time_tol_s, which is then taken as it is. The observer sees every accepted step.
+template <class System, class Observer>
+IntegrateResult integrate_adaptive(const System& sys, const typename System::State& x0, double t0, double t1,
+                                   const AdaptiveOptions& o, Observer&& observe, AdaptiveCounters* counters = nullptr) {
+    using State = typename System::State;
+    using Trial = typename Dopri5<System>::Trial;
+    const Dopri5<System> dp;
+    PiController pi;
+    AdaptiveCounters n;
+    Trajectory<System> tr = start_trajectory(sys, x0, t0, o.initial_step_s);
+    n.evaluations = 2;
+    observe(Sample<State, typename System::Evaluation>{t0, 0.0, tr.x, tr.ev});
+    State scale = sys.typical_scale().cwiseMax(x0.cwiseAbs());
+    IntegrateResult res;
+    auto try_step = [&](double h) { return dp.attempt(sys, tr.t, tr.x, tr.ev, tr.mem, h, scale, o.rtol, n); };
+    auto accept = [&](const Trial& s, double h) {
+        tr.t = tr.t + h;
+        tr.x = s.x;
+        tr.ev = s.ev;
+        tr.mem = sys.commit(tr.ev);
+        scale = scale.cwiseMax(tr.x.cwiseAbs());
+        ++res.steps;
+        ++n.accepted;
+        observe(Sample<State, typename System::Evaluation>{tr.t, h, tr.x, tr.ev});
+    };
+    double h = o.initial_step_s;
+    int rejections = 0;
+    const double end_tol = 1e-12 * std::max(1.0, std::abs(t1));
+    while (t1 - tr.t > end_tol) {
+        h = std::min({h, o.max_step_s, t1 - tr.t});
+        const Trial s = try_step(h);
+        if (!s.ok || s.err > 1.0) {
+            ++n.rejected;
+            if (++rejections > o.max_rejections) {
+                res.status = s.ok ? StepStatus::non_finite_state : StepStatus::wall_newton_failed;
+                break;
+            }
+            h = s.ok ? std::min(0.9 * h, pi.next(h, s.err)) : 0.25 * h;
+            pi.rejected_last = true;
+            continue;
+        }
+        rejections = 0;
+        if (sys.mode(s.ev) != sys.mode(tr.ev) && h > o.event_time_tol_s) {
+            // Bisect for the last step that keeps the mode; a failed trial counts as changed.
+            double lo = 0.0, hi = h;
+            Trial before;
+            while (hi - lo > o.event_time_tol_s) {
+                const double mid = 0.5 * (lo + hi);
+                const Trial m = try_step(mid);
+                if (m.ok && sys.mode(m.ev) == sys.mode(tr.ev)) { lo = mid; before = m; }
+                else hi = mid;
+            }
+            ++n.events;
+            if (lo > 0) accept(before, lo);
+            const Trial cross = try_step(hi - lo);
+            if (!cross.ok) { res.status = StepStatus::wall_newton_failed; break; }
+            accept(cross, hi - lo);
+            pi.rejected_last = false;
+            continue;  // the step before the event, retried by the controller from here
+        }
+        const double next = pi.next(h, s.err);
+        pi.err_old = std::max(s.err, 1e-4);
+        pi.rejected_last = false;
+        accept(s, h);
+        h = next;
+    }
+    res.t_end = tr.t;
+    if (counters) *counters = n;
+    return res;
 }
 
 }  // namespace hxtube

@@ -37,6 +37,14 @@ struct SupportSkips {
     bool dry_wall_balance = true;   // no film: Xw = 0 without a Newton iteration
 };
 
+// How the wall's rates in the film balance eq. (9) are taken from the accepted deflections:
+// backward differences over the time since the last one (the paper's section 4.1; first
+// order), or the variable-step BDF2 formula on the deflection and on its rate (second order,
+// A-stable, for the adaptive scheme), falling back to the first where there is no earlier
+// point or the step ratio exceeds kBdf2MaxRatio (BDF2 loses zero-stability beyond 1 + sqrt 2).
+enum class WallRate { backward_difference, bdf2 };
+inline constexpr double kBdf2MaxRatio = 2.0;
+
 // The fluid inertia either enters exactly (solved with the tube's response) or, as in the
 // paper's eq. (20), from the previous step's acceleration.
 enum class InertiaScheme { exact_added_mass, lagged };
@@ -47,6 +55,9 @@ struct SupportMemory {
     // on through contact, as the deflection the film alone would cause, so that its film
     // thickness hx tells how deep the asperities are loaded and when contact ends.
     double Xw_film = 0, Xw_film_dot = 0;
+    // The deflection and rate accepted before those, and the step between them (0: none), for
+    // the second-order wall rates.
+    double Xw_film_before = 0, Xw_film_dot_before = 0, step_before = 0;
     bool in_contact = false;
     double mu_k = 0;            // kinetic friction of the current contact, fixed at its onset
     Eigen::Vector2d a_lag = Eigen::Vector2d::Zero();  // accepted acceleration (lagged scheme)
@@ -68,6 +79,8 @@ struct SupportEval {
     double v_slip = 0;          // speed of the tube's surface over the support at the contact, m/s
     double Xw = 0, Xw_dot = 0;  // wall deflection, m, and rate, m/s
     double Xw_film = 0, Xw_film_dot = 0;  // eq. (9) deflection and rate
+    // The memory it was found from, and h (what the next memory keeps as "before").
+    double memory_Xw_film = 0, memory_Xw_film_dot = 0, memory_age = 0;
     double hx = 0;              // film thickness of the eq. (9) balance, Cr - e + Xw_film, m
     double e = 0, vn = 0, vt = 0;  // radial displacement and velocities of the tube centre
     double blend = 0;           // p of eq. (12)
@@ -81,7 +94,7 @@ struct SupportEval {
 class Support {
 public:
     Support(const SupportParams& s, const FluidParams& f, const FilmParams& film,
-            InertiaScheme scheme, SupportSkips skips = {});
+            InertiaScheme scheme, SupportSkips skips = {}, WallRate wall_rate = WallRate::backward_difference);
 
     // h > 0: time since `mem` was accepted (h = 0 holds the wall rate at mem.Xw_film_dot).
     SupportEval evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v, const TubeResponse& r,
@@ -91,6 +104,16 @@ public:
     static SupportMemory commit(const SupportEval& ev, const Eigen::Vector2d& a);
 
     const SupportParams& params() const { return s_; }
+
+    // Where the force law switches (its value or slope jumps), as a number that changes there:
+    // contact on or off, the contact point inside or outside the sticking band, the suction
+    // cap on or off. An event-locating integrator steps onto these changes.
+    unsigned mode(const SupportEval& ev) const {
+        const bool contact = ev.zone != Zone::fluid;
+        const bool band = contact && ev.v_slip < s_.friction.stick_velocity_m_per_s;
+        const bool capped = !contact && ev.Fn >= max_suction_;
+        return (contact ? 1u : 0u) | (band ? 2u : 0u) | (capped ? 4u : 0u);
+    }
 
 private:
     FilmForce film(double e, double vn, double vt) const;
@@ -107,6 +130,7 @@ private:
     double film_scale_, hs_, hr_, max_suction_;
     bool has_film_;             // false: the film force is zero and the wall balance is Xw = 0
     bool solve_wall_;           // run the wall Newton (with a film, or with the skip off)
+    WallRate wall_rate_;
     Eigen::Vector2d bar_normal_;
     WallSolverOptions newton_;
 };

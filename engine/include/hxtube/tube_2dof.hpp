@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 
 #include "hxtube/excitation.hpp"
 #include "hxtube/support.hpp"
@@ -42,6 +43,15 @@ public:
     }
 
     static Memory commit(const Evaluation& ev) { return Support::commit(ev.support, ev.dxdt.tail<2>()); }
+    unsigned mode(const Evaluation& ev) const { return support_.mode(ev.support); }
+    // Magnitudes the adaptive scheme's error is relative to: the clearance, and the speed of an
+    // orbit of that size at the tube's frequency (at the contact's, with no spring).
+    State typical_scale() const {
+        const double Cr = support_.params().clearance_m;
+        const double k = p_.stiffness_N_per_m > 0 ? p_.stiffness_N_per_m : support_.params().K_N_per_m;
+        const double v = Cr * std::sqrt(k / p_.mass_kg);
+        return State(Cr, Cr, v, v);
+    }
 
 private:
     Tube2DofParams p_;

@@ -40,6 +40,10 @@ public:
     static Memory commit(const Evaluation& ev) {
         return Support::commit(ev.support, ev.dxdt.segment<2>(7));
     }
+    unsigned mode(const Evaluation& ev) const { return support_.mode(ev.support); }
+    // As Tube2Dof's: the clearance (as an angle at the tube's radius for rotations) and the
+    // speed of such an orbit at the lateral frequency.
+    State typical_scale() const;
     static State state_from_yz(const Eigen::Vector4d& yz_state);
 
 private:

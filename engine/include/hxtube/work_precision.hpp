@@ -1,5 +1,5 @@
 // Work-precision measurement: each integration scheme over a range of steps against a much
-// finer reference run, error of the wear-relevant results against CPU time.
+// finer reference run (the adaptive scheme), error of the wear-relevant results against CPU time.
 #pragma once
 
 #include <string>
@@ -31,7 +31,7 @@ struct WorkPrecisionCase {
     std::vector<WorkPrecisionPoint> points;
 };
 
-// A transient case over `dts` (descending) for both schemes.
+// A transient case over `dts` (descending) for every scheme (the adaptive one: largest step).
 WorkPrecisionCase work_precision_transient(const std::string& name, const RunSpec& spec,
                                            const std::vector<double>& dts, int repeats);
 
