@@ -20,15 +20,17 @@ constexpr EstimatedMetric kEstimated[] = {
     {"wear_work_rate_W", &ImpactMetrics::wear_work_rate_W},
     {"contact_time_fraction", &ImpactMetrics::contact_time_fraction}};
 
-// Richardson's estimate for a first-order scheme (both RK4 schemes are, docs/PERFORMANCE.md):
-// the error of m(dt) is m(dt) - m(0) ~ 2 (m(dt) - m(dt/2)).
+// Richardson's estimate: for a scheme of order p the error of m(dt) is about
+// |m(dt) - m(dt/2)| / (1 - 2^-p); the RK4 schemes are first order here, dopri5_events about
+// second order in its largest step (docs/PERFORMANCE.md).
 void error_estimate(const SweepPoint& p, const ImpactMetrics& coarse, PointResult& out) {
     RunSpec fine = p.spec;
     fine.integration.dt_s *= 0.5;
     const RunResult r = run_single(fine);
+    const double factor = p.spec.integration.scheme == Scheme::dopri5_events ? 4.0 / 3.0 : 2.0;
     for (const EstimatedMetric& e : kEstimated)
         out.row[std::string(e.column) + "_error"] =
-            number(r.ok() ? 2.0 * std::abs(coarse.*e.value - r.metrics.*e.value) : NAN);
+            number(r.ok() ? factor * std::abs(coarse.*e.value - r.metrics.*e.value) : NAN);
 }
 
 void transient(const SweepPoint& p, bool estimate, PointResult& out, std::string& failure) {

@@ -60,26 +60,28 @@ Draw draw(std::mt19937_64& rng) {
     return d;
 }
 
-}  // namespace
-
-TEST_CASE("randomised stress: 10000 parameter sets over the physical ranges") {
-    const char* env = std::getenv("HXTUBE_STRESS_N");
-    const long n = env ? std::atol(env) : 10000;
-    std::mt19937_64 rng(20261213);
-    long failed = 0, over_bound = 0;
+struct StressStats {
+    long runs = 0, failed = 0, over_bound = 0;
     std::map<std::string, long> reasons;
     double worst_without_inertia = 0, worst_with_inertia = 0;
+};
+
+// Each set twice: as drawn, and without the fluid's inertia (rho = 0).
+StressStats stress(long n, Scheme scheme) {
+    std::mt19937_64 rng(20261213);
+    StressStats st;
     for (long i = 0; i < n; ++i) {
         const Draw d = draw(rng);
-        // Each set twice: as drawn, and without the fluid's inertia (rho = 0).
         for (const bool inertia : {true, false}) {
             RunSpec spec = d.spec;
+            spec.integration.scheme = scheme;
             if (!inertia) spec.fluid.density_kg_per_m3 = 0;
             const RunResult r = run_single(spec);
             const ImpactMetrics& m = r.metrics;
+            ++st.runs;
             if (!r.ok()) {
-                ++failed;
-                ++reasons[describe(r.integration.status)];
+                ++st.failed;
+                ++st.reasons[describe(r.integration.status)];
                 continue;
             }
             CAPTURE(i);
@@ -91,21 +93,44 @@ TEST_CASE("randomised stress: 10000 parameter sets over the physical ranges") {
             // Penetration: the solid spring cannot store more than twice the energy that came in.
             const double ratio = 0.5 * spec.support.K_N_per_m * m.max_penetration_m * m.max_penetration_m / d.energy_in;
             if (inertia) {
-                worst_with_inertia = std::max(worst_with_inertia, ratio);
-                over_bound += ratio > 2.0;
+                st.worst_with_inertia = std::max(st.worst_with_inertia, ratio);
+                st.over_bound += ratio > 2.0;
             } else {
-                worst_without_inertia = std::max(worst_without_inertia, ratio);
+                st.worst_without_inertia = std::max(st.worst_without_inertia, ratio);
                 CHECK(ratio <= 2.0);
             }
         }
     }
-    MESSAGE(n << " sets x 2, " << failed << " failed; stored/input energy at most " << worst_without_inertia
-              << " without fluid inertia, " << worst_with_inertia << " with it (" << over_bound << " over 2)");
-    for (const auto& [why, count] : reasons) MESSAGE("  " << count << " x " << why);
+    MESSAGE(n << " sets x 2, " << st.failed << " failed; stored/input energy at most " << st.worst_without_inertia
+              << " without fluid inertia, " << st.worst_with_inertia << " with it (" << st.over_bound << " over 2)");
+    for (const auto& [why, count] : st.reasons) MESSAGE("  " << count << " x " << why);
+    return st;
+}
+
+long sets(long fallback) {
+    const char* env = std::getenv("HXTUBE_STRESS_N");
+    return env ? std::atol(env) : fallback;
+}
+
+}  // namespace
+
+TEST_CASE("randomised stress: 10000 parameter sets over the physical ranges") {
+    const long n = sets(10000);
+    const StressStats st = stress(n, Scheme::rk4_added_mass);
     // Failures are recorded with their reason, and rare: under 2 % of the 2n runs.
-    CHECK(failed <= 2 * n / 50);
+    CHECK(st.failed <= 2 * n / 50);
     // Known defect (docs/STABILITY.md): with fluid inertia, very low viscosity and a very stiff
     // contact, the backward-differenced wall acceleration feeds energy in and the peak does not
-    // converge with dt. This guards against it spreading until the wall is integrated as a state.
-    CHECK(over_bound <= n / 1000);
+    // converge with dt. This guards against it spreading.
+    CHECK(st.over_bound <= n / 1000);
+}
+
+TEST_CASE("randomised stress, adaptive scheme: the same sets with dopri5_events") {
+    // The largest step is the fixed schemes' step; a tenth of the sets (the same draws first).
+    const long n = sets(10000) / 10;
+    const StressStats st = stress(n, Scheme::dopri5_events);
+    CHECK(st.failed <= 2 * n / 50);
+    // The low-viscosity, dense-fluid, very stiff sets that store too much energy with the RK4
+    // schemes do so here too (3 of 2000 sets; docs/STABILITY.md).
+    CHECK(st.over_bound <= std::max(2L, n / 500));
 }

@@ -7,6 +7,7 @@ const char* describe(StepStatus s) {
         case StepStatus::ok: return "ok";
         case StepStatus::wall_newton_failed: return "wall-deflection Newton iteration did not converge";
         case StepStatus::non_finite_state: return "state became non-finite";
+        case StepStatus::step_limit: return "adaptive step limit reached (steps far below the largest step)";
     }
     return "unknown";
 }

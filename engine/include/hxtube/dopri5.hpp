@@ -20,6 +20,8 @@ struct AdaptiveOptions {
     double initial_step_s = 1e-6;
     double event_time_tol_s = 1e-9;
     int max_rejections = 60;      // consecutive, then the run fails (every loop is bounded)
+    // Accepted steps at most this many times what the largest step would need.
+    double max_steps_factor = 1000;
 };
 
 struct AdaptiveCounters {

@@ -118,7 +118,12 @@ IntegrateResult integrate_adaptive(const System& sys, const typename System::Sta
     double h = o.initial_step_s;
     int rejections = 0;
     const double end_tol = 1e-12 * std::max(1.0, std::abs(t1));
+    const double max_steps = o.max_steps_factor * ((t1 - t0) / o.max_step_s + 1);
     while (t1 - tr.t > end_tol) {
+        if (static_cast<double>(res.steps) > max_steps) {
+            res.status = StepStatus::step_limit;
+            break;
+        }
         h = std::min({h, o.max_step_s, t1 - tr.t});
         const Trial s = try_step(h);
         if (!s.ok || s.err > 1.0) {

@@ -8,7 +8,7 @@
 
 namespace hxtube {
 
-enum class StepStatus { ok, wall_newton_failed, non_finite_state };
+enum class StepStatus { ok, wall_newton_failed, non_finite_state, step_limit };
 
 const char* describe(StepStatus s);
 
