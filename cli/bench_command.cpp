@@ -156,7 +156,7 @@ void register_bench(CLI::App& app) {
         // the paper's scheme's time over the best one's.
         nlohmann::json at = nlohmann::json::object();
         double paper = NAN, best = NAN, paper_wear = NAN, best_wear = NAN;
-        for (const char* scheme : {"rk4_lagged (paper)", "rk4_added_mass", "dopri5_events"}) {
+        for (const char* scheme : {"rk4_lagged (paper)", "rk4_added_mass", "dopri5_events", "dopri5_events (rtol)"}) {
             const double fn = cpu_at_error(cases[0], scheme, &WorkPrecisionPoint::peak_normal, 1e-4);
             const double wear = cpu_at_error(cases[0], scheme, &WorkPrecisionPoint::wear, 1e-4);
             at[scheme] = {{"peak_normal", num(fn)}, {"wear", num(wear)}};
@@ -181,7 +181,7 @@ void register_bench(CLI::App& app) {
             nlohmann::json cj{{"name", c.name}, {"reference_dt_s", c.reference_dt_s},
                               {"reference_self_change", num(c.reference_self_change)}, {"points", nlohmann::json::array()}};
             for (const WorkPrecisionPoint& p : c.points)
-                cj["points"].push_back({{"scheme", p.scheme}, {"dt_s", p.dt_s}, {"cpu_s", p.cpu_s},
+                cj["points"].push_back({{"scheme", p.scheme}, {"dt_s", p.dt_s}, {"rtol", num(p.rtol)}, {"cpu_s", p.cpu_s},
                                         {"force_evaluations", p.force_evaluations},
                                         {"newton_per_evaluation", p.newton_per_evaluation},
                                         {"peak_normal", num(p.peak_normal)}, {"peak_tangential", num(p.peak_tangential)},

@@ -117,6 +117,7 @@ void for_each_scheme_and_step(const RunSpec& spec0, const std::vector<double>& d
             WorkPrecisionPoint p;
             p.scheme = scheme_name(s);
             p.dt_s = dt;
+            if (s == Scheme::dopri5_events) p.rtol = r.integration.rtol;
             measure_point(r, p);
             c.points.push_back(p);
         }
@@ -142,14 +143,30 @@ WorkPrecisionCase work_precision_transient(const std::string& name, const RunSpe
     WorkPrecisionPoint self;
     compare(self, ref, ref2);
     c.reference_self_change = std::max({self.peak_normal, self.peak_tangential, self.wear});
-    for_each_scheme_and_step(spec0, dts, {Scheme::rk4_lagged, Scheme::rk4_added_mass, Scheme::dopri5_events}, c,
-                             [&](const RunSpec& r, WorkPrecisionPoint& p) {
+    auto measure_point = [&](const RunSpec& r, WorkPrecisionPoint& p) {
         Measured m;
         p.cpu_s = min_time(repeats, [&] { m = measure(r, coarsest); });
         p.force_evaluations = m.evaluations;
         p.newton_per_evaluation = m.newton_per_evaluation;
         if (m.run.ok()) compare(p, m, ref);
-    });
+    };
+    for_each_scheme_and_step(spec0, dts, {Scheme::rk4_lagged, Scheme::rk4_added_mass, Scheme::dopri5_events}, c,
+                             measure_point);
+    // The adaptive scheme over its tolerance at the coarsest largest step: what rtol buys when
+    // the step is not capped by the accuracy of the wall rates.
+    for (double rtol : {1e-5, 1e-7, 1e-9, 1e-11}) {
+        RunSpec r = spec0;
+        r.keep_history = false;
+        r.integration.scheme = Scheme::dopri5_events;
+        r.integration.dt_s = coarsest;
+        r.integration.rtol = rtol;
+        WorkPrecisionPoint p;
+        p.scheme = "dopri5_events (rtol)";
+        p.dt_s = coarsest;
+        p.rtol = rtol;
+        measure_point(r, p);
+        c.points.push_back(p);
+    }
     return c;
 }
 

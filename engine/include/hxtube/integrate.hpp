@@ -129,7 +129,7 @@ IntegrateResult integrate_adaptive(const System& sys, const typename System::Sta
         if (!s.ok || s.err > 1.0) {
             ++n.rejected;
             if (++rejections > o.max_rejections) {
-                res.status = s.ok ? StepStatus::non_finite_state : StepStatus::wall_newton_failed;
+                res.status = s.ok ? StepStatus::step_limit : StepStatus::wall_newton_failed;
                 break;
             }
             h = s.ok ? std::min(0.9 * h, pi.next(h, s.err)) : 0.25 * h;

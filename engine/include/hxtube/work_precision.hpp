@@ -12,7 +12,8 @@ namespace hxtube {
 
 struct WorkPrecisionPoint {
     std::string scheme;
-    double dt_s = 0;
+    double dt_s = 0;                   // the step, or the adaptive scheme's largest step
+    double rtol = NAN;                 // the adaptive scheme's tolerance, where swept
     double cpu_s = 0;                  // minimum over the repeats
     std::int64_t force_evaluations = 0;
     double newton_per_evaluation = 0;  // over the accepted evaluations
