@@ -26,13 +26,7 @@ void register_bench(CLI::App& app) {
         ->check(CLI::Range(1, 1000));
     kernel->add_flag("--json", args->json, "print one JSON object");
     add_command(kernel, [args] {
-        RunSpec spec;
-        if (args->config.empty()) {
-            spec.initial << 0.17e-3, 0.0, 0.0, 0.34;
-            spec.integration.duration_s = 0.02;
-        } else {
-            spec = parse_run_config(read_json_file(args->config)).spec;
-        }
+        const RunSpec spec = args->config.empty() ? paper_case1() : parse_run_config(read_json_file(args->config)).spec;
         const KernelTiming k = benchmark_kernel(spec, args->repeats);
         if (args->json) {
             nlohmann::json j{{"ns_per_force_evaluation", k.ns_per_force_evaluation},
@@ -72,8 +66,7 @@ void register_bench(CLI::App& app) {
             }
             return best / static_cast<double>(steps) * 1e9;
         };
-        RunSpec two;
-        two.initial << 0.17e-3, 0.0, 0.0, 0.34;
+        RunSpec two = paper_case1();
         two.integration = spec.integration;
         two.keep_history = false;
         const double ref = ns_per_step(two);
@@ -130,9 +123,7 @@ void register_bench(CLI::App& app) {
     wps->add_flag("--json", wp->json, "print one JSON object");
     wps->add_flag("--quick", wp->quick, "fewer steps and a narrower frequency band (a smoke run)");
     add_command(wps, [wp] {
-        RunSpec c1;
-        c1.initial << 0.17e-3, 0.0, 0.0, 0.34;
-        c1.integration.duration_s = 0.02;
+        const RunSpec c1 = paper_case1();
         RunSpec c2;
         c2.initial << 0.1e-3, 0.0, 0.0, 0.1;
         c2.excitation.harmonics = {Harmonic{0, 10.0, 90.0}, Harmonic{1, 20.0, 26.0}};

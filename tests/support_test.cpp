@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "hxtube/single_run.hpp"
+#include "hxtube/skip_benchmark.hpp"
 #include "test_support.hpp"
 
 using namespace hxtube;
@@ -177,10 +178,7 @@ TEST_CASE("skipping the wall Newton without a film changes the forces by under 1
     RunSpec without = with;
     without.skips.dry_wall_balance = false;
     const RunResult a = run_single(with), b = run_single(without);
-    REQUIRE(a.history->size() == b.history->size());
-    double d = 0;
-    for (std::size_t i = 0; i < a.history->size(); ++i) d = std::max(d, std::abs(a.history->column(8)[i] - b.history->column(8)[i]));
-    CHECK(d < 1e-6);
+    CHECK(max_normal_force_change(a, b) < 1e-6);
     CHECK(a.metrics.contact_count == b.metrics.contact_count);
     CHECK(a.metrics.contact_count > 0);
 }

@@ -16,10 +16,8 @@ inline FilmGeometry paper_geometry(double LD = 0.5) {
 
 // Case 1 of the paper (free decaying orbit) at a given step and scheme.
 inline RunSpec case1(double dt = 1e-6, Scheme scheme = Scheme::rk4_added_mass) {
-    RunSpec r;
-    r.initial << 0.17e-3, 0.0, 0.0, 0.34;
+    RunSpec r = paper_case1();
     r.integration.dt_s = dt;
-    r.integration.duration_s = 0.02;
     r.integration.scheme = scheme;
     r.keep_history = false;
     return r;

@@ -1,17 +1,12 @@
 #include "hxtube/kernel_benchmark.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <limits>
 #include <vector>
 
-namespace hxtube {
+#include "hxtube/stopwatch.hpp"
 
-namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace
+namespace hxtube {
 
 KernelTiming benchmark_kernel(RunSpec spec, int repeats) {
     spec.keep_history = false;
@@ -40,14 +35,15 @@ KernelTiming benchmark_kernel(RunSpec spec, int repeats) {
     double iterations = 0;
     for (int r = 0; r < repeats; ++r) {
         iterations = 0;
-        const auto t0 = std::chrono::steady_clock::now();
-        for (int i = 0; i < inner; ++i)
-            for (const Point& p : points) {
-                const auto ev = sys.evaluate(p.t, p.x, p.mem, h);
-                sink = sink + ev.dxdt[2];
-                iterations += ev.support.newton_iterations;
-            }
-        best_eval = std::min(best_eval, seconds_since(t0) / (inner * static_cast<double>(points.size())));
+        const double s = seconds([&] {
+            for (int i = 0; i < inner; ++i)
+                for (const Point& p : points) {
+                    const auto ev = sys.evaluate(p.t, p.x, p.mem, h);
+                    sink = sink + ev.dxdt[2];
+                    iterations += ev.support.newton_iterations;
+                }
+        });
+        best_eval = std::min(best_eval, s / (inner * static_cast<double>(points.size())));
     }
     out.ns_per_force_evaluation = best_eval * 1e9;
     out.mean_newton_iterations = iterations / (inner * static_cast<double>(points.size()));

@@ -22,13 +22,20 @@ InertiaScheme inertia_scheme(const RunSpec& spec) {
     return spec.integration.scheme == Scheme::rk4_lagged ? InertiaScheme::lagged : InertiaScheme::exact_added_mass;
 }
 
-Tube2Dof make_tube_2dof(const RunSpec& spec) {
-    return Tube2Dof(spec.tube, Support(spec.support, spec.fluid, spec.film, inertia_scheme(spec), spec.skips, wall_rate(spec)), spec.excitation);
+RunSpec paper_case1() {
+    RunSpec s;
+    s.initial << 0.17e-3, 0.0, 0.0, 0.34;
+    s.integration.duration_s = 0.02;
+    return s;
 }
 
-Tube6Dof make_tube_6dof(const RunSpec& spec) {
-    return Tube6Dof(*spec.tube6, Support(spec.support, spec.fluid, spec.film, inertia_scheme(spec), spec.skips, wall_rate(spec)), spec.excitation);
+Support make_support(const RunSpec& spec) {
+    return Support(spec.support, spec.fluid, spec.film, inertia_scheme(spec), spec.skips, wall_rate(spec));
 }
+
+Tube2Dof make_tube_2dof(const RunSpec& spec) { return Tube2Dof(spec.tube, make_support(spec), spec.excitation); }
+
+Tube6Dof make_tube_6dof(const RunSpec& spec) { return Tube6Dof(*spec.tube6, make_support(spec), spec.excitation); }
 
 namespace {
 

@@ -1,31 +1,17 @@
 #include "hxtube/skip_benchmark.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
 
 #include "hxtube/frequency_response.hpp"
 #include "hxtube/single_run.hpp"
+#include "hxtube/stopwatch.hpp"
 
 namespace hxtube {
 
 namespace {
-
-RunSpec case1() {
-    RunSpec s;
-    s.initial << 0.17e-3, 0.0, 0.0, 0.34;
-    s.integration.duration_s = 0.02;
-    s.history_every = 1;
-    return s;
-}
-
-double seconds(const std::function<void()>& f) {
-    const auto t0 = std::chrono::steady_clock::now();
-    f();
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // Both variants alternately, so that drifts of the machine hit them alike.
 void time_both(SkipMeasurement& m, int repeats, const std::function<void()>& with, const std::function<void()>& without) {
@@ -36,21 +22,21 @@ void time_both(SkipMeasurement& m, int repeats, const std::function<void()>& wit
     }
 }
 
-// Largest difference of the normal force along two runs' histories (every step).
-double max_force_change(const RunSpec& a, const RunSpec& b) {
-    const RunResult ra = run_single(a), rb = run_single(b);
-    const std::size_t Fn = 8;
-    double d = ra.history->size() == rb.history->size() ? 0.0 : std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < std::min(ra.history->size(), rb.history->size()); ++i)
-        d = std::max(d, std::abs(ra.history->column(Fn)[i] - rb.history->column(Fn)[i]));
+}  // namespace
+
+double max_normal_force_change(const RunResult& a, const RunResult& b) {
+    constexpr std::size_t Fn = History::index("Fn");
+    const std::vector<double>&x = a.history->column(Fn), &y = b.history->column(Fn);
+    if (x.size() != y.size()) return std::numeric_limits<double>::infinity();
+    double d = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) d = std::max(d, std::abs(x[i] - y[i]));
     return d;
 }
 
-}  // namespace
-
 std::vector<SkipMeasurement> benchmark_skips(int repeats, bool quick) {
     std::vector<SkipMeasurement> out;
-    RunSpec base = case1();
+    RunSpec base = paper_case1();
+    base.history_every = 1;
     if (quick) base.integration.duration_s = 0.005;
     {
         // A dry support against the same support solving its (zero-film) wall balance.
@@ -59,7 +45,7 @@ std::vector<SkipMeasurement> benchmark_skips(int repeats, bool quick) {
         RunSpec without = with;
         without.skips.dry_wall_balance = false;
         SkipMeasurement m{"no wall Newton without a film", "case1, dry_circular", 0, 0, 0, ""};
-        m.effect = max_force_change(with, without);
+        m.effect = max_normal_force_change(run_single(with), run_single(without));
         m.effect_measure = "max |change of Fn| over every step, N";
         with.keep_history = without.keep_history = false;
         time_both(m, repeats, [&] { run_single(with); }, [&] { run_single(without); });

@@ -1,16 +1,13 @@
 #include "hxtube/work_precision.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+
+#include "hxtube/stopwatch.hpp"
 
 namespace hxtube {
 
 namespace {
-
-double now_s() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 const char* scheme_name(Scheme s) {
     switch (s) {
@@ -91,17 +88,6 @@ void compare(WorkPrecisionPoint& p, const Measured& m, const Measured& ref) {
     p.trajectory_l2 = n ? std::sqrt(num / static_cast<double>(n)) / scale : NAN;
 }
 
-template <class F>
-double min_time(int repeats, F&& f) {
-    double best = INFINITY;
-    for (int r = 0; r < repeats; ++r) {
-        const double t0 = now_s();
-        f();
-        best = std::min(best, now_s() - t0);
-    }
-    return best;
-}
-
 // Each scheme at every step (the adaptive one's largest step, at rtol 1e-8): `measure(run
 // spec, point)` fills in a point's time and errors.
 template <class Measure>
@@ -145,7 +131,7 @@ WorkPrecisionCase work_precision_transient(const std::string& name, const RunSpe
     c.reference_self_change = std::max({self.peak_normal, self.peak_tangential, self.wear});
     auto measure_point = [&](const RunSpec& r, WorkPrecisionPoint& p) {
         Measured m;
-        p.cpu_s = min_time(repeats, [&] { m = measure(r, coarsest); });
+        p.cpu_s = min_seconds(repeats, [&] { m = measure(r, coarsest); });
         p.force_evaluations = m.evaluations;
         p.newton_per_evaluation = m.newton_per_evaluation;
         if (m.run.ok()) compare(p, m, ref);
@@ -186,7 +172,7 @@ WorkPrecisionCase work_precision_frequency(const std::string& name, const RunSpe
     for_each_scheme_and_step(spec0, dts, {Scheme::rk4_lagged, Scheme::rk4_added_mass}, c,
                              [&](const RunSpec& r, WorkPrecisionPoint& p) {
         FrequencyResponse fr;
-        p.cpu_s = min_time(repeats, [&] { fr = frequency_response(r, o); });
+        p.cpu_s = min_seconds(repeats, [&] { fr = frequency_response(r, o); });
         p.force_evaluations = 4 * fr.steps;
         p.zeta = rel(fr.zeta, ref.zeta);
         p.resonance = rel(fr.resonant_frequency_Hz, ref.resonant_frequency_Hz);

@@ -23,6 +23,13 @@ public:
         {"Fn", "N"}, {"Ft", "N"}, {"Fy", "N"}, {"Fz", "N"}, {"vt", "m/s"}, {"hx", "m"},
         {"Fa", "N"}, {"v_slip", "m/s"}}};
 
+    // A column's position by name (a compile error or columns.size() if there is none).
+    static constexpr std::size_t index(std::string_view name) {
+        std::size_t i = 0;
+        while (i < columns.size() && columns[i].name != name) ++i;
+        return i;
+    }
+
     History(std::int64_t every, std::int64_t expected_samples) : every_(every < 1 ? 1 : every) {
         for (auto& c : data_) c.reserve(static_cast<std::size_t>(expected_samples / every_ + 2));
     }
