@@ -251,7 +251,6 @@ RunConfig parse_run_config(const nlohmann::json& doc) {
                            : scheme == "rk4_lagged"   ? Scheme::rk4_lagged
                                                       : Scheme::dopri5_events;
     const bool adaptive = s.integration.scheme == Scheme::dopri5_events;
-    if (adaptive && s.fe) integ.fail("scheme", "\"rk4_added_mass\" or \"rk4_lagged\" for the fe tube (dopri5_events: 2dof, 6dof)");
     s.integration.duration_s = integ.number("duration_s", s.integration.duration_s, positive());
     s.integration.dt_s = integ.number("dt_s", s.integration.dt_s, {0.0, s.integration.duration_s, true, false});
     for (const char* key : {"rtol", "event_time_tol_s"})

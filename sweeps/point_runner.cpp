@@ -20,14 +20,17 @@ constexpr EstimatedMetric kEstimated[] = {
     {"wear_work_rate_W", &ImpactMetrics::wear_work_rate_W},
     {"contact_time_fraction", &ImpactMetrics::contact_time_fraction}};
 
-// Richardson's estimate: for a scheme of order p the error of m(dt) is about
-// |m(dt) - m(dt/2)| / (1 - 2^-p); the RK4 schemes are first order here, dopri5_events about
-// second order in its largest step (docs/PERFORMANCE.md).
+// A second run at a tighter setting, and the difference scaled to the error of the first.
+// The RK4 schemes at half the step: first order here (docs/PERFORMANCE.md), so the error of
+// m(dt) is about 2 |m(dt) - m(dt/2)|. dopri5_events at a tenth of the tolerance, its error
+// being about proportional to it: |m(rtol) - m(rtol/10)| / 0.9.
 void error_estimate(const SweepPoint& p, const ImpactMetrics& coarse, PointResult& out) {
     RunSpec fine = p.spec;
-    fine.integration.dt_s *= 0.5;
+    const bool adaptive = p.spec.integration.scheme == Scheme::dopri5_events;
+    if (adaptive) fine.integration.rtol *= 0.1;
+    else fine.integration.dt_s *= 0.5;
     const RunResult r = run_single(fine);
-    const double factor = p.spec.integration.scheme == Scheme::dopri5_events ? 4.0 / 3.0 : 2.0;
+    const double factor = adaptive ? 1.0 / 0.9 : 2.0;
     for (const EstimatedMetric& e : kEstimated)
         out.row[std::string(e.column) + "_error"] =
             number(r.ok() ? factor * std::abs(coarse.*e.value - r.metrics.*e.value) : NAN);
@@ -119,7 +122,7 @@ nlohmann::json to_json(const PointResult& r) {
     for (const ImpactRecord& x : r.impacts)
         im.push_back({x.start_s, x.duration_s, x.peak_force_N, x.impulse_N_s, x.impact_velocity_m_per_s});
     auto& h = j["ratio_history"] = nlohmann::json::array();
-    for (const ModelRatioSample& x : r.ratio_history) h.push_back({x.t_s, x.short_N, x.finite_N});
+    for (const ModelRatioSample& x : r.ratio_history) h.push_back({x.t_s, x.short_N, x.finite_N, x.dt_s});
     j["supports"] = r.supports;
     return j;
 }
@@ -133,7 +136,7 @@ PointResult point_result_from_json(const nlohmann::json& j) {
     for (const auto& x : j.at("impacts"))
         r.impacts.push_back({x[0].get<double>(), x[1].get<double>(), x[2].get<double>(), x[3].get<double>(), x[4].get<double>()});
     for (const auto& x : j.at("ratio_history"))
-        r.ratio_history.push_back({x[0].get<double>(), x[1].get<double>(), x[2].get<double>()});
+        r.ratio_history.push_back({x[0].get<double>(), x[1].get<double>(), x[2].get<double>(), x[3].get<double>()});
     r.supports = j.value("supports", nlohmann::json::array());
     return r;
 }

@@ -267,12 +267,10 @@ SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir) {
     for (const auto& [name, on] : {std::pair{"frequency_response", plan.analyses.frequency_response.has_value()},
                                    std::pair{"model_ratio", plan.analyses.model_ratio.has_value()}})
         for (const SweepPoint& p : plan.points)
-            if (on && (p.spec.fe || p.spec.tube6 || p.spec.integration.scheme == Scheme::dopri5_events))
+            if (on && (p.spec.fe || p.spec.tube6))
                 throw ConfigError(std::string("/analyses/") + name,
-                                  fmt::format("config error at /analyses/{}: point {} has {}; this analysis runs the "
-                                              "2-DOF tube with a fixed-step scheme", name, p.id,
-                                              p.spec.fe ? "tube.model \"fe\"" : p.spec.tube6 ? "tube.model \"6dof\""
-                                                                                           : "scheme \"dopri5_events\""));
+                                  fmt::format("config error at /analyses/{}: point {} has tube.model \"{}\"; this "
+                                              "analysis runs the 2-DOF tube", name, p.id, p.spec.fe ? "fe" : "6dof"));
     if (plan.analyses.model_ratio)
         for (const SweepPoint& p : plan.points)
             if (!is_diametral(p.spec))

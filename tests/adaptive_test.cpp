@@ -1,6 +1,5 @@
 // The adaptive, event-locating scheme (dopri5_events): contact onsets found to the event
-// tolerance, higher than first-order convergence on Case 1 where the RK4 schemes are first
-// order, and the schemes' limits in the config.
+// tolerance, an error that follows the tolerance, and its keys in the config.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -39,23 +38,27 @@ TEST_CASE("dopri5_events: a free flight meets the roughness circle at the exact 
     CHECK(r.integration.steps < 400);
 }
 
-TEST_CASE("dopri5_events: Case 1 converges faster than first order in the largest step") {
-    // Reference: the same scheme at a quarter of the finest step. The RK4 schemes halve their
-    // error when dt halves (docs/PERFORMANCE.md); this one, with the BDF2 wall rate, more.
-    const RunResult ref = run_single(adaptive(test::case1(), 2.5e-7));
-    const RunResult a = run_single(adaptive(test::case1(), 4e-6)), b = run_single(adaptive(test::case1(), 1e-6));
-    REQUIRE((ref.ok() && a.ok() && b.ok()));
-    auto err = [&](const RunResult& r) {
-        return std::abs(r.metrics.max_normal_force_N - ref.metrics.max_normal_force_N) / ref.metrics.max_normal_force_N;
+TEST_CASE("dopri5_events: the error follows the tolerance, whatever the largest step") {
+    // The wall deflection's own local error is in the controller's norm: without it a 10 us
+    // largest step left a 4e-4 error in the peak force that no tolerance removed.
+    auto peak = [](double max_step, double rtol) {
+        RunSpec s = adaptive(test::case1(), max_step);
+        s.integration.rtol = rtol;
+        const RunResult r = run_single(s);
+        REQUIRE(r.ok());
+        return r.metrics.max_normal_force_N;
     };
-    CHECK(err(a) < 2e-4);
-    CHECK(err(b) < err(a) / 8);  // a quarter of the step: first order would give / 4
+    const double ref = peak(2e-5, 1e-11);
+    auto err = [&](double max_step, double rtol) { return std::abs(peak(max_step, rtol) - ref) / ref; };
+    CHECK(err(1e-5, 1e-7) < 2e-5);
+    CHECK(err(2e-5, 1e-5) < 5e-5);
+    CHECK(err(2e-5, 1e-8) < err(2e-5, 1e-5) / 30);
     // And it agrees with the fixed-step scheme's converged value (RK4 at 62.5 ns, first order,
     // 276.667 N, within its own error of about 3e-5).
-    CHECK(ref.metrics.max_normal_force_N == doctest::Approx(276.667).epsilon(5e-5));
+    CHECK(ref == doctest::Approx(276.667).epsilon(5e-5));
 }
 
-TEST_CASE("dopri5_events config: its keys only with it, and not for the fe tube or stepped-sine analyses") {
+TEST_CASE("dopri5_events config: its keys only with it") {
     auto path = [](const nlohmann::json& j) {
         try { parse_run_config(j); } catch (const ConfigError& e) { return e.path(); }
         return std::string("(none)");
@@ -63,5 +66,5 @@ TEST_CASE("dopri5_events config: its keys only with it, and not for the fe tube 
     CHECK(path({{"integration", {{"scheme", "dopri5_events"}, {"rtol", 1e-9}, {"dt_s", 1e-5}}}}) == "(none)");
     CHECK(path({{"integration", {{"rtol", 1e-9}}}}) == "/integration/rtol");
     CHECK(path({{"tube", {{"model", "fe"}}}, {"supports", {{{"node", 10}}}}, {"integration", {{"scheme", "dopri5_events"}}}}) ==
-          "/integration/scheme");
+          "(none)");
 }

@@ -1,11 +1,12 @@
 #include "hxtube/fe_tube.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
 namespace hxtube {
 
-FeTube::FeTube(const FeTubeSpec& spec, InertiaScheme scheme, SupportSkips skips) : spec_(spec) {
+FeTube::FeTube(const FeTubeSpec& spec, InertiaScheme scheme, SupportSkips skips, WallRate wall_rate) : spec_(spec) {
     if (spec.modes < 1 || spec.modes > kMaxModes)
         throw std::invalid_argument("modes must be 1.." + std::to_string(kMaxModes));
     if (static_cast<int>(spec.supports.size()) > kMaxSupports)
@@ -17,7 +18,7 @@ FeTube::FeTube(const FeTubeSpec& spec, InertiaScheme scheme, SupportSkips skips)
     two_zeta_omega_ = 2.0 * spec.modal_damping * omega_;
     for (int node : spec.history_nodes) node_rows(node);  // checks the node
     for (const LooseSupport& s : spec.supports) {
-        supports_.emplace_back(s.params, s.fluid, s.film, scheme, skips);
+        supports_.emplace_back(s.params, s.fluid, s.film, scheme, skips, wall_rate);
         const Row6 all = node_rows(s.node);
         support_rows_.push_back(all.middleRows<2>(1));
         const Row2& R = support_rows_.back();
@@ -76,6 +77,41 @@ FeTube::Memory FeTube::commit(const Evaluation& ev) const {
     for (std::size_t s = 0; s < supports_.size(); ++s)
         m.support[s] = Support::commit(ev.support[s], support_rows_[s] * qdd);
     return m;
+}
+
+unsigned FeTube::mode(const Evaluation& ev) const {
+    static_assert(3 * kMaxSupports <= 32, "Support::mode's 3 bits for every support");
+    unsigned m = 0;
+    for (std::size_t s = 0; s < supports_.size(); ++s) m |= supports_[s].mode(ev.support[s]) << (3 * s);
+    return m;
+}
+
+double FeTube::wall_error(const Evaluation& ev) const {
+    double e = 0;
+    for (std::size_t s = 0; s < supports_.size(); ++s) e = std::max(e, supports_[s].wall_error(ev.support[s]));
+    return e;
+}
+
+FeTube::State FeTube::typical_scale() const {
+    double clearance = 1e-3;
+    if (!spec_.supports.empty()) {
+        clearance = spec_.supports.front().params.clearance_m;
+        for (const LooseSupport& s : spec_.supports) clearance = std::min(clearance, s.params.clearance_m);
+    }
+    const int nm = modes();
+    const double r = spec_.beam.section.ro();
+    State scale(2 * nm);
+    for (int j = 0; j < nm; ++j) {
+        // The largest surface displacement of the mode per unit modal amplitude.
+        double surface = 0;
+        for (int node = 0; node < spec_.beam.nodes(); ++node) {
+            const auto phi = modes_.shape.col(j).segment<6>(6 * node).cwiseAbs();
+            surface = std::max({surface, phi.head<3>().maxCoeff(), r * phi.tail<3>().maxCoeff()});
+        }
+        scale[j] = surface > 0 ? clearance / surface : clearance;
+        scale[nm + j] = scale[j] * omega_[j];
+    }
+    return scale;
 }
 
 }  // namespace hxtube

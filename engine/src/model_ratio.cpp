@@ -26,25 +26,27 @@ ModelRatio model_ratio(const RunSpec& spec, const ModelRatioOptions& o) {
         const double side = sm.x[1] >= 0 ? 1.0 : -1.0;
         const double ee = ev.e - ev.Xw, ve = ev.vn - ev.Xw_dot, an = side * sm.ev.dxdt[3];
         all.push_back({sm.t, short_film(g, spec.fluid, ee, ve, 0.0, inertia).normal(an),
-                       finite_film_1d(g, spec.fluid, ee, ve, inertia).normal(an)});
+                       finite_film_1d(g, spec.fluid, ee, ve, inertia).normal(an), sm.dt});
     };
     ModelRatio out;
-    const IntegrateResult r = integrate_const(sys, Rk4<Tube2Dof>{}, spec.initial, 0.0, spec.integration.duration_s,
-                                              spec.integration.dt_s, observe);
+    const IntegrateResult r = integrate_run(sys, spec.initial, spec.integration, observe);
     out.status = r.status;
     out.steps = r.steps;
     double peak = 0;
     for (const ModelRatioSample& x : all) peak = std::max(peak, std::abs(x.finite_N));
-    double sum = 0, num = 0, den = 0;
+    // Time means (each sample weighted by its step), so that an adaptive run's short steps near
+    // the wall do not weigh more.
+    double sum = 0, time = 0, num = 0, den = 0;
     for (const ModelRatioSample& x : all) {
         if (peak == 0 || std::abs(x.finite_N) < o.threshold_fraction * peak) continue;
-        sum += x.short_N / x.finite_N;
-        num += std::abs(x.short_N);
-        den += std::abs(x.finite_N);
+        sum += x.dt_s * x.short_N / x.finite_N;
+        time += x.dt_s;
+        num += x.dt_s * std::abs(x.short_N);
+        den += x.dt_s * std::abs(x.finite_N);
         ++out.samples;
     }
-    if (out.samples > 0) {
-        out.mean = sum / static_cast<double>(out.samples);
+    if (time > 0) {
+        out.mean = sum / time;
         out.force_weighted = num / den;
     }
     if (o.history_every > 0)

@@ -54,7 +54,7 @@ std::int64_t step_count(const RunSpec& spec) {
 }
 
 RunResult run_fe(const RunSpec& spec, std::chrono::steady_clock::time_point start) {
-    const FeTube sys(*spec.fe, inertia_scheme(spec), spec.skips);
+    const FeTube sys(*spec.fe, inertia_scheme(spec), spec.skips, wall_rate(spec));
     std::vector<ImpactMetricsObserver> metrics;
     RunResult out;
     out.modes = sys.mode_data();
@@ -72,8 +72,7 @@ RunResult run_fe(const RunSpec& spec, std::chrono::steady_clock::time_point star
             if (spec.keep_history) out.support_histories[k].record(sm.t, sm.ev.node_x[k], sm.ev.node_v[k], sm.ev.support[k]);
         }
     };
-    out.integration = integrate_const(sys, Rk4<FeTube>{}, sys.rest_state(), 0.0, spec.integration.duration_s,
-                                      spec.integration.dt_s, observe);
+    out.integration = integrate_run(sys, sys.rest_state(), spec.integration, observe);
     for (const ImpactMetricsObserver& m : metrics) out.support_metrics.push_back(m.result());
     if (!out.support_metrics.empty()) out.metrics = out.support_metrics.front();
     if (!out.support_histories.empty()) out.history = out.support_histories.front();

@@ -203,6 +203,20 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
     out.Xw_film = ws.Xw; out.Xw_film_dot = film_balance.Xw_dot;
     out.memory_Xw_film = mem.Xw_film; out.memory_age = h;
     out.memory_Xw_film_dot = mem.Xw_film_dot;
+    if (solve_wall_ && h > 0) {
+        // Milne's device: the corrector against the explicit predictor of the same order, from
+        // the memory. Backward Euler: X - (X0 + h X0') = h^2 X'', twice its error. BDF2: against
+        // the quadratic through X0, X0' and X(-h_before), X - P = h^3 X'''/9 at a constant
+        // step, half its error of 2/9 h^3 X'''.
+        double predicted = mem.Xw_film + h * mem.Xw_film_dot, factor = 0.5;
+        if (bdf2) {
+            const double hb = mem.step_before;
+            const double c = (mem.Xw_film_before - mem.Xw_film + mem.Xw_film_dot * hb) / (hb * hb);
+            predicted += c * h * h;
+            factor = 2.0;
+        }
+        out.Xw_film_error = factor * std::abs(ws.Xw - predicted);
+    }
     out.hx = Cr - e + ws.Xw;
     // The asperities engage when they would push the wall further than the film does, i.e. when
     // the film balance's thickness hx falls to hr + hs; contact ends when the film again holds

@@ -75,7 +75,9 @@ public:
         if (!out.ev.ok()) return out;
         const State err = h * (e1 * k1 + e3 * s3.dxdt + e4 * s4.dxdt + e5 * s5.dxdt + e6 * s6.dxdt + e7 * out.ev.dxdt);
         const State sc = rtol * scale.cwiseMax(x.cwiseAbs()).cwiseMax(out.x.cwiseAbs());
-        out.err = std::sqrt((err.array() / sc.array()).square().mean());
+        // The wall deflections are part of the solution too: their own local error (the
+        // System's, relative to the clearance) must meet the tolerance as well.
+        out.err = std::max(std::sqrt((err.array() / sc.array()).square().mean()), sys.wall_error(out.ev) / rtol);
         out.ok = std::isfinite(out.err);
         return out;
     }

@@ -64,10 +64,19 @@ public:
     };
 
     // Builds the modes (throws std::invalid_argument on a bad model).
-    FeTube(const FeTubeSpec& spec, InertiaScheme scheme, SupportSkips skips = {});
+    FeTube(const FeTubeSpec& spec, InertiaScheme scheme, SupportSkips skips = {},
+           WallRate wall_rate = WallRate::backward_difference);
 
     Evaluation evaluate(double t, const State& x, const Memory& mem, double h) const;
     Memory commit(const Evaluation& ev) const;
+    // The supports' modes side by side (Support::mode takes 3 bits): an event at any support.
+    unsigned mode(const Evaluation& ev) const;
+    // The largest of the supports' wall errors (Support::wall_error).
+    double wall_error(const Evaluation& ev) const;
+    // Magnitudes the adaptive scheme's error is relative to: per mode, the modal amplitude that
+    // moves the tube's surface by the smallest clearance somewhere (1 mm without supports),
+    // and that amplitude times the mode's frequency.
+    State typical_scale() const;
 
     int modes() const { return static_cast<int>(omega_.size()); }
     int support_count() const { return static_cast<int>(supports_.size()); }

@@ -87,82 +87,112 @@ IntegrateResult integrate_const(const System& sys, const Stepper& stepper,
     return advance(sys, stepper, tr, n, dt, observe);
 }
 
-// Adaptive steps from t0 to t1 (Dopri5, PI control, events). A step that fails (wall Newton,
-// non-finite state) or misses the tolerance is retried shorter; a step whose end is in another
-// discrete mode (System::mode) is cut back by bisection until the switch lies in a step of at
-// most event_time_tol_s, which is then taken as it is. The observer sees every accepted step.
+// Adaptive steps (Dopri5, PI control, events) that continue a trajectory, keeping the step,
+// the controller and the error scales from one call to the next (a stepped sine runs one block
+// of cycles a call). A step that fails (wall Newton, non-finite state) or misses the tolerance
+// is retried shorter; a step whose end is in another discrete mode (System::mode) is cut back
+// by bisection until the switch lies in a step of at most event_time_tol_s, which is then taken
+// as it is. The observer sees every accepted step.
+template <class System>
+class AdaptiveIntegrator {
+public:
+    using State = typename System::State;
+    using Trial = typename Dopri5<System>::Trial;
+
+    AdaptiveIntegrator(const System& sys, const AdaptiveOptions& o)
+        : o_(o), h_(o.initial_step_s), scale_(sys.typical_scale()) {}
+
+    const AdaptiveCounters& counters() const { return n_; }
+    void count_evaluations(std::int64_t k) { n_.evaluations += k; }
+
+    // From tr.t to t1 under `sys`.
+    template <class Observer>
+    IntegrateResult advance_to(const System& sys, Trajectory<System>& tr, double t1, Observer&& observe) {
+        IntegrateResult res;
+        scale_ = scale_.cwiseMax(tr.x.cwiseAbs());
+        auto try_step = [&](double h) { return dp_.attempt(sys, tr.t, tr.x, tr.ev, tr.mem, h, scale_, o_.rtol, n_); };
+        auto accept = [&](const Trial& s, double h) {
+            tr.t = tr.t + h;
+            tr.x = s.x;
+            tr.ev = s.ev;
+            tr.mem = sys.commit(tr.ev);
+            scale_ = scale_.cwiseMax(tr.x.cwiseAbs());
+            ++res.steps;
+            ++n_.accepted;
+            observe(Sample<State, typename System::Evaluation>{tr.t, h, tr.x, tr.ev});
+        };
+        int rejections = 0;
+        const double end_tol = 1e-12 * std::max(1.0, std::abs(t1));
+        const double max_steps = o_.max_steps_factor * ((t1 - tr.t) / o_.max_step_s + 1);
+        while (t1 - tr.t > end_tol) {
+            if (static_cast<double>(res.steps) > max_steps) {
+                res.status = StepStatus::step_limit;
+                break;
+            }
+            // A step cut short to land on t1 is not the controller's: its proposal stays for the
+            // next call.
+            const double h_free = std::min(h_, o_.max_step_s);
+            const bool to_end = t1 - tr.t < h_free;
+            const double h = to_end ? t1 - tr.t : h_free;
+            const Trial s = try_step(h);
+            if (!s.ok || s.err > 1.0) {
+                ++n_.rejected;
+                if (++rejections > o_.max_rejections) {
+                    res.status = s.ok ? StepStatus::step_limit : StepStatus::wall_newton_failed;
+                    break;
+                }
+                h_ = s.ok ? std::min(0.9 * h, pi_.next(h, s.err)) : 0.25 * h;
+                pi_.rejected_last = true;
+                continue;
+            }
+            rejections = 0;
+            if (sys.mode(s.ev) != sys.mode(tr.ev) && h > o_.event_time_tol_s) {
+                // Bisect for the last step that keeps the mode; a failed trial counts as changed.
+                double lo = 0.0, hi = h;
+                Trial before;
+                while (hi - lo > o_.event_time_tol_s) {
+                    const double mid = 0.5 * (lo + hi);
+                    const Trial m = try_step(mid);
+                    if (m.ok && sys.mode(m.ev) == sys.mode(tr.ev)) { lo = mid; before = m; }
+                    else hi = mid;
+                }
+                ++n_.events;
+                if (lo > 0) accept(before, lo);
+                const Trial cross = try_step(hi - lo);
+                if (!cross.ok) { res.status = StepStatus::wall_newton_failed; break; }
+                accept(cross, hi - lo);
+                pi_.rejected_last = false;
+                continue;  // the step before the event, retried by the controller from here
+            }
+            const double next = pi_.next(h, s.err);
+            pi_.err_old = std::max(s.err, 1e-4);
+            pi_.rejected_last = false;
+            accept(s, h);
+            if (!to_end) h_ = next;
+        }
+        res.t_end = tr.t;
+        return res;
+    }
+
+private:
+    Dopri5<System> dp_;
+    AdaptiveOptions o_;
+    PiController pi_;
+    AdaptiveCounters n_;
+    double h_;
+    State scale_;
+};
+
+// Adaptive steps from t0 to t1 from the state x0 (see AdaptiveIntegrator).
 template <class System, class Observer>
 IntegrateResult integrate_adaptive(const System& sys, const typename System::State& x0, double t0, double t1,
                                    const AdaptiveOptions& o, Observer&& observe, AdaptiveCounters* counters = nullptr) {
-    using State = typename System::State;
-    using Trial = typename Dopri5<System>::Trial;
-    const Dopri5<System> dp;
-    PiController pi;
-    AdaptiveCounters n;
+    AdaptiveIntegrator<System> integrator(sys, o);
     Trajectory<System> tr = start_trajectory(sys, x0, t0, o.initial_step_s);
-    n.evaluations = 2;
-    observe(Sample<State, typename System::Evaluation>{t0, 0.0, tr.x, tr.ev});
-    State scale = sys.typical_scale().cwiseMax(x0.cwiseAbs());
-    IntegrateResult res;
-    auto try_step = [&](double h) { return dp.attempt(sys, tr.t, tr.x, tr.ev, tr.mem, h, scale, o.rtol, n); };
-    auto accept = [&](const Trial& s, double h) {
-        tr.t = tr.t + h;
-        tr.x = s.x;
-        tr.ev = s.ev;
-        tr.mem = sys.commit(tr.ev);
-        scale = scale.cwiseMax(tr.x.cwiseAbs());
-        ++res.steps;
-        ++n.accepted;
-        observe(Sample<State, typename System::Evaluation>{tr.t, h, tr.x, tr.ev});
-    };
-    double h = o.initial_step_s;
-    int rejections = 0;
-    const double end_tol = 1e-12 * std::max(1.0, std::abs(t1));
-    const double max_steps = o.max_steps_factor * ((t1 - t0) / o.max_step_s + 1);
-    while (t1 - tr.t > end_tol) {
-        if (static_cast<double>(res.steps) > max_steps) {
-            res.status = StepStatus::step_limit;
-            break;
-        }
-        h = std::min({h, o.max_step_s, t1 - tr.t});
-        const Trial s = try_step(h);
-        if (!s.ok || s.err > 1.0) {
-            ++n.rejected;
-            if (++rejections > o.max_rejections) {
-                res.status = s.ok ? StepStatus::step_limit : StepStatus::wall_newton_failed;
-                break;
-            }
-            h = s.ok ? std::min(0.9 * h, pi.next(h, s.err)) : 0.25 * h;
-            pi.rejected_last = true;
-            continue;
-        }
-        rejections = 0;
-        if (sys.mode(s.ev) != sys.mode(tr.ev) && h > o.event_time_tol_s) {
-            // Bisect for the last step that keeps the mode; a failed trial counts as changed.
-            double lo = 0.0, hi = h;
-            Trial before;
-            while (hi - lo > o.event_time_tol_s) {
-                const double mid = 0.5 * (lo + hi);
-                const Trial m = try_step(mid);
-                if (m.ok && sys.mode(m.ev) == sys.mode(tr.ev)) { lo = mid; before = m; }
-                else hi = mid;
-            }
-            ++n.events;
-            if (lo > 0) accept(before, lo);
-            const Trial cross = try_step(hi - lo);
-            if (!cross.ok) { res.status = StepStatus::wall_newton_failed; break; }
-            accept(cross, hi - lo);
-            pi.rejected_last = false;
-            continue;  // the step before the event, retried by the controller from here
-        }
-        const double next = pi.next(h, s.err);
-        pi.err_old = std::max(s.err, 1e-4);
-        pi.rejected_last = false;
-        accept(s, h);
-        h = next;
-    }
-    res.t_end = tr.t;
-    if (counters) *counters = n;
+    integrator.count_evaluations(2);
+    observe(Sample<typename System::State, typename System::Evaluation>{t0, 0.0, tr.x, tr.ev});
+    const IntegrateResult res = integrator.advance_to(sys, tr, t1, observe);
+    if (counters) *counters = integrator.counters();
     return res;
 }
 

@@ -24,11 +24,12 @@ struct ModelRatioOptions {
 
 struct ModelRatioSample {
     double t_s, short_N, finite_N;
+    double dt_s;  // the step that led to it (its weight in the time means)
 };
 
 struct ModelRatio {
     double mean = NAN;            // time mean of short/finite over the retained samples
-    double force_weighted = NAN;  // sum |short| / sum |finite| over the same samples
+    double force_weighted = NAN;  // time integral of |short| over that of |finite|, same samples
     std::int64_t samples = 0;     // retained samples
     std::vector<ModelRatioSample> history;
     StepStatus status = StepStatus::ok;

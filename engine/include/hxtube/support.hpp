@@ -81,6 +81,10 @@ struct SupportEval {
     double Xw_film = 0, Xw_film_dot = 0;  // eq. (9) deflection and rate
     // The memory it was found from, and h (what the next memory keeps as "before").
     double memory_Xw_film = 0, memory_Xw_film_dot = 0, memory_age = 0;
+    // Local error of Xw_film over the step from the memory, m: the wall rates integrate the
+    // deflection (backward Euler or BDF2), outside the tube state a Runge-Kutta error estimate
+    // sees; 0 when the memory is not from an earlier time.
+    double Xw_film_error = 0;
     double hx = 0;              // film thickness of the eq. (9) balance, Cr - e + Xw_film, m
     double e = 0, vn = 0, vt = 0;  // radial displacement and velocities of the tube centre
     double blend = 0;           // p of eq. (12)
@@ -108,6 +112,9 @@ public:
     // Where the force law switches (its value or slope jumps), as a number that changes there:
     // contact on or off, the contact point inside or outside the sticking band, the suction
     // cap on or off. An event-locating integrator steps onto these changes.
+    // The wall's local error relative to the clearance (the adaptive scheme's error norm).
+    double wall_error(const SupportEval& ev) const { return ev.Xw_film_error / s_.clearance_m; }
+
     unsigned mode(const SupportEval& ev) const {
         const bool contact = ev.zone != Zone::fluid;
         const bool band = contact && ev.v_slip < s_.friction.stick_velocity_m_per_s;

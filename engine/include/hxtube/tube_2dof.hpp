@@ -44,6 +44,7 @@ public:
 
     static Memory commit(const Evaluation& ev) { return Support::commit(ev.support, ev.dxdt.tail<2>()); }
     unsigned mode(const Evaluation& ev) const { return support_.mode(ev.support); }
+    double wall_error(const Evaluation& ev) const { return support_.wall_error(ev.support); }
     // Magnitudes the adaptive scheme's error is relative to: the clearance, and the speed of an
     // orbit of that size at the tube's frequency (at the contact's, with no spring).
     State typical_scale() const {

@@ -41,6 +41,7 @@ public:
         return Support::commit(ev.support, ev.dxdt.segment<2>(7));
     }
     unsigned mode(const Evaluation& ev) const { return support_.mode(ev.support); }
+    double wall_error(const Evaluation& ev) const { return support_.wall_error(ev.support); }
     // As Tube2Dof's: the clearance (as an angle at the tube's radius for rotations) and the
     // speed of such an orbit at the lateral frequency.
     State typical_scale() const;
