@@ -53,9 +53,9 @@ TEST_CASE("dopri5_events: the error follows the tolerance, whatever the largest 
     CHECK(err(1e-5, 1e-7) < 2e-5);
     CHECK(err(2e-5, 1e-5) < 5e-5);
     CHECK(err(2e-5, 1e-8) < err(2e-5, 1e-5) / 30);
-    // And it agrees with the fixed-step scheme's converged value (RK4 at 62.5 ns, first order,
-    // 276.667 N, within its own error of about 3e-5).
-    CHECK(ref == doctest::Approx(276.667).epsilon(5e-5));
+    // And with the fixed-step scheme's limit: RK4 is first order here, and its runs at 125 and
+    // 62.5 ns extrapolate to 276.6733 N.
+    CHECK(ref == doctest::Approx(276.6733).epsilon(3e-6));
 }
 
 TEST_CASE("dopri5_events config: its keys only with it") {

@@ -114,7 +114,7 @@ TEST_CASE("modal superposition with all modes equals direct integration of the f
     const FeTube modal(spec, InertiaScheme::exact_added_mass);
     const double dt = 1e-6;
     const int steps = 2000;
-    Trajectory<FeTube> tr = start_trajectory(modal, modal.rest_state(), 0.0, dt);
+    Trajectory<FeTube> tr = start_trajectory(modal, modal.rest_state(), 0.0);
     advance(modal, Rk4<FeTube>{}, tr, steps, dt, [](const auto&) {});
     const Eigen::VectorXd q = tr.x.head(modal.modes());
     const double y_modal = modal.mode_data().shape.row(6 * 5 + 1).dot(q);

@@ -5,6 +5,23 @@
 
 namespace hxtube {
 
+void PeakFinder::add(double t, double f, bool same_law) {
+    max_ = std::max(max_, f);
+    if (!same_law) smooth_ = 0;
+    if (smooth_ == 2) {
+        const double t1 = t_[0], f1 = f_[0], t2 = t_[1], f2 = f_[1];
+        if (f1 >= f && f1 >= f2 && (f1 > f || f1 > f2)) {
+            const double d1 = (f1 - f2) / (t1 - t2), d0 = (f - f1) / (t - t1);
+            const double a = (d0 - d1) / (t - t2), b = d1 + a * (t1 - t2);  // p = f1 + b u + a u^2
+            const double u = -b / (2 * a);
+            if (a < 0 && t1 + u >= t2 && t1 + u <= t) max_ = std::max(max_, f1 - b * b / (4 * a));
+        }
+    }
+    smooth_ = std::min(smooth_ + 1, 2);
+    t_[1] = t_[0]; f_[1] = f_[0];
+    t_[0] = t; f_[0] = f;
+}
+
 void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
     if (t < o_.window_start_s) return;
     // A contact is an interval of compressive solid force. The zone label alone would also count
@@ -14,8 +31,11 @@ void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
     const double Fc = contact ? -s.Fn_contact : 0.0;
     const double wear = contact ? std::abs(s.Fn_contact) * s.v_slip : 0.0;
     if (std::isnan(t_first_)) t_first_ = t;
-    m_.max_normal_force_N = std::max(m_.max_normal_force_N, -s.Fn);
-    m_.max_tangential_force_N = std::max(m_.max_tangential_force_N, std::abs(s.Ft));
+    const bool same_law = have_prev_ && s.zone == prev_zone_ && s.stick == prev_stick_;
+    normal_peak_.add(t, -s.Fn, same_law);
+    tangential_peak_.add(t, std::abs(s.Ft), same_law && (s.Ft >= 0) == (prev_Ft_ >= 0));
+    m_.max_normal_force_N = std::max(m_.max_normal_force_N, normal_peak_.max());
+    m_.max_tangential_force_N = std::max(m_.max_tangential_force_N, tangential_peak_.max());
     if (contact) m_.max_penetration_m = std::max(m_.max_penetration_m, s.Xw);
 
     if (have_prev_) {
@@ -31,7 +51,8 @@ void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
         }
         if (contact && prev_contact_) {
             ImpactRecord& im = m_.impacts.back();
-            im.peak_force_N = std::max(im.peak_force_N, Fc);
+            impact_peak_.add(t, Fc, same_law);
+            im.peak_force_N = std::max(im.peak_force_N, impact_peak_.max());
             im.impulse_N_s += 0.5 * (Fc + prev_Fc_) * step;
             im.duration_s = t - im.start_s;
         }
@@ -39,6 +60,8 @@ void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
     if (contact && !prev_contact_) {
         ++m_.contact_count;
         m_.impacts.push_back({t, 0.0, Fc, 0.0, s.vn});
+        impact_peak_.reset();
+        impact_peak_.add(t, Fc, false);
     }
     if (s.e >= o_.reversal_min_eccentricity * o_.clearance_m &&
         std::abs(s.vt) > o_.reversal_velocity_band_m_per_s) {
@@ -47,7 +70,8 @@ void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
         last_sign_ = sign;
     }
     have_prev_ = true;
-    prev_e_ = s.e; prev_Fn_ = s.Fn; prev_wear_ = wear; prev_Fc_ = Fc; prev_contact_ = contact;
+    prev_e_ = s.e; prev_Fn_ = s.Fn; prev_Ft_ = s.Ft; prev_wear_ = wear; prev_Fc_ = Fc; prev_contact_ = contact;
+    prev_zone_ = s.zone; prev_stick_ = s.stick;
     t_last_ = t;
 }
 

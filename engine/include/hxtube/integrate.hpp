@@ -45,16 +45,21 @@ void restart(const System& sys, Trajectory<System>& tr, double t, double h0) {
     tr.mem = sys.commit(tr.ev);
 }
 
-// The initial state, the wall undeformed one step before; evaluated twice so that the lagged
-// scheme starts from a consistent acceleration.
+// How long before a run's start the wall is taken to have been undeformed. The paper does not
+// say how the wall starts; a fixed time, not the step, makes every scheme and step solve the
+// same initial-value problem, so that they converge to one answer (docs/MODEL.md).
+inline constexpr double kStartWallAge_s = 1e-6;
+
+// The initial state, the wall undeformed kStartWallAge_s before; evaluated twice so that the
+// lagged scheme starts from a consistent acceleration.
 template <class System>
-Trajectory<System> start_trajectory(const System& sys, const typename System::State& x0, double t0, double h0) {
+Trajectory<System> start_trajectory(const System& sys, const typename System::State& x0, double t0) {
     Trajectory<System> tr;
     tr.x = x0;
     tr.mem = {};
-    restart(sys, tr, t0, h0);
+    restart(sys, tr, t0, kStartWallAge_s);
     tr.mem = tr.mem.undeformed();  // keep only the acceleration just found
-    restart(sys, tr, t0, h0);
+    restart(sys, tr, t0, kStartWallAge_s);
     return tr;
 }
 
@@ -81,7 +86,7 @@ template <class System, class Stepper, class Observer>
 IntegrateResult integrate_const(const System& sys, const Stepper& stepper,
                                 const typename System::State& x0, double t0, double t1, double dt,
                                 Observer&& observe) {
-    Trajectory<System> tr = start_trajectory(sys, x0, t0, dt);
+    Trajectory<System> tr = start_trajectory(sys, x0, t0);
     observe(Sample<typename System::State, typename System::Evaluation>{t0, 0.0, tr.x, tr.ev});
     const auto n = static_cast<std::int64_t>(std::llround((t1 - t0) / dt));
     return advance(sys, stepper, tr, n, dt, observe);
@@ -188,7 +193,7 @@ template <class System, class Observer>
 IntegrateResult integrate_adaptive(const System& sys, const typename System::State& x0, double t0, double t1,
                                    const AdaptiveOptions& o, Observer&& observe, AdaptiveCounters* counters = nullptr) {
     AdaptiveIntegrator<System> integrator(sys, o);
-    Trajectory<System> tr = start_trajectory(sys, x0, t0, o.initial_step_s);
+    Trajectory<System> tr = start_trajectory(sys, x0, t0);
     integrator.count_evaluations(2);
     observe(Sample<typename System::State, typename System::Evaluation>{t0, 0.0, tr.x, tr.ev});
     const IntegrateResult res = integrator.advance_to(sys, tr, t1, observe);
