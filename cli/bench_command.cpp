@@ -147,7 +147,7 @@ void register_bench(CLI::App& app) {
         // the paper's scheme's time over the best one's.
         nlohmann::json at = nlohmann::json::object();
         double paper = NAN, best = NAN, paper_wear = NAN, best_wear = NAN;
-        for (const char* scheme : {"rk4_lagged (paper)", "rk4_added_mass", "dopri5_events", "dopri5_events (rtol)"}) {
+        for (const char* scheme : {"rk4_lagged (paper)", "rk4_added_mass", "dopri5_events"}) {
             const double fn = cpu_at_error(cases[0], scheme, &WorkPrecisionPoint::peak_normal, 1e-4);
             const double wear = cpu_at_error(cases[0], scheme, &WorkPrecisionPoint::wear, 1e-4);
             at[scheme] = {{"peak_normal", num(fn)}, {"wear", num(wear)}};
@@ -169,7 +169,7 @@ void register_bench(CLI::App& app) {
                             num(std::isnan(paper_wear) ? lower_bound(&WorkPrecisionPoint::wear, best_wear) : NAN)},
                            {"cpu_s_at_1e-4", at}, {"cases", nlohmann::json::array()}};
         for (const WorkPrecisionCase& c : cases) {
-            nlohmann::json cj{{"name", c.name}, {"reference_dt_s", c.reference_dt_s},
+            nlohmann::json cj{{"name", c.name}, {"reference_dt_s", c.reference_dt_s}, {"reference_rtol", c.reference_rtol},
                               {"reference_self_change", num(c.reference_self_change)}, {"points", nlohmann::json::array()}};
             for (const WorkPrecisionPoint& p : c.points)
                 cj["points"].push_back({{"scheme", p.scheme}, {"dt_s", p.dt_s}, {"rtol", num(p.rtol)}, {"cpu_s", p.cpu_s},
@@ -186,17 +186,19 @@ void register_bench(CLI::App& app) {
             return 0;
         }
         for (const WorkPrecisionCase& c : cases) {
-            fmt::print("{}: reference dt {:.3g} s, which itself moves by {:.2g} when halved\n", c.name, c.reference_dt_s,
-                       c.reference_self_change);
+            fmt::print("{}: reference dopri5_events at rtol {:.3g} (largest step {:.3g} s), which itself moves by {:.2g} "
+                       "when rtol is halved\n", c.name, c.reference_rtol, c.reference_dt_s, c.reference_self_change);
             const bool freq = c.name.rfind("frequency", 0) == 0;
-            if (freq) fmt::print("  {:<20} {:>9} {:>10} {:>10} {:>10}\n", "scheme", "dt_s", "cpu_s", "zeta", "f_n");
-            else fmt::print("  {:<20} {:>9} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "scheme", "dt_s", "cpu_s",
-                            "peak Fn", "peak Ft", "wear", "traj L2", "entry s", "newton/ev");
+            if (freq) fmt::print("  {:<20} {:>9} {:>7} {:>10} {:>10} {:>10}\n", "scheme", "dt_s", "rtol", "cpu_s", "zeta", "f_n");
+            else fmt::print("  {:<20} {:>9} {:>7} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "scheme", "dt_s", "rtol",
+                            "cpu_s", "peak Fn", "peak Ft", "wear", "traj L2", "entry s", "newton/ev");
             for (const WorkPrecisionPoint& p : c.points) {
-                if (freq) fmt::print("  {:<20} {:9.3g} {:10.4g} {:10.2e} {:10.2e}\n", p.scheme, p.dt_s, p.cpu_s, p.zeta, p.resonance);
-                else fmt::print("  {:<20} {:9.3g} {:10.4g} {:10.2e} {:10.2e} {:10.2e} {:10.2e} {:10.2e} {:10.2f}\n", p.scheme,
-                                p.dt_s, p.cpu_s, p.peak_normal, p.peak_tangential, p.wear, p.trajectory_l2, p.entry_time_s,
-                                p.newton_per_evaluation);
+                const std::string rtol = std::isnan(p.rtol) ? "" : fmt::format("{:.0e}", p.rtol);
+                if (freq) fmt::print("  {:<20} {:9.3g} {:>7} {:10.4g} {:10.2e} {:10.2e}\n", p.scheme, p.dt_s, rtol, p.cpu_s,
+                                     p.zeta, p.resonance);
+                else fmt::print("  {:<20} {:9.3g} {:>7} {:10.4g} {:10.2e} {:10.2e} {:10.2e} {:10.2e} {:10.2e} {:10.2f}\n",
+                                p.scheme, p.dt_s, rtol, p.cpu_s, p.peak_normal, p.peak_tangential, p.wear, p.trajectory_l2,
+                                p.entry_time_s, p.newton_per_evaluation);
             }
         }
         for (const auto& [scheme, v] : at.items())

@@ -80,9 +80,9 @@ FeTube::Memory FeTube::commit(const Evaluation& ev) const {
 }
 
 unsigned FeTube::mode(const Evaluation& ev) const {
-    static_assert(3 * kMaxSupports <= 32, "Support::mode's 3 bits for every support");
+    static_assert(Support::kModeBits * kMaxSupports <= 32, "Support::mode's bits for every support");
     unsigned m = 0;
-    for (std::size_t s = 0; s < supports_.size(); ++s) m |= supports_[s].mode(ev.support[s]) << (3 * s);
+    for (std::size_t s = 0; s < supports_.size(); ++s) m |= supports_[s].mode(ev.support[s]) << (Support::kModeBits * s);
     return m;
 }
 

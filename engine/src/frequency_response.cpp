@@ -13,6 +13,7 @@ struct Settled {
     FrequencyPoint point;
     Trajectory<Tube2Dof> end;
     IntegrateResult run;
+    std::int64_t evaluations = 0;
 };
 
 // Runs one frequency from `tr` until the block amplitude settles.
@@ -56,6 +57,7 @@ Settled settle(const RunSpec& base, const FrequencyResponseOptions& o, double f,
         previous = amplitude;
     }
     out.end = tr;
+    out.evaluations = adaptive ? adaptive->counters().evaluations : 4 * out.run.steps;
     return out;
 }
 
@@ -110,6 +112,7 @@ FrequencyResponse frequency_response(const RunSpec& base, const FrequencyRespons
                                                          : std::prev(it)->second.end;
         Settled s = settle(base, o, f, std::move(from));
         fr.steps += s.run.steps;
+        fr.evaluations += s.evaluations;
         fr.status = s.run.status;
         const bool ok = s.run.status == StepStatus::ok;
         done.emplace(f, std::move(s));

@@ -5,19 +5,24 @@
 
 namespace hxtube {
 
-void PeakFinder::add(double t, double f, bool same_law) {
+void SampledSignal::add(double t, double f, bool same_law) {
     max_ = std::max(max_, f);
-    if (!same_law) smooth_ = 0;
-    if (smooth_ == 2) {
-        const double t1 = t_[0], f1 = f_[0], t2 = t_[1], f2 = f_[1];
-        if (f1 >= f && f1 >= f2 && (f1 > f || f1 > f2)) {
-            const double d1 = (f1 - f2) / (t1 - t2), d0 = (f - f1) / (t - t1);
-            const double a = (d0 - d1) / (t - t2), b = d1 + a * (t1 - t2);  // p = f1 + b u + a u^2
+    smooth_ = same_law ? std::min(smooth_ + 1, 2) : 0;
+    if (count_ > 0) {
+        const double h = t - t_[0];
+        double step = 0.5 * h * (f + f_[0]);  // trapezoid
+        if (smooth_ == 2) {
+            // The parabola p = f1 + b u + a u^2 (u = t - t1) through the last three samples.
+            const double t1 = t_[0], f1 = f_[0], t2 = t_[1], f2 = f_[1];
+            const double d1 = (f1 - f2) / (t1 - t2), d0 = (f - f1) / h;
+            const double a = (d0 - d1) / (t - t2), b = d1 + a * (t1 - t2);
+            step -= a * h * h * h / 6.0;  // the trapezoid's error on it, -h^3 p''/12
             const double u = -b / (2 * a);
-            if (a < 0 && t1 + u >= t2 && t1 + u <= t) max_ = std::max(max_, f1 - b * b / (4 * a));
+            if (a < 0 && f1 >= f && f1 >= f2 && t1 + u >= t2 && t1 + u <= t) max_ = std::max(max_, f1 - b * b / (4 * a));
         }
+        integral_ += step;
     }
-    smooth_ = std::min(smooth_ + 1, 2);
+    count_ = std::min(count_ + 1, 2);
     t_[1] = t_[0]; f_[1] = f_[0];
     t_[0] = t; f_[0] = f;
 }
@@ -31,16 +36,16 @@ void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
     const double Fc = contact ? -s.Fn_contact : 0.0;
     const double wear = contact ? std::abs(s.Fn_contact) * s.v_slip : 0.0;
     if (std::isnan(t_first_)) t_first_ = t;
-    const bool same_law = have_prev_ && s.zone == prev_zone_ && s.stick == prev_stick_;
-    normal_peak_.add(t, -s.Fn, same_law);
-    tangential_peak_.add(t, std::abs(s.Ft), same_law && (s.Ft >= 0) == (prev_Ft_ >= 0));
-    m_.max_normal_force_N = std::max(m_.max_normal_force_N, normal_peak_.max());
-    m_.max_tangential_force_N = std::max(m_.max_tangential_force_N, tangential_peak_.max());
+    const bool same_law = have_prev_ && s.mode == prev_mode_ && s.stick == prev_stick_;
+    normal_.add(t, -s.Fn, same_law);
+    tangential_.add(t, std::abs(s.Ft), same_law && (s.Ft >= 0) == (prev_Ft_ >= 0));
+    wear_.add(t, wear, same_law);
+    m_.max_normal_force_N = std::max(m_.max_normal_force_N, normal_.max());
+    m_.max_tangential_force_N = std::max(m_.max_tangential_force_N, tangential_.max());
     if (contact) m_.max_penetration_m = std::max(m_.max_penetration_m, s.Xw);
 
     if (have_prev_) {
         const double step = std::min(dt, t - t_last_);
-        wear_integral_ += 0.5 * (wear + prev_wear_) * step;  // trapezoid
         if (contact && prev_contact_) contact_time_ += step;
         else if (contact != prev_contact_) contact_time_ += 0.5 * step;  // crossing inside the step
         // Roughness circle crossed outward: interpolate the force linearly in e.
@@ -51,17 +56,17 @@ void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
         }
         if (contact && prev_contact_) {
             ImpactRecord& im = m_.impacts.back();
-            impact_peak_.add(t, Fc, same_law);
-            im.peak_force_N = std::max(im.peak_force_N, impact_peak_.max());
-            im.impulse_N_s += 0.5 * (Fc + prev_Fc_) * step;
+            impact_.add(t, Fc, same_law);
+            im.peak_force_N = std::max(im.peak_force_N, impact_.max());
+            im.impulse_N_s = impact_.integral();
             im.duration_s = t - im.start_s;
         }
     }
     if (contact && !prev_contact_) {
         ++m_.contact_count;
         m_.impacts.push_back({t, 0.0, Fc, 0.0, s.vn});
-        impact_peak_.reset();
-        impact_peak_.add(t, Fc, false);
+        impact_.reset();
+        impact_.add(t, Fc, false);
     }
     if (s.e >= o_.reversal_min_eccentricity * o_.clearance_m &&
         std::abs(s.vt) > o_.reversal_velocity_band_m_per_s) {
@@ -70,8 +75,8 @@ void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
         last_sign_ = sign;
     }
     have_prev_ = true;
-    prev_e_ = s.e; prev_Fn_ = s.Fn; prev_Ft_ = s.Ft; prev_wear_ = wear; prev_Fc_ = Fc; prev_contact_ = contact;
-    prev_zone_ = s.zone; prev_stick_ = s.stick;
+    prev_e_ = s.e; prev_Fn_ = s.Fn; prev_Ft_ = s.Ft; prev_contact_ = contact;
+    prev_mode_ = s.mode; prev_stick_ = s.stick;
     t_last_ = t;
 }
 
@@ -80,7 +85,7 @@ ImpactMetrics ImpactMetricsObserver::result() const {
     r.window_s = std::isnan(t_first_) ? 0.0 : t_last_ - t_first_;
     if (r.window_s > 0) {
         r.contact_time_fraction = contact_time_ / r.window_s;
-        r.wear_work_rate_W = wear_integral_ / r.window_s;
+        r.wear_work_rate_W = wear_.integral() / r.window_s;
     }
     if (!r.impacts.empty()) {
         double sum = 0, sum2 = 0;

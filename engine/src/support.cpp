@@ -242,6 +242,11 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
         out.Ft = fr.Ft; out.Fa = fr.Fa; out.F_extra = fr.F_extra; out.stick = fr.stick;
     }
     out.F = out.Fn * n + out.Ft * t;
+    const bool contact = out.zone != Zone::fluid;
+    const bool band = contact && out.v_slip < s_.friction.stick_velocity_m_per_s;
+    const bool capped = !contact && out.Fn >= max_suction_;
+    const bool compressive = contact && out.Fn_contact < 0;
+    out.mode = (contact ? 1u : 0u) | (band ? 2u : 0u) | (capped ? 4u : 0u) | (compressive ? 8u : 0u);
     return out;
 }
 

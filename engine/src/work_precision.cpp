@@ -88,25 +88,35 @@ void compare(WorkPrecisionPoint& p, const Measured& m, const Measured& ref) {
     p.trajectory_l2 = n ? std::sqrt(num / static_cast<double>(n)) / scale : NAN;
 }
 
-// Each scheme at every step (the adaptive one's largest step, at rtol 1e-8): `measure(run
+// The adaptive scheme's error follows its tolerance, not its largest step: it runs over rtol
+// at the coarsest step, the reference at kReferenceRtol (and at half that, to show it is
+// converged).
+constexpr double kReferenceRtol = 1e-11;
+const std::vector<double> kRtols{1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9};
+
+RunSpec with_scheme(RunSpec r, Scheme s, double dt, double rtol) {
+    r.keep_history = false;
+    r.integration.scheme = s;
+    r.integration.dt_s = dt;
+    r.integration.rtol = rtol;
+    return r;
+}
+
+// Both RK4 schemes at every step, the adaptive one at every tolerance: `measure_point(run
 // spec, point)` fills in a point's time and errors.
 template <class Measure>
-void for_each_scheme_and_step(const RunSpec& spec0, const std::vector<double>& dts, std::initializer_list<Scheme> schemes,
-                              WorkPrecisionCase& c, Measure&& measure_point) {
-    for (Scheme s : schemes)
-        for (double dt : dts) {
-            RunSpec r = spec0;
-            r.keep_history = false;
-            r.integration.scheme = s;
-            r.integration.dt_s = dt;
-            r.integration.rtol = 1e-8;
-            WorkPrecisionPoint p;
-            p.scheme = scheme_name(s);
-            p.dt_s = dt;
-            if (s == Scheme::dopri5_events) p.rtol = r.integration.rtol;
-            measure_point(r, p);
-            c.points.push_back(p);
-        }
+void for_each_setting(const RunSpec& spec0, const std::vector<double>& dts, WorkPrecisionCase& c, Measure&& measure_point) {
+    auto add = [&](Scheme s, double dt, double rtol) {
+        WorkPrecisionPoint p;
+        p.scheme = scheme_name(s);
+        p.dt_s = dt;
+        if (s == Scheme::dopri5_events) p.rtol = rtol;
+        measure_point(with_scheme(spec0, s, dt, rtol), p);
+        c.points.push_back(p);
+    };
+    for (Scheme s : {Scheme::rk4_lagged, Scheme::rk4_added_mass})
+        for (double dt : dts) add(s, dt, spec0.integration.rtol);
+    for (double rtol : kRtols) add(Scheme::dopri5_events, c.reference_dt_s, rtol);
 }
 
 }  // namespace
@@ -115,44 +125,20 @@ WorkPrecisionCase work_precision_transient(const std::string& name, const RunSpe
                                            const std::vector<double>& dts, int repeats) {
     WorkPrecisionCase c;
     c.name = name;
-    const double coarsest = *std::max_element(dts.begin(), dts.end());
-    // The reference is the converging-fastest scheme at an eighth of the finest step.
-    c.reference_dt_s = *std::min_element(dts.begin(), dts.end()) / 8;
-    RunSpec spec = spec0;
-    spec.keep_history = false;
-    spec.integration.scheme = Scheme::dopri5_events;
-    spec.integration.rtol = 1e-10;
-    spec.integration.dt_s = c.reference_dt_s;
-    const Measured ref = measure(spec, coarsest);
-    spec.integration.dt_s = c.reference_dt_s / 2;
-    const Measured ref2 = measure(spec, coarsest);
+    c.reference_dt_s = *std::max_element(dts.begin(), dts.end());
+    c.reference_rtol = kReferenceRtol;
+    const Measured ref = measure(with_scheme(spec0, Scheme::dopri5_events, c.reference_dt_s, kReferenceRtol), c.reference_dt_s);
+    const Measured ref2 = measure(with_scheme(spec0, Scheme::dopri5_events, c.reference_dt_s, kReferenceRtol / 2), c.reference_dt_s);
     WorkPrecisionPoint self;
     compare(self, ref, ref2);
     c.reference_self_change = std::max({self.peak_normal, self.peak_tangential, self.wear});
-    auto measure_point = [&](const RunSpec& r, WorkPrecisionPoint& p) {
+    for_each_setting(spec0, dts, c, [&](const RunSpec& r, WorkPrecisionPoint& p) {
         Measured m;
-        p.cpu_s = min_seconds(repeats, [&] { m = measure(r, coarsest); });
+        p.cpu_s = min_seconds(repeats, [&] { m = measure(r, c.reference_dt_s); });
         p.force_evaluations = m.evaluations;
         p.newton_per_evaluation = m.newton_per_evaluation;
         if (m.run.ok()) compare(p, m, ref);
-    };
-    for_each_scheme_and_step(spec0, dts, {Scheme::rk4_lagged, Scheme::rk4_added_mass, Scheme::dopri5_events}, c,
-                             measure_point);
-    // The adaptive scheme over its tolerance at the coarsest largest step: what rtol buys when
-    // the step is not capped by the accuracy of the wall rates.
-    for (double rtol : {1e-5, 1e-7, 1e-9, 1e-11}) {
-        RunSpec r = spec0;
-        r.keep_history = false;
-        r.integration.scheme = Scheme::dopri5_events;
-        r.integration.dt_s = coarsest;
-        r.integration.rtol = rtol;
-        WorkPrecisionPoint p;
-        p.scheme = "dopri5_events (rtol)";
-        p.dt_s = coarsest;
-        p.rtol = rtol;
-        measure_point(r, p);
-        c.points.push_back(p);
-    }
+    });
     return c;
 }
 
@@ -161,19 +147,16 @@ WorkPrecisionCase work_precision_frequency(const std::string& name, const RunSpe
                                            int repeats) {
     WorkPrecisionCase c;
     c.name = name;
-    c.reference_dt_s = *std::min_element(dts.begin(), dts.end()) / 8;
-    RunSpec spec = spec0;
-    spec.integration.dt_s = c.reference_dt_s;
-    const FrequencyResponse ref = frequency_response(spec, o);
-    spec.integration.dt_s = c.reference_dt_s / 2;
-    const FrequencyResponse ref2 = frequency_response(spec, o);
+    c.reference_dt_s = *std::max_element(dts.begin(), dts.end());
+    c.reference_rtol = kReferenceRtol;
+    const FrequencyResponse ref = frequency_response(with_scheme(spec0, Scheme::dopri5_events, c.reference_dt_s, kReferenceRtol), o);
+    const FrequencyResponse ref2 =
+        frequency_response(with_scheme(spec0, Scheme::dopri5_events, c.reference_dt_s, kReferenceRtol / 2), o);
     c.reference_self_change = std::max(rel(ref2.zeta, ref.zeta), rel(ref2.resonant_frequency_Hz, ref.resonant_frequency_Hz));
-    // The stepped sine runs fixed steps (a whole number per cycle).
-    for_each_scheme_and_step(spec0, dts, {Scheme::rk4_lagged, Scheme::rk4_added_mass}, c,
-                             [&](const RunSpec& r, WorkPrecisionPoint& p) {
+    for_each_setting(spec0, dts, c, [&](const RunSpec& r, WorkPrecisionPoint& p) {
         FrequencyResponse fr;
         p.cpu_s = min_seconds(repeats, [&] { fr = frequency_response(r, o); });
-        p.force_evaluations = 4 * fr.steps;
+        p.force_evaluations = fr.evaluations;
         p.zeta = rel(fr.zeta, ref.zeta);
         p.resonance = rel(fr.resonant_frequency_Hz, ref.resonant_frequency_Hz);
     });

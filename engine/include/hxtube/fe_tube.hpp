@@ -69,7 +69,7 @@ public:
 
     Evaluation evaluate(double t, const State& x, const Memory& mem, double h) const;
     Memory commit(const Evaluation& ev) const;
-    // The supports' modes side by side (Support::mode takes 3 bits): an event at any support.
+    // The supports' modes side by side (Support::kModeBits each): an event at any support.
     unsigned mode(const Evaluation& ev) const;
     // The largest of the supports' wall errors (Support::wall_error).
     double wall_error(const Evaluation& ev) const;

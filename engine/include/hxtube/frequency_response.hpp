@@ -35,6 +35,7 @@ struct FrequencyResponse {
     std::string zeta_status = "ok";
     StepStatus status = StepStatus::ok;
     std::int64_t steps = 0;
+    std::int64_t evaluations = 0;  // force evaluations
 };
 
 FrequencyResponse frequency_response(const RunSpec& base, const FrequencyResponseOptions& o);

@@ -40,21 +40,23 @@ struct ImpactMetricsOptions {
     double clearance_m = 0;
 };
 
-// The running maximum of a sampled quantity. Where a sample is a local maximum of three inside
-// one force law (no zone or stick change between them), the vertex of the parabola through them
-// counts too: the peak then is exact to O(h^3) instead of the samples' O(h^2), which matters
-// for the long steps of the adaptive scheme.
-class PeakFinder {
+// A sampled signal's running maximum and time integral. Where three samples lie inside one
+// force law (no change of Support::mode or of sticking between them), the parabola through them refines both:
+// its vertex at a sampled local maximum, and its integral over the last step in place of the
+// trapezoid. Both are then exact to O(h^3) per step instead of the samples' O(h^2), which
+// matters for the adaptive scheme's long steps.
+class SampledSignal {
 public:
-    // `same_law`: no zone or stick change since the previous sample.
+    // `same_law`: the force law has not changed since the previous sample.
     void add(double t, double f, bool same_law);
-    void reset() { *this = PeakFinder{}; }
+    void reset() { *this = SampledSignal{}; }
     double max() const { return max_; }
+    double integral() const { return integral_; }
 
 private:
     double t_[2] = {0, 0}, f_[2] = {0, 0};  // the last sample and the one before
-    int smooth_ = 0;  // samples in the current law (capped at 2)
-    double max_ = -std::numeric_limits<double>::infinity();
+    int count_ = 0, smooth_ = 0;           // samples so far; in the current law (both capped at 2)
+    double max_ = -std::numeric_limits<double>::infinity(), integral_ = 0;
 };
 
 class ImpactMetricsObserver {
@@ -73,13 +75,13 @@ private:
     ImpactMetricsOptions o_;
     ImpactMetrics m_;
     bool have_prev_ = false;
-    double prev_e_ = 0, prev_Fn_ = 0, prev_Ft_ = 0, prev_wear_ = 0, prev_Fc_ = 0;
+    double prev_e_ = 0, prev_Fn_ = 0, prev_Ft_ = 0;
     bool prev_contact_ = false;
-    Zone prev_zone_ = Zone::fluid;
+    unsigned prev_mode_ = 0;
     bool prev_stick_ = false;
-    PeakFinder normal_peak_, tangential_peak_, impact_peak_;
+    SampledSignal normal_, tangential_, impact_, wear_;
     int last_sign_ = 0;
-    double contact_time_ = 0, wear_integral_ = 0, t_first_ = NAN, t_last_ = NAN;
+    double contact_time_ = 0, t_first_ = NAN, t_last_ = NAN;
 };
 
 }  // namespace hxtube

@@ -90,6 +90,7 @@ struct SupportEval {
     double blend = 0;           // p of eq. (12)
     double mu_k = 0;
     Zone zone = Zone::fluid;
+    unsigned mode = 0;          // the force law in force (Support::mode)
     bool stick = false;
     int newton_iterations = 0;
     bool ok = true;             // false: the wall balance did not converge (shrink the step)
@@ -109,18 +110,17 @@ public:
 
     const SupportParams& params() const { return s_; }
 
-    // Where the force law switches (its value or slope jumps), as a number that changes there:
-    // contact on or off, the contact point inside or outside the sticking band, the suction
-    // cap on or off. An event-locating integrator steps onto these changes.
     // The wall's local error relative to the clearance (the adaptive scheme's error norm).
     double wall_error(const SupportEval& ev) const { return ev.Xw_film_error / s_.clearance_m; }
 
-    unsigned mode(const SupportEval& ev) const {
-        const bool contact = ev.zone != Zone::fluid;
-        const bool band = contact && ev.v_slip < s_.friction.stick_velocity_m_per_s;
-        const bool capped = !contact && ev.Fn >= max_suction_;
-        return (contact ? 1u : 0u) | (band ? 2u : 0u) | (capped ? 4u : 0u);
-    }
+    // Where the force law switches (its value or slope jumps), as a number that changes there:
+    // contact on or off, the contact point inside or outside the sticking band, the suction
+    // cap on or off; and where the solid force changes sign, which is where the metrics' contact
+    // (a compressive solid force) and its wear begin and end. An event-locating integrator
+    // steps onto these changes.
+    // evaluate() records it in SupportEval::mode.
+    static constexpr int kModeBits = 4;
+    unsigned mode(const SupportEval& ev) const { return ev.mode; }
 
 private:
     FilmForce film(double e, double vn, double vt) const;

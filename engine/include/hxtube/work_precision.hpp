@@ -1,5 +1,6 @@
-// Work-precision measurement: each integration scheme over a range of steps against a much
-// finer reference run (the adaptive scheme), error of the wear-relevant results against CPU time.
+// Work-precision measurement: each integration scheme over a range of steps (or tolerances)
+// against a much tighter reference run (the adaptive scheme), error of the wear-relevant results
+// against CPU time.
 #pragma once
 
 #include <string>
@@ -25,14 +26,16 @@ struct WorkPrecisionPoint {
 
 struct WorkPrecisionCase {
     std::string name;
-    double reference_dt_s = 0;
+    // The reference: the adaptive scheme at this largest step (the coarsest step, at which the
+    // adaptive points run too) and tolerance.
+    double reference_dt_s = 0, reference_rtol = 0;
     // How much the reference itself moves when its step is halved, relative, on the quantity
     // with the largest such change: must be far below the smallest error reported.
     double reference_self_change = NAN;
     std::vector<WorkPrecisionPoint> points;
 };
 
-// A transient case over `dts` (descending) for every scheme (the adaptive one: largest step).
+// A transient case: the RK4 schemes over `dts`, the adaptive one over its tolerance.
 WorkPrecisionCase work_precision_transient(const std::string& name, const RunSpec& spec,
                                            const std::vector<double>& dts, int repeats);
 
