@@ -1,0 +1,77 @@
+// The metrics observer's sampled signals: peaks and integrals converge at third order on
+// uneven steps (the adaptive scheme's), and never reach across a change of force law.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "hxtube/impact_metrics.hpp"
+
+using namespace hxtube;
+
+namespace {
+
+// sin(t) on [0, 3] sampled at steps alternating between h and 0.3 h, so that no sample falls
+// on the peak at pi/2.
+SampledSignal sampled_sine(double h) {
+    SampledSignal s;
+    double t = 0;
+    for (int i = 0; t <= 3.0; ++i) {
+        s.add(t, std::sin(t), i > 0);
+        t += i % 2 ? 0.3 * h : h;
+    }
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("sampled signal: peak and integral converge at third order on uneven steps") {
+    // Samples alone give a peak error of order h^2 and the trapezoid an integral error of order
+    // h^2: halving h divides those by 4. The parabola through three samples gives 8.
+    double peak_err[2], int_err[2];
+    double t_last[2];
+    for (int k = 0; k < 2; ++k) {
+        const double h = 0.1 / (1 << k);
+        const SampledSignal s = sampled_sine(h);
+        peak_err[k] = std::abs(s.max() - 1.0);
+        // The exact integral up to the last sample.
+        double t = 0;
+        for (int i = 0;; ++i) {
+            const double next = t + (i % 2 ? 0.3 * h : h);
+            if (next > 3.0) break;
+            t = next;
+        }
+        t_last[k] = t;
+        int_err[k] = std::abs(s.integral() - (1.0 - std::cos(t)));
+    }
+    CAPTURE(peak_err[0]);
+    CAPTURE(int_err[0]);
+    CHECK(peak_err[0] < 1e-4);
+    CHECK(peak_err[1] < peak_err[0] / 6);
+    CHECK(int_err[0] < 1e-4);
+    CHECK(int_err[1] < int_err[0] / 6);
+    CHECK(t_last[1] > 2.9);
+}
+
+TEST_CASE("sampled signal: no parabola across a change of force law") {
+    // A roof 1 - |t - 1| whose kink is a law change: a parabola through samples on both sides
+    // would put the peak above 1 and the integral off by the kink's h^2.
+    SampledSignal s;
+    const double h = 0.07;
+    double exact = 0, t_prev = 0;
+    bool first = true;
+    for (double t = 0; t <= 2.0; t += h) {
+        const bool crossed = !first && t_prev < 1.0 && t >= 1.0;
+        if (crossed) {
+            // The event: a sample on the kink ends the first law.
+            s.add(1.0, 1.0, true);
+            exact += 0.5 * (1.0 - t_prev) * (t_prev + 1.0);
+            t_prev = 1.0;
+        }
+        s.add(t, 1.0 - std::abs(t - 1.0), !first && !crossed);
+        if (!first) exact += 0.5 * (t - t_prev) * ((1.0 - std::abs(t_prev - 1.0)) + (1.0 - std::abs(t - 1.0)));
+        t_prev = t;
+        first = false;
+    }
+    CHECK(s.max() == doctest::Approx(1.0).epsilon(1e-15));
+    CHECK(s.integral() == doctest::Approx(exact).epsilon(1e-12));
+}
