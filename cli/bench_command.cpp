@@ -115,7 +115,7 @@ void register_bench(CLI::App& app) {
         return 0;
     });
 
-    // Work against precision for both RK4 schemes on Case 1, Case 2 and one frequency point.
+    // Work against precision for every scheme on Case 1, Case 2 and one frequency point.
     struct WpArgs { bool json = false; int repeats = 5; bool quick = false; };
     auto wp = std::make_shared<WpArgs>();
     CLI::App* wps = bench->add_subcommand("work-precision", "error against CPU time for each scheme and step");
@@ -135,12 +135,22 @@ void register_bench(CLI::App& app) {
         fo.f_stop_Hz = 88;
         fo.num = wp->quick ? 5 : 9;
         fo.refine_levels = 1;
-        const std::vector<double> dts = wp->quick ? std::vector<double>{8e-6, 4e-6}
-                                                  : std::vector<double>{8e-6, 4e-6, 2e-6, 1e-6, 5e-7, 2.5e-7, 1.25e-7};
-        const std::vector<double> fdts = wp->quick ? std::vector<double>{8e-6} : std::vector<double>{1.6e-5, 8e-6, 4e-6, 2e-6};
-        std::vector<WorkPrecisionCase> cases{work_precision_transient("case1", c1, dts, wp->repeats),
-                                             work_precision_transient("case2", c2, dts, wp->repeats),
-                                             work_precision_frequency("frequency_response_0.6N", fr, fo, fdts, wp->repeats)};
+        // The stepped sine's amplitudes settle to 1e-6 here (1e-3 by default), so that what is
+        // compared is the integration, not where each run happened to call a frequency steady.
+        fo.steady_rtol = 1e-6;
+        WorkPrecisionGrid transient, frequency;
+        transient.dts = wp->quick ? std::vector<double>{8e-6, 4e-6}
+                                  : std::vector<double>{8e-6, 4e-6, 2e-6, 1e-6, 5e-7, 2.5e-7, 1.25e-7};
+        transient.rtols = wp->quick ? std::vector<double>{1e-4, 1e-6} : std::vector<double>{1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9};
+        // The stepped sine is smooth: larger steps, and a reference at a looser tolerance (each
+        // halving of rtol there costs seconds of CPU per response).
+        frequency.dts = wp->quick ? std::vector<double>{1.6e-5} : std::vector<double>{1.6e-5, 8e-6, 4e-6, 2e-6};
+        frequency.rtols = wp->quick ? std::vector<double>{1e-4} : std::vector<double>{1e-4, 1e-5, 1e-6, 1e-7};
+        frequency.adaptive_max_step_s = 1e-4;
+        frequency.reference_rtol = wp->quick ? 1e-7 : 1e-9;
+        std::vector<WorkPrecisionCase> cases{work_precision_transient("case1", c1, transient, wp->repeats),
+                                             work_precision_transient("case2", c2, transient, wp->repeats),
+                                             work_precision_frequency("frequency_response_0.6N", fr, fo, frequency, wp->repeats)};
         auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
         // CPU time of each scheme at 1e-4 relative error in Case 1's peak normal force and wear
         // work rate (null when its curve does not reach 1e-4 within the steps measured), and

@@ -88,12 +88,6 @@ void compare(WorkPrecisionPoint& p, const Measured& m, const Measured& ref) {
     p.trajectory_l2 = n ? std::sqrt(num / static_cast<double>(n)) / scale : NAN;
 }
 
-// The adaptive scheme's error follows its tolerance, not its largest step: it runs over rtol
-// at the coarsest step, the reference at kReferenceRtol (and at half that, to show it is
-// converged).
-constexpr double kReferenceRtol = 1e-11;
-const std::vector<double> kRtols{1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9};
-
 RunSpec with_scheme(RunSpec r, Scheme s, double dt, double rtol) {
     r.keep_history = false;
     r.integration.scheme = s;
@@ -102,10 +96,10 @@ RunSpec with_scheme(RunSpec r, Scheme s, double dt, double rtol) {
     return r;
 }
 
-// Both RK4 schemes at every step, the adaptive one at every tolerance: `measure_point(run
-// spec, point)` fills in a point's time and errors.
+// Every setting of the grid: `measure_point(run spec, point)` fills in a point's time and errors.
+// The adaptive scheme's error follows its tolerance, not its largest step, so it runs over rtol.
 template <class Measure>
-void for_each_setting(const RunSpec& spec0, const std::vector<double>& dts, WorkPrecisionCase& c, Measure&& measure_point) {
+void for_each_setting(const RunSpec& spec0, const WorkPrecisionGrid& g, WorkPrecisionCase& c, Measure&& measure_point) {
     auto add = [&](Scheme s, double dt, double rtol) {
         WorkPrecisionPoint p;
         p.scheme = scheme_name(s);
@@ -115,26 +109,34 @@ void for_each_setting(const RunSpec& spec0, const std::vector<double>& dts, Work
         c.points.push_back(p);
     };
     for (Scheme s : {Scheme::rk4_lagged, Scheme::rk4_added_mass})
-        for (double dt : dts) add(s, dt, spec0.integration.rtol);
-    for (double rtol : kRtols) add(Scheme::dopri5_events, c.reference_dt_s, rtol);
+        for (double dt : g.dts) add(s, dt, spec0.integration.rtol);
+    for (double rtol : g.rtols) add(Scheme::dopri5_events, g.adaptive_max_step_s, rtol);
+}
+
+// The reference run at the grid's reference tolerance and at half of it.
+template <class Run>
+auto reference_pair(const RunSpec& spec0, const WorkPrecisionGrid& g, WorkPrecisionCase& c, Run&& run) {
+    c.reference_dt_s = g.adaptive_max_step_s;
+    c.reference_rtol = g.reference_rtol;
+    return std::pair{run(with_scheme(spec0, Scheme::dopri5_events, g.adaptive_max_step_s, g.reference_rtol)),
+                     run(with_scheme(spec0, Scheme::dopri5_events, g.adaptive_max_step_s, g.reference_rtol / 2))};
 }
 
 }  // namespace
 
-WorkPrecisionCase work_precision_transient(const std::string& name, const RunSpec& spec0,
-                                           const std::vector<double>& dts, int repeats) {
+WorkPrecisionCase work_precision_transient(const std::string& name, const RunSpec& spec0, const WorkPrecisionGrid& g,
+                                           int repeats) {
     WorkPrecisionCase c;
     c.name = name;
-    c.reference_dt_s = *std::max_element(dts.begin(), dts.end());
-    c.reference_rtol = kReferenceRtol;
-    const Measured ref = measure(with_scheme(spec0, Scheme::dopri5_events, c.reference_dt_s, kReferenceRtol), c.reference_dt_s);
-    const Measured ref2 = measure(with_scheme(spec0, Scheme::dopri5_events, c.reference_dt_s, kReferenceRtol / 2), c.reference_dt_s);
+    // The dense trajectory is compared every coarsest step.
+    const double sample_s = std::max(*std::max_element(g.dts.begin(), g.dts.end()), g.adaptive_max_step_s);
+    const auto [ref, ref2] = reference_pair(spec0, g, c, [&](const RunSpec& r) { return measure(r, sample_s); });
     WorkPrecisionPoint self;
     compare(self, ref, ref2);
     c.reference_self_change = std::max({self.peak_normal, self.peak_tangential, self.wear});
-    for_each_setting(spec0, dts, c, [&](const RunSpec& r, WorkPrecisionPoint& p) {
+    for_each_setting(spec0, g, c, [&](const RunSpec& r, WorkPrecisionPoint& p) {
         Measured m;
-        p.cpu_s = min_seconds(repeats, [&] { m = measure(r, c.reference_dt_s); });
+        p.cpu_s = min_seconds(repeats, [&] { m = measure(r, sample_s); });
         p.force_evaluations = m.evaluations;
         p.newton_per_evaluation = m.newton_per_evaluation;
         if (m.run.ok()) compare(p, m, ref);
@@ -143,17 +145,12 @@ WorkPrecisionCase work_precision_transient(const std::string& name, const RunSpe
 }
 
 WorkPrecisionCase work_precision_frequency(const std::string& name, const RunSpec& spec0,
-                                           const FrequencyResponseOptions& o, const std::vector<double>& dts,
-                                           int repeats) {
+                                           const FrequencyResponseOptions& o, const WorkPrecisionGrid& g, int repeats) {
     WorkPrecisionCase c;
     c.name = name;
-    c.reference_dt_s = *std::max_element(dts.begin(), dts.end());
-    c.reference_rtol = kReferenceRtol;
-    const FrequencyResponse ref = frequency_response(with_scheme(spec0, Scheme::dopri5_events, c.reference_dt_s, kReferenceRtol), o);
-    const FrequencyResponse ref2 =
-        frequency_response(with_scheme(spec0, Scheme::dopri5_events, c.reference_dt_s, kReferenceRtol / 2), o);
+    const auto [ref, ref2] = reference_pair(spec0, g, c, [&](const RunSpec& r) { return frequency_response(r, o); });
     c.reference_self_change = std::max(rel(ref2.zeta, ref.zeta), rel(ref2.resonant_frequency_Hz, ref.resonant_frequency_Hz));
-    for_each_setting(spec0, dts, c, [&](const RunSpec& r, WorkPrecisionPoint& p) {
+    for_each_setting(spec0, g, c, [&](const RunSpec& r, WorkPrecisionPoint& p) {
         FrequencyResponse fr;
         p.cpu_s = min_seconds(repeats, [&] { fr = frequency_response(r, o); });
         p.force_evaluations = fr.evaluations;

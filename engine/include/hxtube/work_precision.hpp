@@ -24,10 +24,19 @@ struct WorkPrecisionPoint {
     double zeta = NAN, resonance = NAN;  // frequency-response cases
 };
 
+// What a case runs: both RK4 schemes at every step, the adaptive scheme at every tolerance with
+// one largest step, and the reference: the adaptive scheme at reference_rtol (and at half that,
+// to show that it is converged).
+struct WorkPrecisionGrid {
+    std::vector<double> dts;
+    std::vector<double> rtols;
+    double adaptive_max_step_s = 8e-6;
+    double reference_rtol = 1e-11;
+};
+
 struct WorkPrecisionCase {
     std::string name;
-    // The reference: the adaptive scheme at this largest step (the coarsest step, at which the
-    // adaptive points run too) and tolerance.
+    // The reference: the adaptive scheme at this largest step and tolerance.
     double reference_dt_s = 0, reference_rtol = 0;
     // How much the reference itself moves when its step is halved, relative, on the quantity
     // with the largest such change: must be far below the smallest error reported.
@@ -35,14 +44,14 @@ struct WorkPrecisionCase {
     std::vector<WorkPrecisionPoint> points;
 };
 
-// A transient case: the RK4 schemes over `dts`, the adaptive one over its tolerance.
-WorkPrecisionCase work_precision_transient(const std::string& name, const RunSpec& spec,
-                                           const std::vector<double>& dts, int repeats);
+// A transient case: errors in the peak forces, the wear work rate, the first contact's entry
+// and exit times and the trajectory.
+WorkPrecisionCase work_precision_transient(const std::string& name, const RunSpec& spec, const WorkPrecisionGrid& g,
+                                           int repeats);
 
 // A frequency-response case: errors in zeta and the resonant frequency.
 WorkPrecisionCase work_precision_frequency(const std::string& name, const RunSpec& spec,
-                                           const FrequencyResponseOptions& o, const std::vector<double>& dts,
-                                           int repeats);
+                                           const FrequencyResponseOptions& o, const WorkPrecisionGrid& g, int repeats);
 
 // CPU time at which `error` of one scheme reaches `target`, by log-log interpolation between
 // the points around it (NaN when the curve does not reach it).
