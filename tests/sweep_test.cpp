@@ -288,3 +288,28 @@ TEST_CASE("error estimates: 2 |m(dt) - m(dt/2)| tracks the true error of Case 1'
     CHECK(e > t / 3);
     CHECK(e < t * 3);
 }
+
+TEST_CASE("error estimates, adaptive scheme: |m(rtol) - m(rtol/10)| / 0.9 tracks the true error") {
+    json j;
+    j["base"] = read_json_file(test::source_path("configs/case1.json"));
+    j["base"]["integration"]["scheme"] = "dopri5_events";
+    j["base"]["integration"]["dt_s"] = 8e-6;
+    j["axes"] = {{{"path", "/integration/rtol"}, {"values", {1e-4, 1e-5}}}};
+    j["analyses"] = {{"transient", {{"error_estimate", true}}}};
+    const SweepPlan plan = parse_sweep_config(j, ".");
+    RunSpec tight = plan.points.front().spec;
+    tight.integration.rtol = 1e-11;
+    const ImpactMetrics ref = run_single(tight).metrics;
+    for (const SweepPoint& p : plan.points) {
+        const json row = run_point(plan, p).row;
+        CAPTURE(p.id);
+        const double e = row["max_normal_force_N_error"].get<double>();
+        const double t = std::abs(row["max_normal_force_N"].get<double>() - ref.max_normal_force_N);
+        CHECK(e > t / 2);
+        CHECK(e < t * 2);
+        const double ew = row["wear_work_rate_W_error"].get<double>();
+        const double tw = std::abs(row["wear_work_rate_W"].get<double>() - ref.wear_work_rate_W);
+        CHECK(ew > tw / 3);
+        CHECK(ew < tw * 3);
+    }
+}

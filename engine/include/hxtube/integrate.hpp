@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "hxtube/dopri5.hpp"
 #include "hxtube/rk4.hpp"
@@ -97,7 +98,7 @@ IntegrateResult integrate_const(const System& sys, const Stepper& stepper,
 // of cycles a call). A step that fails (wall Newton, non-finite state) or misses the tolerance
 // is retried shorter; a step whose end is in another discrete mode (System::mode) is cut back
 // by bisection until the switch lies in a step of at most event_time_tol_s, which is then taken
-// as it is. The observer sees every accepted step.
+// if it meets the tolerance (else shortened). The observer sees every accepted step.
 template <class System>
 class AdaptiveIntegrator {
 public:
@@ -139,6 +140,12 @@ public:
             const double h_free = std::min(h_, o_.max_step_s);
             const bool to_end = t1 - tr.t < h_free;
             const double h = to_end ? t1 - tr.t : h_free;
+            // A step that time can barely resolve would be accepted with rates divided by ~0:
+            // a force law the controller cannot get past is a failure, not a stall.
+            if (!to_end && h < std::max(1e-6 * o_.event_time_tol_s, 64 * std::numeric_limits<double>::epsilon() * std::abs(tr.t))) {
+                res.status = StepStatus::step_limit;
+                break;
+            }
             const Trial s = try_step(h);
             if (!s.ok || s.err > 1.0) {
                 ++n_.rejected;
@@ -152,20 +159,32 @@ public:
             }
             rejections = 0;
             if (sys.mode(s.ev) != sys.mode(tr.ev) && h > o_.event_time_tol_s) {
-                // Bisect for the last step that keeps the mode; a failed trial counts as changed.
+                // Bisect for the last step that keeps the mode; a trial that fails or misses the
+                // tolerance counts as changed.
                 double lo = 0.0, hi = h;
                 Trial before;
                 while (hi - lo > o_.event_time_tol_s) {
                     const double mid = 0.5 * (lo + hi);
                     const Trial m = try_step(mid);
-                    if (m.ok && sys.mode(m.ev) == sys.mode(tr.ev)) { lo = mid; before = m; }
+                    if (m.ok && m.err <= 1.0 && sys.mode(m.ev) == sys.mode(tr.ev)) { lo = mid; before = m; }
                     else hi = mid;
                 }
                 ++n_.events;
                 if (lo > 0) accept(before, lo);
-                const Trial cross = try_step(hi - lo);
-                if (!cross.ok) { res.status = StepStatus::wall_newton_failed; break; }
-                accept(cross, hi - lo);
+                // The step onto the switch meets the tolerance like any other (a shorter one
+                // that stops short of the switch is fine: the next step finds it again).
+                double hc = hi - lo;
+                Trial cross = try_step(hc);
+                for (int k = 0; (!cross.ok || cross.err > 1.0) && k < o_.max_rejections; ++k) {
+                    ++n_.rejected;
+                    hc *= 0.25;
+                    cross = try_step(hc);
+                }
+                if (!cross.ok || cross.err > 1.0) {
+                    res.status = cross.ok ? StepStatus::step_limit : StepStatus::wall_newton_failed;
+                    break;
+                }
+                accept(cross, hc);
                 pi_.rejected_last = false;
                 continue;  // the step before the event, retried by the controller from here
             }
