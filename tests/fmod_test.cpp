@@ -50,6 +50,18 @@ TEST_CASE("the ratio at L/D = 1 is the paper's 1.45 within 2 %") {
     CHECK(model_ratio(diametral(1.0), {}).mean == doctest::Approx(1.45).epsilon(0.02));
 }
 
+TEST_CASE("the model ratio is a time mean: the adaptive scheme's uneven steps give the fixed-step value") {
+    RunSpec a = diametral(1.0);
+    a.integration.scheme = Scheme::dopri5_events;
+    a.integration.dt_s = 1e-5;
+    a.integration.rtol = 1e-8;
+    const ModelRatio fixed = model_ratio(diametral(1.0), {}), adaptive = model_ratio(a, {});
+    REQUIRE(adaptive.status == StepStatus::ok);
+    CHECK(adaptive.steps < fixed.steps);
+    CHECK(adaptive.mean == doctest::Approx(fixed.mean).epsilon(1e-3));
+    CHECK(adaptive.force_weighted == doctest::Approx(fixed.force_weighted).epsilon(1e-3));
+}
+
 TEST_CASE("the quadratic fit recovers known coefficients") {
     std::vector<double> x, y, yn;
     std::mt19937 rng(7);
