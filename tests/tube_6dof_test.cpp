@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <utility>
 
 #include "hxtube/beam_fe.hpp"
 #include "run_config.hpp"
@@ -32,11 +33,20 @@ double omega(const Tube6DofParams& p, std::size_t i) { return std::sqrt(p.stiffn
 
 }  // namespace
 
-TEST_CASE("6-DOF tube with x, rx, ry, rz held reproduces the 2-DOF tube bit for bit") {
-    for (const char* config : {"configs/case1.json", "configs/case2.json"}) {
+TEST_CASE("6-DOF tube with x, rx, ry, rz held reproduces the 2-DOF tube bit for bit, either scheme") {
+    const std::pair<const char*, Scheme> runs[] = {{"configs/case1.json", Scheme::rk4_added_mass},
+                                                   {"configs/case2.json", Scheme::rk4_added_mass},
+                                                   {"configs/case1.json", Scheme::dopri5_events},
+                                                   {"configs/case2.json", Scheme::dopri5_events}};
+    for (const auto& [config, scheme] : runs) {
         CAPTURE(config);
+        CAPTURE(static_cast<int>(scheme));
         RunSpec two = parse_run_config(read_json_file(test::source_path(config))).spec;
         two.history_every = 1;
+        if (scheme == Scheme::dopri5_events) {
+            two.integration.scheme = scheme;
+            two.integration.dt_s = 8e-6;
+        }
         RunSpec six = two;
         six.tube6 = frozen_like(two.tube);
         const RunResult a = run_single(two), b = run_single(six);

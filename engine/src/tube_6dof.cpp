@@ -45,6 +45,9 @@ Tube6Dof::State Tube6Dof::typical_scale() const {
     const double w = std::sqrt(k / p_.mass[1]);
     State s;
     s << Cr, Cr, Cr, angle, angle, angle, Cr * w, Cr * w, Cr * w, angle * w, angle * w, angle * w;
+    // A held DOF has no scale: it stays at rest and leaves the error norm.
+    for (Eigen::Index i = 0; i < 6; ++i)
+        if (p_.held[static_cast<std::size_t>(i)]) s[i] = s[i + 6] = 0.0;
     return s;
 }
 

@@ -75,9 +75,19 @@ public:
         if (!out.ev.ok()) return out;
         const State err = h * (e1 * k1 + e3 * s3.dxdt + e4 * s4.dxdt + e5 * s5.dxdt + e6 * s6.dxdt + e7 * out.ev.dxdt);
         const State sc = rtol * scale.cwiseMax(x.cwiseAbs()).cwiseMax(out.x.cwiseAbs());
+        // RMS over the components that can move: one without a scale (a held DOF) stays at zero.
+        // Summed in order, so that a tube with held DOF steps exactly as one without them.
+        double sum = 0;
+        int active = 0;
+        for (Eigen::Index i = 0; i < sc.size(); ++i)
+            if (sc[i] > 0) {
+                const double r = err[i] / sc[i];
+                sum += r * r;
+                ++active;
+            }
         // The wall deflections are part of the solution too: their own local error (the
         // System's, relative to the clearance) must meet the tolerance as well.
-        out.err = std::max(std::sqrt((err.array() / sc.array()).square().mean()), sys.wall_error(out.ev) / rtol);
+        out.err = std::max(active ? std::sqrt(sum / active) : 0.0, sys.wall_error(out.ev) / rtol);
         out.ok = std::isfinite(out.err);
         return out;
     }

@@ -43,7 +43,7 @@ public:
     unsigned mode(const Evaluation& ev) const { return support_.mode(ev.support); }
     double wall_error(const Evaluation& ev) const { return support_.wall_error(ev.support); }
     // As Tube2Dof's: the clearance (as an angle at the tube's radius for rotations) and the
-    // speed of such an orbit at the lateral frequency.
+    // speed of such an orbit at the lateral frequency; zero at a held DOF.
     State typical_scale() const;
     static State state_from_yz(const Eigen::Vector4d& yz_state);
 
