@@ -130,9 +130,11 @@ WorkPrecisionCase work_precision_transient(const std::string& name, const RunSpe
     c.name = name;
     // The dense trajectory is compared every coarsest step.
     const double sample_s = std::max(*std::max_element(g.dts.begin(), g.dts.end()), g.adaptive_max_step_s);
-    const auto [ref, ref2] = reference_pair(spec0, g, c, [&](const RunSpec& r) { return measure(r, sample_s); });
+    // Named references, not a structured binding: clang 14 cannot capture those in a lambda.
+    const auto refs = reference_pair(spec0, g, c, [&](const RunSpec& r) { return measure(r, sample_s); });
+    const Measured& ref = refs.first;
     WorkPrecisionPoint self;
-    compare(self, ref, ref2);
+    compare(self, ref, refs.second);
     c.reference_self_change = std::max({self.peak_normal, self.peak_tangential, self.wear});
     for_each_setting(spec0, g, c, [&](const RunSpec& r, WorkPrecisionPoint& p) {
         Measured m;
@@ -148,7 +150,8 @@ WorkPrecisionCase work_precision_frequency(const std::string& name, const RunSpe
                                            const FrequencyResponseOptions& o, const WorkPrecisionGrid& g, int repeats) {
     WorkPrecisionCase c;
     c.name = name;
-    const auto [ref, ref2] = reference_pair(spec0, g, c, [&](const RunSpec& r) { return frequency_response(r, o); });
+    const auto refs = reference_pair(spec0, g, c, [&](const RunSpec& r) { return frequency_response(r, o); });
+    const FrequencyResponse &ref = refs.first, &ref2 = refs.second;
     c.reference_self_change = std::max(rel(ref2.zeta, ref.zeta), rel(ref2.resonant_frequency_Hz, ref.resonant_frequency_Hz));
     for_each_setting(spec0, g, c, [&](const RunSpec& r, WorkPrecisionPoint& p) {
         FrequencyResponse fr;
