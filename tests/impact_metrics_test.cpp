@@ -75,3 +75,19 @@ TEST_CASE("sampled signal: no parabola across a change of force law") {
     CHECK(s.max() == doctest::Approx(1.0).epsilon(1e-15));
     CHECK(s.integral() == doctest::Approx(exact).epsilon(1e-12));
 }
+
+TEST_CASE("impact metrics: no parabola across a zone change, where the paper's frozen film jumps") {
+    // In contact throughout (one Support::mode), the tangential force jumps from 120 N to 160 N
+    // where full contact begins: the peak is the sample after the jump, not a vertex above it.
+    ImpactMetricsObserver obs(ImpactMetricsOptions{});
+    const double Ft[] = {100, 120, 160, 150, 140};
+    for (int i = 0; i < 5; ++i) {
+        SupportEval s;
+        s.zone = i < 2 ? Zone::transition : Zone::full_contact;
+        s.mode = 1u | 8u;  // in contact, compressive
+        s.Fn = s.Fn_contact = -200;
+        s.Ft = Ft[i];
+        obs.observe(1e-6 * i, i ? 1e-6 : 0.0, s);
+    }
+    CHECK(obs.result().max_tangential_force_N == 160.0);
+}

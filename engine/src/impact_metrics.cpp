@@ -38,7 +38,8 @@ void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
     const double Fc = contact ? -s.Fn_contact : 0.0;
     const double wear = contact ? std::abs(s.Fn_contact) * s.v_slip : 0.0;
     if (std::isnan(t_first_)) t_first_ = t;
-    const bool same_law = have_prev_ && s.mode == prev_mode_ && s.stick == prev_stick_;
+    // The zone too: with the paper's frozen tangential film, Ft jumps where full contact begins.
+    const bool same_law = have_prev_ && s.mode == prev_mode_ && s.zone == prev_zone_ && s.stick == prev_stick_;
     normal_.add(t, -s.Fn, same_law);
     tangential_.add(t, std::abs(s.Ft), same_law && (s.Ft >= 0) == (prev_Ft_ >= 0));
     wear_.add(t, wear, same_law);
@@ -78,7 +79,7 @@ void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
     }
     have_prev_ = true;
     prev_e_ = s.e; prev_Fn_ = s.Fn; prev_Ft_ = s.Ft; prev_contact_ = contact;
-    prev_mode_ = s.mode; prev_stick_ = s.stick;
+    prev_mode_ = s.mode; prev_zone_ = s.zone; prev_stick_ = s.stick;
     t_last_ = t;
 }
 

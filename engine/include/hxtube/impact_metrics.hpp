@@ -41,7 +41,7 @@ struct ImpactMetricsOptions {
 };
 
 // A sampled signal's running maximum and time integral. Where three samples lie inside one
-// force law (no change of Support::mode or of sticking between them), the parabola through them refines both:
+// force law (no change of Support::mode, zone or sticking between them), the parabola through them refines both:
 // its vertex at a sampled local maximum, and its integral over the last step in place of the
 // trapezoid. Both are then exact to O(h^3) per step instead of the samples' O(h^2), which
 // matters for the adaptive scheme's long steps.
@@ -78,6 +78,7 @@ private:
     double prev_e_ = 0, prev_Fn_ = 0, prev_Ft_ = 0;
     bool prev_contact_ = false;
     unsigned prev_mode_ = 0;
+    Zone prev_zone_ = Zone::fluid;
     bool prev_stick_ = false;
     SampledSignal normal_, tangential_, impact_, wear_;
     int last_sign_ = 0;
