@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <stdexcept>
 #include <string_view>
 #include <vector>
 
@@ -23,11 +24,12 @@ public:
         {"Fn", "N"}, {"Ft", "N"}, {"Fy", "N"}, {"Fz", "N"}, {"vt", "m/s"}, {"hx", "m"},
         {"Fa", "N"}, {"v_slip", "m/s"}}};
 
-    // A column's position by name (a compile error or columns.size() if there is none).
+    // A column's position by name; an unknown name is a compile error where the call is
+    // constant-evaluated (a throw cannot be), and throws otherwise.
     static constexpr std::size_t index(std::string_view name) {
-        std::size_t i = 0;
-        while (i < columns.size() && columns[i].name != name) ++i;
-        return i;
+        for (std::size_t i = 0; i < columns.size(); ++i)
+            if (columns[i].name == name) return i;
+        throw std::invalid_argument("no history column of that name");
     }
 
     History(std::int64_t every, std::int64_t expected_samples) : every_(every < 1 ? 1 : every) {

@@ -41,10 +41,10 @@ struct ImpactMetricsOptions {
 };
 
 // A sampled signal's running maximum and time integral. Where three samples lie inside one
-// force law (no change of Support::mode, zone or sticking between them), the parabola through them refines both:
-// its vertex at a sampled local maximum, and its integral over the last step in place of the
-// trapezoid. Both are then exact to O(h^3) per step instead of the samples' O(h^2), which
-// matters for the adaptive scheme's long steps.
+// force law (no change of Support::mode, zone or sticking between them), the parabola through
+// them refines both: its vertex at a sampled local maximum, and its integral over the last step
+// in place of the trapezoid. Both are then exact to O(h^3) per step instead of the samples'
+// O(h^2), which matters for the adaptive scheme's long steps.
 class SampledSignal {
 public:
     // `same_law`: the force law has not changed since the previous sample.

@@ -117,8 +117,7 @@ public:
     // contact on or off, the contact point inside or outside the sticking band, the suction
     // cap on or off; and where the solid force changes sign, which is where the metrics' contact
     // (a compressive solid force) and its wear begin and end. An event-locating integrator
-    // steps onto these changes.
-    // evaluate() records it in SupportEval::mode.
+    // steps onto these changes. evaluate() records it in SupportEval::mode, in kModeBits bits.
     static constexpr int kModeBits = 4;
     unsigned mode(const SupportEval& ev) const { return ev.mode; }
 
