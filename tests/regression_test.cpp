@@ -1,0 +1,190 @@
+// Every shipped config against tables recorded before a refactor (tests/data/regression/): the
+// fixed-step schemes must give them bit for bit. The cases run through the command line, so the
+// test holds whatever moves inside. Sweeps are cut to a few points and short settings so the
+// whole file costs seconds; a case pins its fixed-step scheme so that the default may change.
+//
+// Record again (only when a change of the numbers is intended and explained in its commit):
+//   HXTUBE_RECORD_REGRESSION=1 build/hxtube_tests --source-file=*regression_test.cpp
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <fmt/format.h>
+
+#include "config_reader.hpp"
+#include "h5.hpp"
+#include "results_file.hpp"
+#include "test_support.hpp"
+
+using namespace hxtube;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / "hxtube_regression_test";
+    fs::create_directories(d);
+    return d / name;
+}
+
+int sh(const std::string& cmd) {
+    setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+    setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+    return WEXITSTATUS(std::system(cmd.c_str()));
+}
+
+std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h = 1469598103934665603ull) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) { h ^= p[i]; h *= 1099511628211ull; }
+    return h;
+}
+
+// A table as JSON: small tables in full (exact doubles), large ones by a hash of their bits;
+// wall times left out.
+json table_json(const std::string& file, const std::string& name) {
+    const Table t = read_table(file, name);
+    json out = json::object();
+    out["rows"] = t.rows;
+    const bool full = t.rows <= 200;
+    for (std::size_t c = 0; c < t.columns.size(); ++c) {
+        const std::string& col = t.columns[c].name;
+        if (col == "wall_time_s") continue;
+        if (t.is_string(c)) {
+            out[col] = t.strings[c];
+        } else if (full) {
+            json v = json::array();
+            for (double x : t.numbers[c]) v.push_back(std::isfinite(x) ? json(x) : json(fmt::format("{}", x)));
+            out[col] = v;
+        } else {
+            out[col] = fmt::format("fnv1a:{:016x}", fnv1a(t.numbers[c].data(), t.numbers[c].size() * sizeof(double)));
+        }
+    }
+    return out;
+}
+
+// Hash of every 1-D double dataset below `group` (histories), in name order.
+void hash_datasets(hid_t loc, const std::string& path, json& out) {
+    H5O_info_t info;
+    if (H5Oget_info_by_name2(loc, path.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0) return;
+    if (info.type == H5O_TYPE_DATASET) {
+        h5::Handle ds(H5Dopen2(loc, path.c_str(), H5P_DEFAULT), H5Dclose);
+        h5::Handle sp(H5Dget_space(ds.get()), H5Sclose);
+        const hssize_t n = H5Sget_simple_extent_npoints(sp.get());
+        h5::Handle type(H5Dget_type(ds.get()), H5Tclose);
+        if (H5Tget_class(type.get()) != H5T_FLOAT) return;
+        std::vector<double> v(static_cast<std::size_t>(n));
+        if (n > 0) H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+        out[path] = fmt::format("fnv1a:{:016x}", fnv1a(v.data(), v.size() * sizeof(double)));
+        return;
+    }
+    if (info.type != H5O_TYPE_GROUP) return;
+    h5::Handle g(H5Gopen2(loc, path.c_str(), H5P_DEFAULT), H5Gclose);
+    H5G_info_t gi;
+    H5Gget_info(g.get(), &gi);
+    std::vector<std::string> names;
+    for (hsize_t i = 0; i < gi.nlinks; ++i) {
+        char buf[256];
+        H5Lget_name_by_idx(g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, buf, sizeof buf, H5P_DEFAULT);
+        names.emplace_back(buf);
+    }
+    for (const std::string& n : names) hash_datasets(loc, path == "/" ? "/" + n : path + "/" + n, out);
+}
+
+struct Case {
+    std::string name;
+    std::string config;  // under configs/
+    bool sweep;
+};
+
+const Case kCases[] = {
+    {"case1", "case1.json", false},         {"case1_6dof", "case1_6dof.json", false},
+    {"case2", "case2.json", false},         {"case3", "case3.json", false},
+    {"avb_span", "avb_span.json", false},   {"fig6", "fig6.json", true},
+    {"fig7", "fig7.json", true},            {"fig10", "fig10.json", true},
+    {"fmod_sensitivity", "fmod_sensitivity.json", true}, {"multispan", "multispan.json", true},
+    {"tiny_points", "bench/tiny_points.json", true},
+};
+
+// The shipped config cut to a few seconds: runs shortened, each axis to its ends, the stepped
+// sine to a coarse grid, and the fixed-step scheme named.
+json reduced(const Case& c) {
+    json doc = read_json_file(test::source_path("configs/" + c.config));
+    json& run = c.sweep ? doc["base"] : doc;
+    run["integration"]["scheme"] = "rk4_added_mass";
+    if (c.name == "avb_span") run["integration"]["duration_s"] = 0.01;
+    if (c.name == "multispan") {
+        run["integration"]["duration_s"] = 0.06;
+        run["metrics"]["window_start_s"] = 0.01;
+    }
+    if (c.name == "fig10" || c.name == "fmod_sensitivity") run["integration"]["duration_s"] = 0.01;
+    if (!c.sweep) return doc;
+    for (json& a : doc["axes"]) {
+        if (a.contains("values")) {
+            json& v = a["values"];
+            if (v.size() > 2) v = json::array({v.front(), v.back()});
+        } else {
+            a["num"] = std::min<int>(a["num"].get<int>(), 2);
+        }
+    }
+    if (doc["analyses"].contains("frequency_response")) {
+        json& fr = doc["analyses"]["frequency_response"];
+        fr["num"] = 7;
+        fr["refine_levels"] = 1;
+        fr["max_cycles"] = 60;
+    }
+    if (doc["analyses"].contains("transient") && c.name == "multispan") doc["analyses"]["transient"]["error_estimate"] = true;
+    return doc;
+}
+
+json run_case(const Case& c) {
+    const json doc = reduced(c);
+    const fs::path cfg = scratch(c.name + ".json"), out = scratch(c.name + ".h5");
+    std::ofstream(cfg) << doc.dump(2);
+    fs::remove(out);
+    json result;
+    if (c.sweep) {
+        REQUIRE(sh(fmt::format("{} sweep {} --out {} --force -q --threads 1", HXTUBE_BINARY, cfg.string(), out.string())) == 0);
+        h5::Handle f = h5::open_file_read(out.string());
+        for (const char* t : {"points", "frequency_response", "impacts", "supports", "model_ratio_history"})
+            if (h5::exists(f.get(), t)) result[t] = table_json(out.string(), t);
+    } else {
+        const fs::path summary = scratch(c.name + ".summary.json");
+        REQUIRE(sh(fmt::format("{} run {} -o {} --json > {}", HXTUBE_BINARY, cfg.string(), out.string(), summary.string())) == 0);
+        result["summary"] = read_json_file(summary.string());
+        result["summary"].erase("wall_time_s");
+        for (json& s : result["summary"].value("supports", json::array())) s.erase("wall_time_s");
+        h5::Handle f = h5::open_file_read(out.string());
+        json hashes = json::object();
+        hash_datasets(f.get(), "/", hashes);
+        result["datasets"] = hashes;
+    }
+    return result;
+}
+
+std::string recorded_path(const Case& c) { return test::source_path("tests/data/regression/" + c.name + ".json"); }
+
+}  // namespace
+
+TEST_CASE("every shipped config gives the tables recorded before the refactor, bit for bit (fixed steps)") {
+    const bool record = std::getenv("HXTUBE_RECORD_REGRESSION") != nullptr;
+    for (const Case& c : kCases) {
+        CAPTURE(c.name);
+        const json now = run_case(c);
+        if (record) {
+            fs::create_directories(fs::path(recorded_path(c)).parent_path());
+            std::ofstream(recorded_path(c)) << now.dump(1) << '\n';
+            continue;
+        }
+        const json then = read_json_file(recorded_path(c));
+        for (auto it = then.begin(); it != then.end(); ++it) {
+            CAPTURE(it.key());
+            REQUIRE(now.contains(it.key()));
+            for (auto col = it.value().begin(); col != it.value().end(); ++col) {
+                CAPTURE(col.key());
+                CHECK(now[it.key()].value(col.key(), json()) == col.value());
+            }
+        }
+    }
+}
