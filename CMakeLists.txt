@@ -35,16 +35,15 @@ add_library(hxtube_engine STATIC ${ENGINE_SOURCES})
 target_include_directories(hxtube_engine PUBLIC engine/include)
 target_link_libraries(hxtube_engine PUBLIC Eigen3::Eigen)
 
-# The results schema and the default sweep are compiled in, so there is one source for each.
-file(READ results_schema/sweep_results.json HXTUBE_SCHEMA_JSON)
+# The default sweep is compiled in, so there is one source for it.
 file(READ configs/fig7.json HXTUBE_DEFAULT_SWEEP_JSON)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-             results_schema/sweep_results.json configs/fig7.json io/embedded.hpp.in)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS configs/fig7.json io/embedded.hpp.in)
 configure_file(io/embedded.hpp.in ${CMAKE_BINARY_DIR}/generated/embedded.hpp @ONLY)
 
-# Configuration, HDF5 files, sweeps: everything around the kernel.
+# Configuration, HDF5 files, sweeps: everything around the kernel. An object library, so that
+# every analysis' self-registration (sweeps/analysis.hpp) is linked in although nothing names it.
 file(GLOB IO_SOURCES CONFIGURE_DEPENDS io/*.cpp sweeps/*.cpp)
-add_library(hxtube_io STATIC ${IO_SOURCES})
+add_library(hxtube_io OBJECT ${IO_SOURCES})
 target_include_directories(hxtube_io PUBLIC io sweeps ${CMAKE_BINARY_DIR}/generated ${HDF5_INCLUDE_DIRS})
 target_link_libraries(hxtube_io PUBLIC hxtube_engine nlohmann_json::nlohmann_json fmt::fmt
                       ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX MPI::MPI_CXX PkgConfig::MUPARSER)
@@ -67,6 +66,14 @@ foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_test(NAME ${name} COMMAND hxtube_tests --source-file=*${name}.cpp)
 endforeach()
+
+# Test-only plug-ins (an analysis, a metric column) registered from their test file: in their own
+# executable, so that the other tests and the shipped binary see only the built-in ones.
+add_executable(hxtube_plugin_tests tests/main.cpp tests/plugins/extension_seams_test.cpp)
+target_include_directories(hxtube_plugin_tests PRIVATE tests)
+target_link_libraries(hxtube_plugin_tests PRIVATE hxtube_io doctest::doctest)
+target_compile_definitions(hxtube_plugin_tests PRIVATE HXTUBE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_test(NAME extension_seams_test COMMAND hxtube_plugin_tests)
 
 # libFuzzer target for the config parsers (needs clang): docs/STABILITY.md.
 option(HXTUBE_FUZZ "Build the libFuzzer config-parser target (clang only)" OFF)

@@ -21,6 +21,7 @@ void register_commands(CLI::App& app) {
     register_fit_fmod(app);
     register_modes(app);
     register_bench(app);
+    register_schema(app);
 }
 
 int run_selected(CLI::App& app) {

@@ -21,5 +21,6 @@ void register_sweep(CLI::App& app);
 void register_query(CLI::App& app);
 void register_fit_fmod(CLI::App& app);
 void register_modes(CLI::App& app);
+void register_schema(CLI::App& app);
 
 }  // namespace hxtube

@@ -84,7 +84,10 @@ void register_query(CLI::App& app) {
     auto a = std::make_shared<QueryArgs>();
     CLI::App* sub = app.add_subcommand("query", "Filter, select, sort and print a sweep results table");
     sub->add_option("file", a->file, "results file written by hxtube sweep")->required()->check(CLI::ExistingFile);
-    sub->add_option("--table", a->table, "points (default), frequency_response or impacts");
+    std::string tables;
+    for (const auto& an : default_analyses())
+        for (const TableSpec& t : an->table_specs()) tables += ", " + t.name;
+    sub->add_option("--table", a->table, "points (default)" + tables);
     sub->add_flag("--describe", a->describe, "list the columns with their units");
     sub->add_option("--where", a->where, "filter, e.g. \"K_N_per_m >= 1e7 and zeta > 0.02\"");
     sub->add_option("--select", a->select, "comma-separated columns to print (default: all)");

@@ -3,26 +3,15 @@
 #include <cmath>
 
 #include "h5.hpp"
+#include "metric_columns.hpp"
 
 namespace hxtube {
 
 namespace {
 
-nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
-
 nlohmann::json metrics_json(const ImpactMetrics& m) {
-    nlohmann::json j;
-    j["max_normal_force_N"] = m.max_normal_force_N;
-    j["max_tangential_force_N"] = m.max_tangential_force_N;
-    j["max_penetration_m"] = m.max_penetration_m;
-    j["normal_force_at_roughness_entry_N"] = num(m.normal_force_at_roughness_entry_N);
-    j["contact_count"] = m.contact_count;
-    j["sliding_reversal_count"] = m.sliding_reversal_count;
-    j["contact_time_fraction"] = m.contact_time_fraction;
-    j["wear_work_rate_W"] = m.wear_work_rate_W;
-    j["mean_impact_force_N"] = m.mean_impact_force_N;
-    j["rms_impact_force_N"] = m.rms_impact_force_N;
-    j["metrics_window_s"] = m.window_s;
+    nlohmann::json j = nlohmann::json::object();
+    fill_row(j, impact_metric_columns(), m);
     return j;
 }
 

@@ -6,7 +6,6 @@
 #include <fmt/format.h>
 #include <stdexcept>
 
-#include "embedded.hpp"
 #include "h5.hpp"
 
 namespace hxtube {
@@ -15,20 +14,28 @@ namespace {
 
 using nlohmann::json;
 
-std::vector<Column> columns_of(const json& fields) {
-    std::vector<Column> out;
-    for (const json& f : fields)
-        out.push_back({f.at("name"), f.at("dtype"), f.value("unit", ""), f.value("description", "")});
-    return out;
-}
-
 std::size_t string_size(const std::string& dtype) { return std::stoul(dtype.substr(6)); }
 
 std::size_t field_size(const Column& c) {
     return c.dtype == "float64" || c.dtype == "int64" ? 8 : string_size(c.dtype);
 }
 
-// A compound dataset from JSON rows; missing or null numbers are NaN (or 0 for integers).
+// One cell into its record slot: null is NaN for floats, -1 for integers, "" for strings.
+void put(unsigned char* at, const Column& c, const json& v) {
+    if (c.dtype == "float64") {
+        const double x = v.is_number() ? v.get<double>() : NAN;
+        std::memcpy(at, &x, 8);
+    } else if (c.dtype == "int64") {
+        const std::int64_t x = v.is_number() ? v.get<std::int64_t>() : -1;
+        std::memcpy(at, &x, 8);
+    } else {
+        const std::string s = v.is_string() ? v.get<std::string>() : "";
+        std::memcpy(at, s.data(), std::min(s.size(), field_size(c)));
+    }
+}
+
+// A compound dataset; each row is a JSON object holding every column by name, or a JSON array
+// of the columns in order (an internal invariant: a missing cell is a programming error).
 void write_table(hid_t parent, const std::string& name, const std::vector<Column>& cols,
                  const std::vector<const json*>& rows, const std::string& description) {
     std::size_t size = 0;
@@ -38,7 +45,7 @@ void write_table(hid_t parent, const std::string& name, const std::vector<Column
     std::vector<h5::Handle> strings;
     for (std::size_t i = 0; i < cols.size(); ++i) {
         hid_t t = cols[i].dtype == "float64" ? H5T_IEEE_F64LE : H5T_STD_I64LE;
-        if (cols[i].dtype.rfind("string", 0) == 0) {
+        if (cols[i].is_string()) {
             strings.emplace_back(H5Tcopy(H5T_C_S1), H5Tclose);
             H5Tset_size(strings.back().get(), string_size(cols[i].dtype));
             H5Tset_strpad(strings.back().get(), H5T_STR_NULLPAD);
@@ -49,18 +56,13 @@ void write_table(hid_t parent, const std::string& name, const std::vector<Column
     std::vector<unsigned char> buf(size * rows.size(), 0);
     for (std::size_t r = 0; r < rows.size(); ++r) {
         unsigned char* rec = buf.data() + r * size;
+        const json& row = *rows[r];
+        if (row.is_array() && row.size() != cols.size())
+            throw std::logic_error(fmt::format("a row of /{} has {} cells for {} columns", name, row.size(), cols.size()));
         for (std::size_t i = 0; i < cols.size(); ++i) {
-            const json* v = rows[r]->contains(cols[i].name) ? &rows[r]->at(cols[i].name) : nullptr;
-            if (cols[i].dtype == "float64") {
-                const double x = v && v->is_number() ? v->get<double>() : NAN;
-                std::memcpy(rec + offset[i], &x, 8);
-            } else if (cols[i].dtype == "int64") {
-                const std::int64_t x = v && v->is_number() ? v->get<std::int64_t>() : 0;
-                std::memcpy(rec + offset[i], &x, 8);
-            } else {
-                const std::string s = v && v->is_string() ? v->get<std::string>() : "";
-                std::memcpy(rec + offset[i], s.data(), std::min(s.size(), field_size(cols[i])));
-            }
+            if (row.is_object() && !row.contains(cols[i].name))
+                throw std::logic_error(fmt::format("a row of /{} has no column {}", name, cols[i].name));
+            put(rec + offset[i], cols[i], row.is_array() ? row[i] : row[cols[i].name]);
         }
     }
     const hsize_t n = rows.size();
@@ -76,81 +78,34 @@ void write_table(hid_t parent, const std::string& name, const std::vector<Column
     h5::write_attribute(ds.get(), "description", description);
 }
 
+void write_json_attribute(hid_t obj, const std::string& name, const json& v) {
+    if (v.is_string()) h5::write_attribute(obj, name, v.get<std::string>());
+    else if (v.is_number_integer()) h5::write_attribute(obj, name, v.get<std::int64_t>());
+    else h5::write_attribute(obj, name, v.get<double>());
+}
+
 }  // namespace
 
-const json& results_schema() {
-    static const json schema = json::parse(embedded::results_schema);
-    return schema;
-}
-
-std::vector<Column> point_columns(const SweepPlan& plan) {
-    const json& p = results_schema()["datasets"]["points"];
-    std::vector<Column> cols = columns_of(p["leading_fields"]);
-    for (const ParameterColumn& c : plan.params)
-        cols.push_back({c.name, "float64", c.unit, "swept parameter " + c.path});
-    for (const std::string& a : plan.analyses.names())
-        for (const Column& c : columns_of(p["analysis_fields"][a])) cols.push_back(c);
-    for (const Column& c : columns_of(p["trailing_fields"])) cols.push_back(c);
-    return cols;
-}
-
 void write_results_snapshot(const std::string& path, const SweepPlan& plan,
-                            const std::map<std::int64_t, PointResult>& done, const SnapshotInfo& info) {
-    const json& schema = results_schema();
+                            const std::map<std::int64_t, PointResult>& done, SnapshotInfo info) {
     h5::AtomicFile file(path);
     const hid_t root = file.id();
-    std::int64_t failed = 0;
     std::vector<const json*> rows;
-    std::vector<json> curve_rows, impact_rows, ratio_rows;
-    std::vector<const json*> support_rows;
+    info.points_done = static_cast<std::int64_t>(done.size());
+    info.points_failed = 0;
     for (const auto& [id, r] : done) {
-        rows.push_back(&r.row);
-        failed += r.row.value("status", "") != "ok";
-        for (const FrequencyPoint& p : r.curve)
-            curve_rows.push_back({{"point_id", id}, {"frequency_Hz", p.frequency_Hz}, {"amplitude_m", p.amplitude_m},
-                                  {"cycles", p.cycles}, {"steady", p.steady ? 1 : 0}});
-        for (const ImpactRecord& x : r.impacts)
-            impact_rows.push_back({{"point_id", id}, {"start_s", x.start_s}, {"duration_s", x.duration_s},
-                                   {"peak_force_N", x.peak_force_N}, {"impulse_N_s", x.impulse_N_s},
-                                   {"impact_velocity_m_per_s", x.impact_velocity_m_per_s}});
-        for (const json& s : r.supports) support_rows.push_back(&s);
-        for (const ModelRatioSample& x : r.ratio_history)
-            ratio_rows.push_back({{"point_id", id}, {"t_s", x.t_s}, {"short_N", x.short_N}, {"finite_N", x.finite_N}});
+        rows.push_back(&r.out.row);
+        info.points_failed += !r.out.failure.empty();
     }
-    h5::write_attribute(root, "schema_version", schema["schema_version"].get<std::int64_t>());
-    h5::write_attribute(root, "hxtube_version", std::string(HXTUBE_VERSION));
-    h5::write_attribute(root, "config_json", plan.config.dump());
-    json params = json::array();
-    for (const ParameterColumn& c : plan.params) params.push_back({{"column", c.name}, {"path", c.path}});
-    h5::write_attribute(root, "parameter_columns", params.dump());
-    h5::write_attribute(root, "analyses", json(plan.analyses.names()).dump());
-    h5::write_attribute(root, "tube_names", json(plan.tube_names).dump());
-    h5::write_attribute(root, "ranks", static_cast<std::int64_t>(info.ranks));
-    h5::write_attribute(root, "threads_per_rank", static_cast<std::int64_t>(info.threads_per_rank));
-    h5::write_attribute(root, "wall_time_s", info.wall_time_s);
-    h5::write_attribute(root, "points_total", static_cast<std::int64_t>(plan.points.size()));
-    h5::write_attribute(root, "points_done", static_cast<std::int64_t>(done.size()));
-    h5::write_attribute(root, "points_failed", failed);
-    h5::write_attribute(root, "complete", static_cast<std::int64_t>(info.complete ? 1 : 0));
-
-    const json& ds = schema["datasets"];
-    write_table(root, "points", point_columns(plan), rows, ds["points"]["description"]);
-    auto pointers = [](const std::vector<json>& v) {
-        std::vector<const json*> p;
-        for (const json& x : v) p.push_back(&x);
-        return p;
-    };
-    if (plan.analyses.frequency_response)
-        write_table(root, "frequency_response", columns_of(ds["frequency_response"]["fields"]), pointers(curve_rows),
-                    ds["frequency_response"]["description"]);
-    if (plan.analyses.transient)
-        write_table(root, "impacts", columns_of(ds["impacts"]["fields"]), pointers(impact_rows), ds["impacts"]["description"]);
-    const bool any_fe = std::any_of(plan.points.begin(), plan.points.end(), [](const SweepPoint& p) { return p.spec.fe.has_value(); });
-    if (plan.analyses.transient && any_fe)
-        write_table(root, "supports", columns_of(ds["supports"]["fields"]), support_rows, ds["supports"]["description"]);
-    if (plan.analyses.model_ratio && plan.analyses.model_ratio->history_every > 0)
-        write_table(root, "model_ratio_history", columns_of(ds["model_ratio_history"]["fields"]), pointers(ratio_rows),
-                    ds["model_ratio_history"]["description"]);
+    for (const RootAttribute& a : root_attributes()) write_json_attribute(root, a.name, a.value(plan, info));
+    write_table(root, "points", point_columns(plan), rows, kPointsDescription);
+    for (const TableSpec& t : plan_tables(plan)) {
+        std::vector<const json*> trows;
+        for (const auto& [id, r] : done)
+            if (auto it = r.out.tables.find(t.name); it != r.out.tables.end())
+                for (const json& row : it->second) trows.push_back(&row);
+        write_table(root, t.name, t.columns, trows, t.description);
+    }
     file.commit();
 }
 

@@ -1,4 +1,4 @@
-// The sweep results file (layout: results_schema/sweep_results.json, compiled in) and a generic
+// The sweep results file (layout: results_layout.hpp, results_schema/sweep_results.json) and a generic
 // reader of its compound tables for `hxtube query` and `hxtube fit-fmod`.
 #pragma once
 
@@ -8,27 +8,13 @@
 #include <vector>
 
 #include "point_runner.hpp"
-#include "sweep_config.hpp"
+#include "results_layout.hpp"
 
 namespace hxtube {
 
-struct Column {
-    std::string name, dtype, unit, description;  // dtype: float64, int64 or stringN
-};
-
-// The /points columns for a plan: leading, parameters, requested analyses, trailing.
-std::vector<Column> point_columns(const SweepPlan& plan);
-const nlohmann::json& results_schema();
-
-struct SnapshotInfo {
-    int ranks = 1, threads_per_rank = 1;
-    double wall_time_s = 0;
-    bool complete = false;
-};
-
 // Writes the whole file through a temporary and a rename: readers only ever see a complete one.
 void write_results_snapshot(const std::string& path, const SweepPlan& plan,
-                            const std::map<std::int64_t, PointResult>& done, const SnapshotInfo& info);
+                            const std::map<std::int64_t, PointResult>& done, SnapshotInfo info);
 
 struct Table {
     std::vector<Column> columns;
@@ -36,7 +22,7 @@ struct Table {
     std::vector<std::vector<std::string>> strings;  // per column (empty for numeric columns)
     std::size_t rows = 0;
     int index(const std::string& name) const;       // -1 if absent
-    bool is_string(std::size_t c) const { return columns[c].dtype.rfind("string", 0) == 0; }
+    bool is_string(std::size_t c) const { return columns[c].is_string(); }
 };
 
 // Reads a compound dataset of any results file; its units/descriptions from the attributes.

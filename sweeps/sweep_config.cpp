@@ -72,30 +72,6 @@ void check_path(const json& base, const std::string& ptr, ConfigNode& at, const 
     }
 }
 
-FrequencyResponseOptions read_frequency_response(ConfigNode n, const json& base) {
-    FrequencyResponseOptions o;
-    const json* band = n.raw("band_Hz");
-    if (band) {
-        if (!band->is_array() || band->size() != 2 || !(*band)[0].is_number() || !(*band)[1].is_number() ||
-            !((*band)[0].get<double>() > 0) || !((*band)[1].get<double>() > (*band)[0].get<double>()))
-            n.fail("band_Hz", "[low, high] with 0 < low < high");
-        o.f_start_Hz = (*band)[0].get<double>();
-        o.f_stop_Hz = (*band)[1].get<double>();
-    }
-    o.num = static_cast<int>(n.integer("num", o.num, 3, 100000));
-    o.refine_levels = static_cast<int>(n.integer("refine_levels", o.refine_levels, 0, 20));
-    o.excitation_index = static_cast<int>(n.integer("excitation_index", 0, 0, 1000));
-    o.block_cycles = static_cast<int>(n.integer("block_cycles", o.block_cycles, 1, 100000));
-    o.steady_rtol = n.number("steady_rtol", o.steady_rtol, {0.0, 1.0, true, true});
-    o.min_cycles = static_cast<int>(n.integer("min_cycles", o.min_cycles, 1, 10'000'000));
-    o.max_cycles = static_cast<int>(n.integer("max_cycles", o.max_cycles, o.min_cycles, 10'000'000));
-    const json* ex = base.contains("excitation") ? &base["excitation"] : nullptr;
-    if (!ex || static_cast<int>(ex->size()) <= o.excitation_index)
-        n.fail("excitation_index", "the index of a harmonic in the base config's excitation list");
-    n.finish();
-    return o;
-}
-
 }  // namespace
 
 std::string unit_from_key(const std::string& key) {
@@ -111,22 +87,17 @@ std::string unit_from_key(const std::string& key) {
     return "1";
 }
 
-std::vector<std::string> Analyses::names() const {
+std::vector<std::string> SweepPlan::analysis_names() const {
     std::vector<std::string> n;
-    if (transient) n.push_back("transient");
-    if (transient && transient_error_estimate) n.push_back("transient_error_estimate");
-    if (frequency_response) n.push_back("frequency_response");
-    if (model_ratio) n.push_back("model_ratio");
+    for (const auto& a : analyses)
+        for (const ColumnGroup& g : a->active_column_groups()) n.push_back(g.name);
     return n;
 }
 
-SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir) {
-    SweepPlan plan;
-    json resolved_sweep;
-    ConfigNode root(&doc, resolved_sweep, "");
-    root.text("description", "");
+namespace {
 
-    // The base: inline, or a run config file.
+// The base: inline, or a run config file; returns it as given and as resolved.
+std::pair<json, json> read_base(ConfigNode& root, const std::string& base_dir) {
     json base;
     if (root.has("base") && root.has("base_config")) root.fail("base_config", "either \"base\" or \"base_config\", not both");
     if (const json* b = root.raw("base")) {
@@ -138,14 +109,14 @@ SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir) {
     } else {
         base = json::object();
     }
-    json base_resolved;
     try {
-        base_resolved = parse_run_config(base).resolved;
+        return {base, parse_run_config(base).resolved};
     } catch (const ConfigError& e) {
         throw ConfigError("/base" + e.path(), fmt::format("in the sweep's base: {}", e.what()));
     }
+}
 
-    // Axes.
+std::vector<Axis> read_axes(ConfigNode& root, const json& base_resolved) {
     std::vector<Axis> axes;
     for (ConfigNode& a : root.objects("axes")) {
         Axis ax;
@@ -158,15 +129,16 @@ SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir) {
         a.finish();
         axes.push_back(std::move(ax));
     }
-    const std::string combine = root.choice("combine", "grid", {"grid", "zip"});
-    if (combine == "zip")
-        for (std::size_t i = 1; i < axes.size(); ++i)
-            if (axes[i].values.size() != axes[0].values.size())
-                throw ConfigError(fmt::format("/axes/{}", i), fmt::format("config error at /axes/{}: zipped axes "
-                                  "need equal lengths ({} vs {})", i, axes[i].values.size(), axes[0].values.size()));
+    return axes;
+}
 
-    // Tubes: explicit parameter sets, each run over the axes.
-    struct Tube { std::string name; std::vector<std::pair<std::string, json>> set; };
+// Explicit parameter sets, each run over the axes; one unnamed empty set without a list.
+struct Tube {
+    std::string name;
+    std::vector<std::pair<std::string, json>> set;
+};
+
+std::vector<Tube> read_tubes(ConfigNode& root, const json& base_resolved) {
     std::vector<Tube> tubes;
     for (ConfigNode& t : root.objects("tubes")) {
         Tube tube;
@@ -181,54 +153,57 @@ SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir) {
         tubes.push_back(std::move(tube));
     }
     if (tubes.empty()) tubes.push_back({"", {}});
-    for (const Tube& t : tubes) plan.tube_names.push_back(t.name);
+    return tubes;
+}
 
-    // Analyses.
+// Each analysis named under "analyses", in the registry's order.
+std::vector<std::shared_ptr<const Analysis>> read_analyses(ConfigNode& root, const json& base) {
     ConfigNode an = root.object("analyses");
-    if (an.has("transient")) {
-        plan.analyses.transient = true;
-        ConfigNode t = an.object("transient");
-        plan.analyses.transient_error_estimate = t.boolean("error_estimate", false);
-        t.finish();
-    }
-    if (an.has("frequency_response")) plan.analyses.frequency_response = read_frequency_response(an.object("frequency_response"), base);
-    if (an.has("model_ratio")) {
-        ConfigNode m = an.object("model_ratio");
-        ModelRatioOptions o;
-        o.window_start_s = m.number("window_start_s", o.window_start_s, non_negative());
-        o.threshold_fraction = m.number("threshold_fraction", o.threshold_fraction, {0.0, 1.0, false, true});
-        o.history_every = m.integer("history_every", 0, 0, 1'000'000'000);
-        m.finish();
-        plan.analyses.model_ratio = o;
+    std::vector<std::shared_ptr<const Analysis>> out;
+    std::string names;
+    for (const AnalysisInfo& info : registered_analyses()) {
+        names += fmt::format("{}\"{}\"", names.empty() ? "" : ", ", info.name);
+        if (!an.has(info.name)) continue;
+        ConfigNode options = an.object(info.name);
+        out.push_back(info.make(options, base));
+        options.finish();
     }
     an.finish();
-    if (plan.analyses.names().empty())
-        an.fail("transient", "at least one analysis (\"transient\", \"frequency_response\" or \"model_ratio\")");
-    root.finish();
+    if (out.empty()) an.fail("transient", fmt::format("at least one analysis ({})", names));
+    return out;
+}
 
-    // Parameter columns: the axes, then every numeric key a tube sets (in first-seen order).
-    for (const Axis& a : axes) plan.params.push_back(a.column);
+// The axes, then every numeric key a tube sets (in first-seen order), with unique names.
+std::vector<ParameterColumn> parameter_columns(const std::vector<Axis>& axes, const std::vector<Tube>& tubes) {
+    std::vector<ParameterColumn> params;
+    for (const Axis& a : axes) params.push_back(a.column);
     std::set<std::string> names;
-    for (const auto& p : plan.params)
+    for (const auto& p : params)
         if (!names.insert(p.name).second)
             throw ConfigError("/axes", fmt::format("config error at /axes: two axes are named \"{}\"; give one a \"name\"", p.name));
     for (const Tube& t : tubes)
         for (const auto& [path, value] : t.set) {
             if (!value.is_number()) continue;
             bool known = false;
-            for (const auto& p : plan.params) known = known || p.path == path;
+            for (const auto& p : params) known = known || p.path == path;
             if (known) continue;
             const std::string leaf = json::json_pointer(path).back();
             std::string name = leaf;
             for (int k = 2; names.count(name); ++k) name = fmt::format("{}_{}", leaf, k);
             names.insert(name);
-            plan.params.push_back({name, path, unit_from_key(leaf)});
+            params.push_back({name, path, unit_from_key(leaf)});
         }
+    return params;
+}
 
-    // Expand: tubes outermost, then the axes (grid: first axis slowest; zip: in step).
-    std::size_t combos = axes.empty() ? 1 : (combine == "zip" ? axes[0].values.size() : 1);
-    if (combine == "grid")
+// Tubes outermost, then the axes (grid: first axis slowest; zip: in step); every point parsed
+// as a run config.
+std::vector<SweepPoint> expand_points(const json& base, const std::vector<Axis>& axes, bool zip,
+                                      const std::vector<Tube>& tubes, const std::vector<ParameterColumn>& params) {
+    std::size_t combos = axes.empty() ? 1 : (zip ? axes[0].values.size() : 1);
+    if (!zip)
         for (const Axis& a : axes) combos *= a.values.size();
+    std::vector<SweepPoint> points;
     for (std::size_t ti = 0; ti < tubes.size(); ++ti) {
         for (std::size_t c = 0; c < combos; ++c) {
             json cfg = base;
@@ -237,18 +212,18 @@ SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir) {
             std::size_t rest = c;
             for (std::size_t ai = axes.size(); ai-- > 0;) {
                 const std::size_t n = axes[ai].values.size();
-                const std::size_t k = combine == "zip" ? c : rest % n;
-                rest = combine == "zip" ? rest : rest / n;
+                const std::size_t k = zip ? c : rest % n;
+                rest = zip ? rest : rest / n;
                 cfg[json::json_pointer(axes[ai].column.path)] = axes[ai].values[k];
                 where = fmt::format("{}={:g} ", axes[ai].column.name, axes[ai].values[k]) + where;
             }
             SweepPoint p;
-            p.id = static_cast<std::int64_t>(plan.points.size());
+            p.id = static_cast<std::int64_t>(points.size());
             p.tube_index = static_cast<std::int64_t>(ti);
             try {
                 const RunConfig rc = parse_run_config(cfg);
                 p.spec = rc.spec;
-                for (const ParameterColumn& col : plan.params) {
+                for (const ParameterColumn& col : params) {
                     const json& v = rc.resolved.contains(json::json_pointer(col.path))
                                         ? rc.resolved.at(json::json_pointer(col.path))
                                         : cfg.at(json::json_pointer(col.path));
@@ -259,29 +234,36 @@ SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir) {
                                                         tubes[ti].name.empty() ? "" : tubes[ti].name + ", ", where, e.what()));
             }
             p.spec.keep_history = false;
-            plan.points.push_back(std::move(p));
+            points.push_back(std::move(p));
         }
     }
-    // Both analyses drive the paper's 2-DOF tube (a stepped sine on its one mode; eq. 23's
-    // diametral motion).
-    for (const auto& [name, on] : {std::pair{"frequency_response", plan.analyses.frequency_response.has_value()},
-                                   std::pair{"model_ratio", plan.analyses.model_ratio.has_value()}})
-        for (const SweepPoint& p : plan.points)
-            if (on && (p.spec.fe || p.spec.tube6))
-                throw ConfigError(std::string("/analyses/") + name,
-                                  fmt::format("config error at /analyses/{}: point {} has tube.model \"{}\"; this "
-                                              "analysis runs the 2-DOF tube", name, p.id, p.spec.fe ? "fe" : "6dof"));
-    if (plan.analyses.model_ratio)
-        for (const SweepPoint& p : plan.points)
-            if (!is_diametral(p.spec))
-                throw ConfigError("/analyses/model_ratio",
-                                  fmt::format("config error at /analyses/model_ratio: point {} is not a diametral motion "
-                                              "(eq. 23 is 1-D: y_m = vy_m_per_s = 0 and no force in y)", p.id));
-    if (plan.analyses.frequency_response)
-        for (const SweepPoint& p : plan.points)
-            if (static_cast<int>(p.spec.excitation.harmonics.size()) <= plan.analyses.frequency_response->excitation_index)
-                throw ConfigError("/analyses/frequency_response/excitation_index",
-                                  "config error at /analyses/frequency_response/excitation_index: a point has no such harmonic");
+    return points;
+}
+
+}  // namespace
+
+SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir) {
+    SweepPlan plan;
+    json resolved_sweep;
+    ConfigNode root(&doc, resolved_sweep, "");
+    root.text("description", "");
+    const auto [base, base_resolved] = read_base(root, base_dir);
+    const std::vector<Axis> axes = read_axes(root, base_resolved);
+    const bool zip = root.choice("combine", "grid", {"grid", "zip"}) == "zip";
+    if (zip)
+        for (std::size_t i = 1; i < axes.size(); ++i)
+            if (axes[i].values.size() != axes[0].values.size())
+                throw ConfigError(fmt::format("/axes/{}", i), fmt::format("config error at /axes/{}: zipped axes "
+                                  "need equal lengths ({} vs {})", i, axes[i].values.size(), axes[0].values.size()));
+    const std::vector<Tube> tubes = read_tubes(root, base_resolved);
+    for (const Tube& t : tubes) plan.tube_names.push_back(t.name);
+    plan.analyses = read_analyses(root, base);
+    root.finish();
+
+    plan.params = parameter_columns(axes, tubes);
+    plan.points = expand_points(base, axes, zip, tubes, plan.params);
+    for (const auto& a : plan.analyses)
+        for (const SweepPoint& p : plan.points) a->validate(p);
 
     plan.config = doc;
     plan.config["base"] = base_resolved;

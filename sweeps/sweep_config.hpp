@@ -1,16 +1,14 @@
 // The sweep configuration (docs/SWEEPS.md): a base run config plus axes and/or a list of tubes,
-// expanded into fully validated points before any work starts.
+// expanded into fully validated points before any work starts, and the analyses to run on each.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "hxtube/frequency_response.hpp"
-#include "hxtube/model_ratio.hpp"
-#include "hxtube/single_run.hpp"
+#include "analysis.hpp"
 
 namespace hxtube {
 
@@ -20,29 +18,16 @@ struct ParameterColumn {
     std::string unit;
 };
 
-struct SweepPoint {
-    std::int64_t id = 0;
-    std::int64_t tube_index = 0;
-    std::vector<double> params;  // one per ParameterColumn, as resolved for this point
-    RunSpec spec;
-};
-
-struct Analyses {
-    bool transient = false;
-    // Each transient point again at dt/2; the key metrics get an error estimate beside them.
-    bool transient_error_estimate = false;
-    std::optional<FrequencyResponseOptions> frequency_response;
-    std::optional<ModelRatioOptions> model_ratio;
-    std::vector<std::string> names() const;
-};
-
 struct SweepPlan {
     nlohmann::json config;  // as given, with "base" resolved (defaults filled in)
     std::vector<ParameterColumn> params;
     std::vector<std::string> tube_names;
     std::vector<SweepPoint> points;
-    Analyses analyses;
+    // In run order (the registry's); each point runs all of them.
+    std::vector<std::shared_ptr<const Analysis>> analyses;
     std::string config_hash;  // of the canonical config text: guards --resume
+    // The names of the active column groups (the file's `analyses` attribute).
+    std::vector<std::string> analysis_names() const;
 };
 
 // `base_dir` resolves a "base_config" file name. Throws ConfigError naming the sweep key.

@@ -158,10 +158,15 @@ SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiS
     sum.total = static_cast<std::int64_t>(plan.points.size());
     sum.ranks = mpi.size();
     sum.threads_per_rank = threads;
-    for (const auto& [id, r] : done) sum.failed += r.row.value("status", "") != "ok";
+    for (const auto& [id, r] : done) sum.failed += !r.out.failure.empty();
     const auto start = Clock::now();
     auto snapshot = [&](bool complete) {
-        write_results_snapshot(opt.out, plan, done, {mpi.size(), threads, seconds(Clock::now() - start), complete});
+        SnapshotInfo info;
+        info.ranks = mpi.size();
+        info.threads_per_rank = threads;
+        info.wall_time_s = seconds(Clock::now() - start);
+        info.complete = complete;
+        write_results_snapshot(opt.out, plan, done, info);
     };
     snapshot(done.size() == plan.points.size());
 
@@ -174,7 +179,7 @@ SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiS
     Progress progress(opt.quiet, sum.total, static_cast<std::int64_t>(done.size()));
     auto record = [&](PointResult r) {
         journal.append(r);
-        sum.failed += r.row.value("status", "") != "ok";
+        sum.failed += !r.out.failure.empty();
         ++sum.computed;
         done[r.id] = std::move(r);
     };
@@ -258,7 +263,7 @@ SweepSummary run_worker(const SweepPlan& plan, int threads) {
             }
         }
         for (PointResult& r : q.take_results()) {
-            busy_s += r.row.value("wall_time_s", 0.0);
+            busy_s += r.out.row.value("wall_time_s", 0.0);
             ++finished;
             send_string(to_json(r).dump(), 0, kResult);
         }

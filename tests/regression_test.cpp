@@ -163,6 +163,24 @@ json run_case(const Case& c) {
     return result;
 }
 
+// Every recorded value is there, unchanged (objects may have gained keys: new columns).
+void check_recorded(const json& now, const json& then, const std::string& where) {
+    CAPTURE(where);
+    if (then.is_object()) {
+        REQUIRE(now.is_object());
+        for (auto it = then.begin(); it != then.end(); ++it) {
+            REQUIRE_MESSAGE(now.contains(it.key()), it.key());
+            check_recorded(now[it.key()], it.value(), where + "/" + it.key());
+        }
+    } else if (then.is_array() && !then.empty() && then[0].is_object()) {
+        REQUIRE(now.is_array());
+        REQUIRE(now.size() == then.size());
+        for (std::size_t i = 0; i < then.size(); ++i) check_recorded(now[i], then[i], fmt::format("{}/{}", where, i));
+    } else {
+        CHECK(now == then);
+    }
+}
+
 std::string recorded_path(const Case& c) { return test::source_path("tests/data/regression/" + c.name + ".json"); }
 
 }  // namespace
@@ -177,14 +195,6 @@ TEST_CASE("every shipped config gives the tables recorded before the refactor, b
             std::ofstream(recorded_path(c)) << now.dump(1) << '\n';
             continue;
         }
-        const json then = read_json_file(recorded_path(c));
-        for (auto it = then.begin(); it != then.end(); ++it) {
-            CAPTURE(it.key());
-            REQUIRE(now.contains(it.key()));
-            for (auto col = it.value().begin(); col != it.value().end(); ++col) {
-                CAPTURE(col.key());
-                CHECK(now[it.key()].value(col.key(), json()) == col.value());
-            }
-        }
+        check_recorded(now, read_json_file(recorded_path(c)), c.name);
     }
 }

@@ -125,7 +125,15 @@ TEST_CASE("sweep config errors name the sweep key and the point") {
     CHECK(error(j).find("excitation_index") != std::string::npos);
 }
 
-TEST_CASE("the results file matches results_schema/sweep_results.json") {
+TEST_CASE("the checked-in results_schema/sweep_results.json is the layout the declarations generate") {
+    // Regenerate with: build/hxtube schema > results_schema/sweep_results.json
+    // The shipped binary's layout: this test binary also registers test-only analyses.
+    const std::string out = scratch("schema.json").string();
+    REQUIRE(sh(binary() + " schema > " + out) == 0);
+    CHECK(read_json_file(test::source_path("results_schema/sweep_results.json")) == read_json_file(out));
+}
+
+TEST_CASE("the results file matches the generated layout") {
     json j = small_sweep();
     j["base"]["excitation"] = {{{"direction", "z"}, {"amplitude_N", 0.6}, {"frequency_Hz", 85.0}}};
     j["axes"] = {{{"path", "/excitation/0/amplitude_N"}, {"values", {0.6}}}};
@@ -133,7 +141,7 @@ TEST_CASE("the results file matches results_schema/sweep_results.json") {
                                     "refine_levels": 0, "min_cycles": 5, "max_cycles": 10}})");
     const std::string cfg = write_config("schema.json", j), out = scratch("schema.h5").string();
     REQUIRE(sh(binary() + " sweep " + cfg + " --out " + out + " --force -q") == 0);
-    const json& schema = results_schema();
+    const json schema = results_schema();
     h5::Handle f = h5::open_file_read(out);
     for (const json& a : schema["root_attributes"]) CHECK_MESSAGE(H5Aexists(f.get(), a["name"].get<std::string>().c_str()) > 0, a["name"]);
     const SweepPlan plan = parse_sweep_config(j, ".");
@@ -268,7 +276,7 @@ TEST_CASE("error estimates: 2 |m(dt) - m(dt/2)| tracks the true error of Case 1'
     j["analyses"] = {{"transient", {{"error_estimate", true}}}};
     const SweepPlan plan = parse_sweep_config(j, ".");
     std::vector<json> rows;
-    for (const SweepPoint& p : plan.points) rows.push_back(run_point(plan, p).row);
+    for (const SweepPoint& p : plan.points) rows.push_back(run_point(plan, p).out.row);
     const json& ref = rows.back();  // the finest point is the reference
     auto truth = [&](std::size_t i, const char* metric) {
         return std::abs(rows[i][metric].get<double>() - ref[metric].get<double>());
@@ -301,7 +309,7 @@ TEST_CASE("error estimates, adaptive scheme: |m(rtol) - m(rtol/10)| / 0.9 tracks
     tight.integration.rtol = 1e-11;
     const ImpactMetrics ref = run_single(tight).metrics;
     for (const SweepPoint& p : plan.points) {
-        const json row = run_point(plan, p).row;
+        const json row = run_point(plan, p).out.row;
         CAPTURE(p.id);
         const double e = row["max_normal_force_N_error"].get<double>();
         const double t = std::abs(row["max_normal_force_N"].get<double>() - ref.max_normal_force_N);

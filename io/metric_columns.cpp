@@ -1,0 +1,76 @@
+#include "metric_columns.hpp"
+
+#include <stdexcept>
+
+namespace hxtube {
+
+namespace {
+using M = ImpactMetrics;
+// Means over the impacts are undefined (NaN) without any.
+double over_impacts(const M& m, double value) { return m.impacts.empty() ? NAN : value; }
+}  // namespace
+
+namespace {
+std::vector<ColumnOf<ImpactMetrics>>& metric_columns() {
+    static std::vector<ColumnOf<M>> c{
+        float_column<M>("max_normal_force_N", "N", "peak compressive normal force (film or contact)",
+                        [](const M& m) { return m.max_normal_force_N; }),
+        float_column<M>("max_tangential_force_N", "N", "peak |Ft|", [](const M& m) { return m.max_tangential_force_N; }),
+        float_column<M>("max_penetration_m", "m", "largest solid deflection Xw in contact",
+                        [](const M& m) { return m.max_penetration_m; }),
+        float_column<M>("normal_force_at_roughness_entry_N", "N",
+                        "compressive normal force when the tube centre first reaches Cr - hs - hr",
+                        [](const M& m) { return m.normal_force_at_roughness_entry_N; }),
+        int_column<M>("contact_count", "intervals of compressive solid force (impacts)",
+                      [](const M& m) { return m.contact_count; }),
+        int_column<M>("sliding_reversal_count", "sign changes of the slip velocity near the wall",
+                      [](const M& m) { return m.sliding_reversal_count; }),
+        float_column<M>("contact_time_fraction", "1", "fraction of the metrics window in contact",
+                        [](const M& m) { return m.contact_time_fraction; }),
+        float_column<M>("wear_work_rate_W", "W", "time mean of |Fn_contact| |v_slip|",
+                        [](const M& m) { return m.wear_work_rate_W; }),
+        float_column<M>("mean_impact_force_N", "N", "mean of the impacts' peak forces (NaN without impacts)",
+                        [](const M& m) { return over_impacts(m, m.mean_impact_force_N); }),
+        float_column<M>("rms_impact_force_N", "N", "RMS of the impacts' peak forces (NaN without impacts)",
+                        [](const M& m) { return over_impacts(m, m.rms_impact_force_N); }),
+        float_column<M>("mean_impact_duration_s", "s", "mean impact duration (NaN without impacts)",
+                        [](const M& m) {
+                            double d = 0;
+                            for (const ImpactRecord& im : m.impacts) d += im.duration_s;
+                            return over_impacts(m, d / static_cast<double>(m.impacts.size()));
+                        }),
+        float_column<M>("metrics_window_s", "s", "length of the metrics window", [](const M& m) { return m.window_s; }),
+    };
+    return c;
+}
+}  // namespace
+
+const std::vector<ColumnOf<ImpactMetrics>>& impact_metric_columns() { return metric_columns(); }
+
+bool register_impact_metric_column(ColumnOf<ImpactMetrics> column) {
+    for (const auto& c : metric_columns())
+        if (c.column.name == column.column.name) throw std::logic_error("metric column " + c.column.name + " declared twice");
+    metric_columns().push_back(std::move(column));
+    return true;
+}
+
+const std::vector<ColumnOf<ImpactRecord>>& impact_record_columns() {
+    using R = ImpactRecord;
+    static const std::vector<ColumnOf<R>> c{
+        float_column<R>("start_s", "s", "onset time", [](const R& r) { return r.start_s; }),
+        float_column<R>("duration_s", "s", "duration of compressive contact", [](const R& r) { return r.duration_s; }),
+        float_column<R>("peak_force_N", "N", "peak compressive normal force", [](const R& r) { return r.peak_force_N; }),
+        float_column<R>("impulse_N_s", "N s", "integral of the compressive normal force", [](const R& r) { return r.impulse_N_s; }),
+        float_column<R>("impact_velocity_m_per_s", "m/s", "normal velocity at onset",
+                        [](const R& r) { return r.impact_velocity_m_per_s; }),
+    };
+    return c;
+}
+
+const ColumnOf<ImpactMetrics>& impact_metric_column(const std::string& name) {
+    for (const auto& c : impact_metric_columns())
+        if (c.column.name == name) return c;
+    throw std::logic_error("no impact metric column \"" + name + "\"");
+}
+
+}  // namespace hxtube

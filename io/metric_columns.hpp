@@ -1,0 +1,25 @@
+// The wear-relevant metrics of one support (ImpactMetrics) as declared columns: the `run`
+// summary, the transient analysis' /points columns and the /supports table all come from here.
+#pragma once
+
+#include <vector>
+
+#include "column.hpp"
+#include "hxtube/impact_metrics.hpp"
+
+namespace hxtube {
+
+const std::vector<ColumnOf<ImpactMetrics>>& impact_metric_columns();
+
+// Adds a metric column after the built-in ones (from a static initialiser, before any run):
+// it then appears in the run summary, the transient analysis' /points columns and /supports.
+bool register_impact_metric_column(ColumnOf<ImpactMetrics> column);
+
+// One impact (a row of the /impacts tables), without its point or support.
+const std::vector<ColumnOf<ImpactRecord>>& impact_record_columns();
+
+// The declaration of one metric by name (a std::logic_error if there is none: a programming
+// error, not a user's).
+const ColumnOf<ImpactMetrics>& impact_metric_column(const std::string& name);
+
+}  // namespace hxtube

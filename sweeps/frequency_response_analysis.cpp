@@ -1,0 +1,111 @@
+// The `frequency_response` analysis: a stepped-sine sweep per point (the paper's Fig. 6 and 7),
+// zeta by eq. (22), and the amplitude-frequency curve as a table.
+#include <fmt/format.h>
+
+#include "analysis.hpp"
+#include "hxtube/frequency_response.hpp"
+
+namespace hxtube {
+
+namespace {
+
+using nlohmann::json;
+using FR = FrequencyResponse;
+using FP = FrequencyPoint;
+
+const std::vector<ColumnOf<FR>>& point_columns() {
+    static const std::vector<ColumnOf<FR>> c{
+        float_column<FR>("resonant_frequency_Hz", "Hz", "frequency of the largest steady response",
+                         [](const FR& r) { return r.resonant_frequency_Hz; }),
+        float_column<FR>("peak_amplitude_m", "m", "largest steady displacement amplitude along the excitation",
+                         [](const FR& r) { return r.peak_amplitude_m; }),
+        float_column<FR>("half_power_low_Hz", "Hz", "lower 0.707-amplitude frequency",
+                         [](const FR& r) { return r.half_power_low_Hz; }),
+        float_column<FR>("half_power_high_Hz", "Hz", "upper 0.707-amplitude frequency",
+                         [](const FR& r) { return r.half_power_high_Hz; }),
+        float_column<FR>("zeta", "1", "equivalent damping ratio, eq. (22); NaN when not measurable",
+                         [](const FR& r) { return r.zeta; }),
+        string_column<FR>("zeta_status", 48, "ok, or why zeta is NaN", [](const FR& r) { return r.zeta_status; }),
+        int_column<FR>("frequency_steps", "integration steps of the stepped-sine sweep", [](const FR& r) { return r.steps; }),
+    };
+    return c;
+}
+
+const std::vector<ColumnOf<FP>>& curve_columns() {
+    static const std::vector<ColumnOf<FP>> c{
+        float_column<FP>("frequency_Hz", "Hz", "excitation frequency", [](const FP& p) { return p.frequency_Hz; }),
+        float_column<FP>("amplitude_m", "m", "steady displacement amplitude along the excitation",
+                         [](const FP& p) { return p.amplitude_m; }),
+        int_column<FP>("cycles", "excitation cycles run at this frequency", [](const FP& p) { return p.cycles; }),
+        int_column<FP>("steady", "1 if the steady-state test passed", [](const FP& p) { return p.steady ? 1 : 0; }),
+    };
+    return c;
+}
+
+FrequencyResponseOptions read_options(ConfigNode& n, const json& base) {
+    FrequencyResponseOptions o;
+    const json* band = n.raw("band_Hz");
+    if (band) {
+        if (!band->is_array() || band->size() != 2 || !(*band)[0].is_number() || !(*band)[1].is_number() ||
+            !((*band)[0].get<double>() > 0) || !((*band)[1].get<double>() > (*band)[0].get<double>()))
+            n.fail("band_Hz", "[low, high] with 0 < low < high");
+        o.f_start_Hz = (*band)[0].get<double>();
+        o.f_stop_Hz = (*band)[1].get<double>();
+    }
+    o.num = static_cast<int>(n.integer("num", o.num, 3, 100000));
+    o.refine_levels = static_cast<int>(n.integer("refine_levels", o.refine_levels, 0, 20));
+    o.excitation_index = static_cast<int>(n.integer("excitation_index", 0, 0, 1000));
+    o.block_cycles = static_cast<int>(n.integer("block_cycles", o.block_cycles, 1, 100000));
+    o.steady_rtol = n.number("steady_rtol", o.steady_rtol, {0.0, 1.0, true, true});
+    o.min_cycles = static_cast<int>(n.integer("min_cycles", o.min_cycles, 1, 10'000'000));
+    o.max_cycles = static_cast<int>(n.integer("max_cycles", o.max_cycles, o.min_cycles, 10'000'000));
+    const json* ex = base.contains("excitation") ? &base["excitation"] : nullptr;
+    if (!ex || static_cast<int>(ex->size()) <= o.excitation_index)
+        n.fail("excitation_index", "the index of a harmonic in the base config's excitation list");
+    return o;
+}
+
+class SteppedSine final : public Analysis {
+public:
+    explicit SteppedSine(const FrequencyResponseOptions& o) : o_(o) {}
+
+    std::string name() const override { return "frequency_response"; }
+    std::string description() const override {
+        return "stepped-sine frequency response of the 2-DOF tube and zeta by the half-power points, eq. (22)";
+    }
+    std::vector<ColumnGroup> column_groups() const override { return {{"frequency_response", "", columns_of(point_columns())}}; }
+    std::vector<TableSpec> table_specs() const override {
+        return {table_spec("frequency_response",
+                           "the amplitude-frequency curves, one row per (point, frequency), present when the analysis runs",
+                           curve_columns())};
+    }
+
+    void validate(const SweepPoint& p) const override {
+        // A stepped sine on the 2-DOF tube's one mode.
+        if (p.spec.fe || p.spec.tube6)
+            throw ConfigError("/analyses/frequency_response",
+                              fmt::format("config error at /analyses/frequency_response: point {} has tube.model \"{}\"; "
+                                          "this analysis runs the 2-DOF tube", p.id, p.spec.fe ? "fe" : "6dof"));
+        if (static_cast<int>(p.spec.excitation.harmonics.size()) <= o_.excitation_index)
+            throw ConfigError("/analyses/frequency_response/excitation_index",
+                              "config error at /analyses/frequency_response/excitation_index: a point has no such harmonic");
+    }
+
+    void run(const SweepPoint& p, PointOutput& out) const override {
+        const FR fr = frequency_response(p.spec, o_);
+        fill_row(out.row, point_columns(), fr);
+        append_rows(out, "frequency_response", json::array({p.id}), curve_columns(), fr.curve);
+        if (fr.status != StepStatus::ok) out.failure = std::string("frequency response: ") + describe(fr.status);
+    }
+
+private:
+    FrequencyResponseOptions o_;
+};
+
+}  // namespace
+
+HXTUBE_REGISTER_ANALYSIS("frequency_response", 1, [](ConfigNode& n, const json& base) -> std::unique_ptr<Analysis> {
+    return std::make_unique<SteppedSine>(read_options(n, base));
+});
+
+}  // namespace hxtube

@@ -1,0 +1,105 @@
+// The `transient` analysis: one time run per point, the support's wear-relevant metrics, every
+// impact, and for a finite-element tube every loose support; optionally an error estimate from
+// a second run at a tighter setting of the integrator.
+#include <fmt/format.h>
+
+#include "analysis.hpp"
+#include "metric_columns.hpp"
+
+namespace hxtube {
+
+namespace {
+
+using nlohmann::json;
+
+// The metrics that get an error estimate.
+const char* const kEstimated[] = {"max_normal_force_N", "max_tangential_force_N", "wear_work_rate_W",
+                                  "contact_time_fraction"};
+
+class Transient final : public Analysis {
+public:
+    explicit Transient(bool estimate) : estimate_(estimate) {}
+
+    std::string name() const override { return "transient"; }
+    std::string description() const override {
+        return "one time run per point: peak forces, impacts, wear work rate (every support of an fe tube)";
+    }
+
+    std::vector<ColumnGroup> column_groups() const override {
+        ColumnGroup main{"transient", "", columns_of(impact_metric_columns())};
+        main.columns.push_back({"transient_steps", "int64", "1", "integration steps of the transient run"});
+        ColumnGroup err{"transient_error_estimate", "error_estimate", {}};
+        for (const char* name : kEstimated) {
+            const Column& c = impact_metric_column(name).column;
+            err.columns.push_back({c.name + "_error", "float64", c.unit,
+                                   fmt::format("estimated error of {}: the change in a second run with the integrator "
+                                               "tightened (RK4: dt/2; dopri5_events: rtol/10), scaled by the scheme's "
+                                               "order; NaN if that run failed", c.name)});
+        }
+        return {main, err};
+    }
+    std::vector<ColumnGroup> active_column_groups() const override {
+        std::vector<ColumnGroup> g = column_groups();
+        if (!estimate_) g.pop_back();
+        return g;
+    }
+
+    std::vector<TableSpec> table_specs() const override {
+        return {table_spec("impacts", "every impact of the transient analysis, one row per (point, impact)",
+                           impact_record_columns()),
+                table_spec("supports",
+                           "every loose support of a finite-element tube (transient analysis), one row per (point, "
+                           "support); sort by wear_work_rate_W to rank them",
+                           impact_metric_columns(),
+                           {{"support_index", "int64", "1", "index in the config's supports list"},
+                            {"node", "int64", "1", "node of the support (0-based)"}})};
+    }
+    std::vector<TableSpec> active_table_specs(const std::vector<SweepPoint>& points) const override {
+        std::vector<TableSpec> t = table_specs();
+        const bool any_fe = std::any_of(points.begin(), points.end(), [](const SweepPoint& p) { return p.spec.fe.has_value(); });
+        if (!any_fe) t.pop_back();
+        return t;
+    }
+
+    void run(const SweepPoint& p, PointOutput& out) const override {
+        const RunResult r = run_single(p.spec);
+        fill_row(out.row, impact_metric_columns(), r.metrics);
+        out.row["transient_steps"] = r.integration.steps;
+        append_rows(out, "impacts", json::array({p.id}), impact_record_columns(), r.metrics.impacts);
+        for (std::size_t i = 0; i < r.support_metrics.size(); ++i)
+            append_rows(out, "supports", json::array({p.id, static_cast<std::int64_t>(i), p.spec.fe->supports[i].node}),
+                        impact_metric_columns(), std::vector<ImpactMetrics>{r.support_metrics[i]});
+        if (!r.ok()) out.failure = std::string("transient: ") + describe(r.integration.status);
+        else if (estimate_) error_estimate(p, r.metrics, out);
+    }
+
+private:
+    // A second run at a tighter setting, and the difference scaled to the error of the first.
+    // The RK4 schemes at half the step: first order here (docs/PERFORMANCE.md), so the error of
+    // m(dt) is about 2 |m(dt) - m(dt/2)|. dopri5_events at a tenth of the tolerance, its error
+    // being about proportional to it: |m(rtol) - m(rtol/10)| / 0.9.
+    void error_estimate(const SweepPoint& p, const ImpactMetrics& coarse, PointOutput& out) const {
+        RunSpec fine = p.spec;
+        const bool adaptive = p.spec.integration.scheme == Scheme::dopri5_events;
+        if (adaptive) fine.integration.rtol *= 0.1;
+        else fine.integration.dt_s *= 0.5;
+        const RunResult r = run_single(fine);
+        const double factor = adaptive ? 1.0 / 0.9 : 2.0;
+        for (const char* name : kEstimated) {
+            const auto& read = impact_metric_column(name).read;
+            const double a = read(coarse).is_number() ? read(coarse).get<double>() : NAN;
+            const double b = read(r.metrics).is_number() ? read(r.metrics).get<double>() : NAN;
+            out.row[std::string(name) + "_error"] = cell(r.ok() ? factor * std::abs(a - b) : NAN);
+        }
+    }
+
+    bool estimate_;
+};
+
+}  // namespace
+
+HXTUBE_REGISTER_ANALYSIS("transient", 0, [](ConfigNode& n, const nlohmann::json&) -> std::unique_ptr<Analysis> {
+    return std::make_unique<Transient>(n.boolean("error_estimate", false));
+});
+
+}  // namespace hxtube
