@@ -23,8 +23,10 @@ bool Range::contains(double v) const {
     return true;
 }
 
-ConfigNode::ConfigNode(const nlohmann::json* source, nlohmann::json& resolved, std::string path)
-    : source_(source), resolved_(&resolved), path_(std::move(path)) {
+ConfigNode::ConfigNode(const nlohmann::json* source, nlohmann::json& resolved, std::string path,
+                       std::shared_ptr<UnitMap> units)
+    : source_(source), resolved_(&resolved), path_(std::move(path)),
+      units_(units ? std::move(units) : std::make_shared<UnitMap>()) {
     if (source_ && !source_->is_object())
         throw ConfigError(path_.empty() ? "/" : path_,
                           fmt::format("config error at {}: expected an object, got {}",
@@ -54,7 +56,10 @@ const nlohmann::json* ConfigNode::raw(const std::string& key) {
     return v;
 }
 
-double ConfigNode::number(const std::string& key, double fallback, const Range& r) {
+void ConfigNode::declare_unit(const std::string& key, const char* unit) { (*units_)[path_of(key)] = unit; }
+
+double ConfigNode::number(const std::string& key, const char* unit, double fallback, const Range& r) {
+    declare_unit(key, unit);
     const nlohmann::json* v = lookup(key);
     double x = fallback;
     if (v) {
@@ -66,9 +71,9 @@ double ConfigNode::number(const std::string& key, double fallback, const Range& 
     return x;
 }
 
-double ConfigNode::required_number(const std::string& key, const Range& r) {
+double ConfigNode::required_number(const std::string& key, const char* unit, const Range& r) {
     if (!lookup(key)) fail(key, r.describe());
-    return number(key, 0.0, r);
+    return number(key, unit, 0.0, r);
 }
 
 std::int64_t ConfigNode::integer(const std::string& key, std::int64_t fallback, std::int64_t lo,
@@ -81,6 +86,7 @@ std::int64_t ConfigNode::integer(const std::string& key, std::int64_t fallback, 
         x = v->get<std::int64_t>();
     }
     if (x < lo || x > hi) fail(key, expected);
+    declare_unit(key, "1");
     (*resolved_)[key] = x;
     return x;
 }
@@ -127,7 +133,7 @@ std::string ConfigNode::text(const std::string& key, const std::string& fallback
 ConfigNode ConfigNode::object(const std::string& key) {
     const nlohmann::json* v = lookup(key);
     if (v && !v->is_object()) fail(key, "an object");
-    return ConfigNode(v, (*resolved_)[key], path_of(key));
+    return ConfigNode(v, (*resolved_)[key], path_of(key), units_);
 }
 
 std::vector<ConfigNode> ConfigNode::objects(const std::string& key) {
@@ -143,7 +149,7 @@ std::vector<ConfigNode> ConfigNode::objects(const std::string& key) {
         const std::string p = fmt::format("{}/{}", path_of(key), i);
         if (!el.is_object())
             throw ConfigError(p, fmt::format("config error at {}: expected an object, got {}", p, el.dump()));
-        out.emplace_back(&el, arr[i], p);
+        out.emplace_back(&el, arr[i], p, units_);
     }
     return out;
 }

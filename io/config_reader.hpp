@@ -5,6 +5,8 @@
 
 #include <initializer_list>
 #include <limits>
+#include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
@@ -36,13 +38,22 @@ inline Range non_negative() { return {0.0, std::numeric_limits<double>::infinity
 inline Range any_number() { return {}; }
 inline Range closed(double lo, double hi) { return {lo, hi, false, false}; }
 
+// The unit of every number a reader declared, by JSON pointer (a sweep axis on a key takes its
+// unit from here).
+using UnitMap = std::map<std::string, std::string>;
+
 class ConfigNode {
 public:
-    // `source` may be null (an absent optional object: every key takes its default).
-    ConfigNode(const nlohmann::json* source, nlohmann::json& resolved, std::string path);
+    // `source` may be null (an absent optional object: every key takes its default). Nodes of
+    // one document share `units` (a new map when null).
+    ConfigNode(const nlohmann::json* source, nlohmann::json& resolved, std::string path,
+               std::shared_ptr<UnitMap> units = nullptr);
 
-    double number(const std::string& key, double fallback, const Range& r);
-    double required_number(const std::string& key, const Range& r);
+    // A number in `unit` (SI; "1" for a ratio).
+    double number(const std::string& key, const char* unit, double fallback, const Range& r);
+    double required_number(const std::string& key, const char* unit, const Range& r);
+    // The unit of an optional number that is read elsewhere (or not at all when absent).
+    void declare_unit(const std::string& key, const char* unit);
     std::int64_t integer(const std::string& key, std::int64_t fallback, std::int64_t lo, std::int64_t hi);
     bool boolean(const std::string& key, bool fallback);
     std::string choice(const std::string& key, const std::string& fallback,
@@ -59,6 +70,7 @@ public:
     void finish() const;
 
     const std::string& path() const { return path_; }
+    const std::shared_ptr<UnitMap>& units() const { return units_; }
     std::string path_of(const std::string& key) const { return path_ + "/" + key; }
     [[noreturn]] void fail(const std::string& key, const std::string& expected) const;
 
@@ -69,6 +81,7 @@ private:
     nlohmann::json* resolved_;
     std::string path_;
     std::set<std::string> seen_;
+    std::shared_ptr<UnitMap> units_;
 };
 
 // Merges a config fragment file (RFC 7396 merge patch), e.g. one written by fit-fmod.

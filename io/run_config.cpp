@@ -20,14 +20,14 @@ int dof_index(ConfigNode& n, const std::string& key, const std::string& name) {
 }
 
 void read_section(ConfigNode sec, TubeSection& s) {
-    s.outer_diameter_m = sec.number("outer_diameter_m", s.outer_diameter_m, positive());
-    s.wall_thickness_m = sec.number("wall_thickness_m", s.wall_thickness_m, {0.0, 0.5 * s.outer_diameter_m, true, false});
-    s.E_Pa = sec.number("E_Pa", s.E_Pa, positive());
-    s.poisson = sec.number("poisson", s.poisson, {-1.0, 0.5, true, true});
-    s.density_kg_per_m3 = sec.number("density_kg_per_m3", s.density_kg_per_m3, positive());
-    s.internal_fluid_density_kg_per_m3 = sec.number("internal_fluid_density_kg_per_m3", s.internal_fluid_density_kg_per_m3, non_negative());
-    s.external_fluid_density_kg_per_m3 = sec.number("external_fluid_density_kg_per_m3", s.external_fluid_density_kg_per_m3, non_negative());
-    s.added_mass_coefficient = sec.number("added_mass_coefficient", s.added_mass_coefficient, non_negative());
+    s.outer_diameter_m = sec.number("outer_diameter_m", "m", s.outer_diameter_m, positive());
+    s.wall_thickness_m = sec.number("wall_thickness_m", "m", s.wall_thickness_m, {0.0, 0.5 * s.outer_diameter_m, true, false});
+    s.E_Pa = sec.number("E_Pa", "Pa", s.E_Pa, positive());
+    s.poisson = sec.number("poisson", "1", s.poisson, {-1.0, 0.5, true, true});
+    s.density_kg_per_m3 = sec.number("density_kg_per_m3", "kg/m^3", s.density_kg_per_m3, positive());
+    s.internal_fluid_density_kg_per_m3 = sec.number("internal_fluid_density_kg_per_m3", "kg/m^3", s.internal_fluid_density_kg_per_m3, non_negative());
+    s.external_fluid_density_kg_per_m3 = sec.number("external_fluid_density_kg_per_m3", "kg/m^3", s.external_fluid_density_kg_per_m3, non_negative());
+    s.added_mass_coefficient = sec.number("added_mass_coefficient", "1", s.added_mass_coefficient, non_negative());
     sec.finish();
 }
 
@@ -36,17 +36,17 @@ void read_section(ConfigNode sec, TubeSection& s) {
 void read_tube_6dof(ConfigNode& n, Tube6DofParams& p) {
     TubeSection section;
     read_section(n.object("section"), section);
-    const double span = n.number("span_m", 0.6, positive());
-    p = simply_supported_midspan(section, span, n.number("damping_ratio", 0.0, closed(0.0, 1.0)));
+    const double span = n.number("span_m", "m", 0.6, positive());
+    p = simply_supported_midspan(section, span, n.number("damping_ratio", "1", 0.0, closed(0.0, 1.0)));
     ConfigNode dofs = n.object("dofs");
     static const char* names[6] = {"x", "y", "z", "rx", "ry", "rz"};
     for (std::size_t i = 0; i < 6; ++i) {
         if (!dofs.has(names[i])) continue;
         ConfigNode d = dofs.object(names[i]);
         const bool rot = i >= 3;
-        p.mass[i] = d.number(rot ? "inertia_kg_m2" : "mass_kg", p.mass[i], positive());
-        p.stiffness[i] = d.number(rot ? "stiffness_N_m_per_rad" : "stiffness_N_per_m", p.stiffness[i], non_negative());
-        p.damping[i] = d.number(rot ? "damping_N_m_s_per_rad" : "damping_N_s_per_m", p.damping[i], non_negative());
+        p.mass[i] = d.number(rot ? "inertia_kg_m2" : "mass_kg", rot ? "kg m^2" : "kg", p.mass[i], positive());
+        p.stiffness[i] = d.number(rot ? "stiffness_N_m_per_rad" : "stiffness_N_per_m", rot ? "N m/rad" : "N/m", p.stiffness[i], non_negative());
+        p.damping[i] = d.number(rot ? "damping_N_m_s_per_rad" : "damping_N_s_per_m", rot ? "N m s/rad" : "N s/m", p.damping[i], non_negative());
         p.held[i] = d.boolean("held", false);
         if (p.held[i] && (i == 1 || i == 2)) d.fail("held", "false: y and z carry the support");
         d.finish();
@@ -57,12 +57,12 @@ void read_tube_6dof(ConfigNode& n, Tube6DofParams& p) {
 // The finite-element tube (docs/FE_TUBE.md); the loose supports and forces are read elsewhere.
 void read_fe_tube(ConfigNode& n, FeTubeSpec& fe) {
     BeamModel& b = fe.beam;
-    b.length_m = n.number("length_m", b.length_m, positive());
+    b.length_m = n.number("length_m", "m", b.length_m, positive());
     b.elements = static_cast<int>(n.integer("elements", b.elements, 1, 2000));
     b.shear_deformation = n.boolean("shear_deformation", true);
     b.rotary_inertia = n.boolean("rotary_inertia", true);
     fe.modes = static_cast<int>(n.integer("modes", fe.modes, 1, kMaxModes));
-    fe.modal_damping = n.number("modal_damping", fe.modal_damping, {0.0, 1.0, false, true});
+    fe.modal_damping = n.number("modal_damping", "1", fe.modal_damping, {0.0, 1.0, false, true});
     read_section(n.object("section"), b.section);
     for (ConfigNode& c : n.objects("constraints")) {
         std::vector<int> nodes;
@@ -81,7 +81,7 @@ void read_fe_tube(ConfigNode& n, FeTubeSpec& fe) {
         const nlohmann::json* dj = c.raw("dofs");
         if (!dj || !dj->is_array() || dj->empty()) c.fail("dofs", "a list of DOF names such as [\"y\", \"z\"]");
         const bool spring = c.has("stiffness");
-        const double k = spring ? c.number("stiffness", 0.0, non_negative()) : 0.0;
+        const double k = spring ? c.number("stiffness", "N/m or N m/rad", 0.0, non_negative()) : 0.0;
         if (!spring) c.raw("stiffness");
         for (const auto& d : *dj) {
             const int dof = dof_index(c, "dofs", d.is_string() ? d.get<std::string>() : "");
@@ -101,18 +101,18 @@ void read_tube(ConfigNode n, RunSpec& spec) {
         spec.tube6.emplace();
         read_tube_6dof(n, *spec.tube6);
     } else {
-        t.mass_kg = n.number("mass_kg", t.mass_kg, positive());
-        t.stiffness_N_per_m = n.number("stiffness_N_per_m", t.stiffness_N_per_m, non_negative());
-        t.damping_N_s_per_m = n.number("damping_N_s_per_m", t.damping_N_s_per_m, non_negative());
+        t.mass_kg = n.number("mass_kg", "kg", t.mass_kg, positive());
+        t.stiffness_N_per_m = n.number("stiffness_N_per_m", "N/m", t.stiffness_N_per_m, non_negative());
+        t.damping_N_s_per_m = n.number("damping_N_s_per_m", "N s/m", t.damping_N_s_per_m, non_negative());
     }
     n.finish();
 }
 
 void read_friction(ConfigNode n, FrictionParams& f) {
-    f.mu0 = n.number("mu0", f.mu0, non_negative());
-    f.full_angle_deg = n.number("full_angle_deg", f.full_angle_deg, {0.0, 90.0, true, false});
-    f.static_over_kinetic = n.number("static_over_kinetic", f.static_over_kinetic, non_negative());
-    f.stick_velocity_m_per_s = n.number("stick_velocity_m_per_s", f.stick_velocity_m_per_s, positive());
+    f.mu0 = n.number("mu0", "1", f.mu0, non_negative());
+    f.full_angle_deg = n.number("full_angle_deg", "deg", f.full_angle_deg, {0.0, 90.0, true, false});
+    f.static_over_kinetic = n.number("static_over_kinetic", "1", f.static_over_kinetic, non_negative());
+    f.stick_velocity_m_per_s = n.number("stick_velocity_m_per_s", "m/s", f.stick_velocity_m_per_s, positive());
     n.finish();
 }
 
@@ -121,22 +121,22 @@ void read_support(ConfigNode n, SupportParams& s) {
     s.geometry = type == "flat_bar" ? SupportGeometry::flat_bar : SupportGeometry::circular;
     s.wet = type == "circular";
     if (s.geometry == SupportGeometry::flat_bar)
-        s.bar_normal_deg = n.number("bar_normal_deg", s.bar_normal_deg, any_number());
+        s.bar_normal_deg = n.number("bar_normal_deg", "deg", s.bar_normal_deg, any_number());
     else if (n.has("bar_normal_deg"))
         n.fail("bar_normal_deg", "no \"bar_normal_deg\": it is for \"type\": \"flat_bar\"");
-    s.hole_diameter_m = n.number("hole_diameter_m", s.hole_diameter_m, positive());
-    s.clearance_m = n.number("clearance_m", s.clearance_m, positive());
+    s.hole_diameter_m = n.number("hole_diameter_m", "m", s.hole_diameter_m, positive());
+    s.clearance_m = n.number("clearance_m", "m", s.clearance_m, positive());
     if (s.clearance_m >= s.R()) n.fail("clearance_m", fmt::format("a clearance below the hole radius {:g} m", s.R()));
-    s.length_over_diameter = n.number("length_over_diameter", s.length_over_diameter, positive());
-    s.inclination_deg = n.number("inclination_deg", s.inclination_deg, {0.0, 90.0, false, true});
-    s.roughness_m = n.number("roughness_m", s.roughness_m, positive());
+    s.length_over_diameter = n.number("length_over_diameter", "1", s.length_over_diameter, positive());
+    s.inclination_deg = n.number("inclination_deg", "deg", s.inclination_deg, {0.0, 90.0, false, true});
+    s.roughness_m = n.number("roughness_m", "m", s.roughness_m, positive());
     if (s.hs() + s.hr() >= s.clearance_m)
         n.fail("roughness_m", fmt::format("hr + hs = {:g} m + {:g} m below the clearance {:g} m",
                                           s.hr(), s.hs(), s.clearance_m));
-    s.K_N_per_m = n.number("K_N_per_m", s.K_N_per_m, positive());
-    s.beta_s_per_m = n.number("beta_s_per_m", s.beta_s_per_m, non_negative());
-    s.operating_pressure_Pa = n.number("operating_pressure_Pa", s.operating_pressure_Pa, non_negative());
-    s.vapour_pressure_Pa = n.number("vapour_pressure_Pa", s.vapour_pressure_Pa, closed(0.0, s.operating_pressure_Pa));
+    s.K_N_per_m = n.number("K_N_per_m", "N/m", s.K_N_per_m, positive());
+    s.beta_s_per_m = n.number("beta_s_per_m", "s/m", s.beta_s_per_m, non_negative());
+    s.operating_pressure_Pa = n.number("operating_pressure_Pa", "Pa", s.operating_pressure_Pa, non_negative());
+    s.vapour_pressure_Pa = n.number("vapour_pressure_Pa", "Pa", s.vapour_pressure_Pa, closed(0.0, s.operating_pressure_Pa));
     s.contact_tangential_film =
         n.choice("contact_tangential_film", "continuous", {"continuous", "paper_frozen"}) == "continuous"
             ? ContactTangentialFilm::continuous
@@ -149,8 +149,8 @@ void read_support(ConfigNode n, SupportParams& s) {
 }
 
 void read_fluid(ConfigNode n, FluidParams& f) {
-    f.density_kg_per_m3 = n.number("density_kg_per_m3", f.density_kg_per_m3, non_negative());
-    f.viscosity_Pa_s = n.number("viscosity_Pa_s", f.viscosity_Pa_s, non_negative());
+    f.density_kg_per_m3 = n.number("density_kg_per_m3", "kg/m^3", f.density_kg_per_m3, non_negative());
+    f.viscosity_Pa_s = n.number("viscosity_Pa_s", "Pa s", f.viscosity_Pa_s, non_negative());
     n.finish();
 }
 
@@ -160,8 +160,8 @@ void read_film(ConfigNode n, FilmParams& f) {
                   : FilmModel::short_length_modified;
     f.inertia = n.boolean("inertia", f.inertia);
     ConfigNode fm = n.object("fmod");
-    f.fmod.b = fm.number("b", f.fmod.b, any_number());
-    f.fmod.c = fm.number("c", f.fmod.c, any_number());
+    f.fmod.b = fm.number("b", "1", f.fmod.b, any_number());
+    f.fmod.c = fm.number("c", "1", f.fmod.c, any_number());
     fm.finish();
     n.finish();
 }
@@ -174,15 +174,16 @@ void read_excitation(std::vector<ConfigNode> items, RunSpec& spec) {
         if (spec.fe && node < 0) n.fail("node", fmt::format("the node the force acts on, 0..{}", spec.fe->beam.nodes() - 1));
         if (!spec.fe && n.has("node")) n.fail("node", "no \"node\": the 2-DOF tube has one (set tube.model = \"fe\")");
         h.direction = n.choice("direction", "z", {"y", "z"}) == "y" ? 0 : 1;
-        h.amplitude_N = n.number("amplitude_N", 0.0, any_number());
-        h.frequency_Hz = n.number("frequency_Hz", 0.0, non_negative());
-        h.phase_rad = n.number("phase_rad", 0.0, any_number());
+        h.amplitude_N = n.number("amplitude_N", "N", 0.0, any_number());
+        h.frequency_Hz = n.number("frequency_Hz", "Hz", 0.0, non_negative());
+        h.phase_rad = n.number("phase_rad", "rad", 0.0, any_number());
         h.waveform = n.choice("waveform", "sine", {"sine", "cosine"}) == "sine" ? Harmonic::Waveform::sine
                                                                               : Harmonic::Waveform::cosine;
-        h.start_s = n.number("start_s", 0.0, non_negative());
+        h.start_s = n.number("start_s", "s", 0.0, non_negative());
         // Absent means "for the whole run"; JSON has no infinity.
-        if (n.has("duration_s")) h.duration_s = n.number("duration_s", 0.0, non_negative());
+        if (n.has("duration_s")) h.duration_s = n.number("duration_s", "s", 0.0, non_negative());
         else n.raw("duration_s");
+        n.declare_unit("duration_s", "s");
         n.finish();
         if (spec.fe) spec.fe->forces.push_back({node, h});
         else spec.excitation.harmonics.push_back(h);
@@ -191,7 +192,8 @@ void read_excitation(std::vector<ConfigNode> items, RunSpec& spec) {
 
 // Loose supports of the finite-element tube: each item is the "support" block with the item's
 // own keys merged over it, plus its node and type.
-void read_fe_supports(const nlohmann::json& doc, nlohmann::json& resolved, RunSpec& spec) {
+void read_fe_supports(const nlohmann::json& doc, nlohmann::json& resolved, RunSpec& spec,
+                      const std::shared_ptr<UnitMap>& units) {
     const nlohmann::json empty = nlohmann::json::object();
     const nlohmann::json& common = doc.contains("support") ? doc["support"] : empty;
     const nlohmann::json* list = doc.contains("supports") ? &doc["supports"] : nullptr;
@@ -204,7 +206,7 @@ void read_fe_supports(const nlohmann::json& doc, nlohmann::json& resolved, RunSp
         nlohmann::json item = common;
         item.merge_patch((*list)[i]);
         nlohmann::json& res = resolved["supports"].emplace_back(nlohmann::json::object());
-        ConfigNode n(&item, res, path);
+        ConfigNode n(&item, res, path, units);
         LooseSupport s;
         s.node = static_cast<int>(n.integer("node", -1, 0, spec.fe->beam.nodes() - 1));
         if (s.node < 0) n.fail("node", fmt::format("the support's node, 0..{}", spec.fe->beam.nodes() - 1));
@@ -227,12 +229,12 @@ RunConfig parse_run_config(const nlohmann::json& doc) {
     read_fluid(root.object("fluid"), s.fluid);
     read_film(root.object("film"), s.film);
     root.raw("supports");
-    if (s.fe) read_fe_supports(doc, out.resolved, s);
+    if (s.fe) read_fe_supports(doc, out.resolved, s, root.units());
     else if (root.has("supports")) root.fail("supports", "no \"supports\" list: the 2-DOF tube has one \"support\"");
 
     ConfigNode init = root.object("initial");
-    s.initial << init.number("y_m", 0.0, any_number()), init.number("z_m", 0.0, any_number()),
-        init.number("vy_m_per_s", 0.0, any_number()), init.number("vz_m_per_s", 0.0, any_number());
+    s.initial << init.number("y_m", "m", 0.0, any_number()), init.number("z_m", "m", 0.0, any_number()),
+        init.number("vy_m_per_s", "m/s", 0.0, any_number()), init.number("vz_m_per_s", "m/s", 0.0, any_number());
     const bool bars = s.support.geometry == SupportGeometry::flat_bar;
     const double angle = s.support.bar_normal_deg * std::numbers::pi / 180.0;
     const double reach = bars ? std::abs(s.initial[0] * std::cos(angle) + s.initial[1] * std::sin(angle))
@@ -251,12 +253,12 @@ RunConfig parse_run_config(const nlohmann::json& doc) {
                            : scheme == "rk4_lagged"   ? Scheme::rk4_lagged
                                                       : Scheme::dopri5_events;
     const bool adaptive = s.integration.scheme == Scheme::dopri5_events;
-    s.integration.duration_s = integ.number("duration_s", s.integration.duration_s, positive());
-    s.integration.dt_s = integ.number("dt_s", s.integration.dt_s, {0.0, s.integration.duration_s, true, false});
+    s.integration.duration_s = integ.number("duration_s", "s", s.integration.duration_s, positive());
+    s.integration.dt_s = integ.number("dt_s", "s", s.integration.dt_s, {0.0, s.integration.duration_s, true, false});
     for (const char* key : {"rtol", "event_time_tol_s"})
         if (!adaptive && integ.has(key)) integ.fail(key, fmt::format("no \"{}\": it is for \"scheme\": \"dopri5_events\"", key));
-    s.integration.rtol = integ.number("rtol", s.integration.rtol, {1e-14, 1e-1, true, true});
-    s.integration.event_time_tol_s = integ.number("event_time_tol_s", s.integration.event_time_tol_s, positive());
+    s.integration.rtol = integ.number("rtol", "1", s.integration.rtol, {1e-14, 1e-1, true, true});
+    s.integration.event_time_tol_s = integ.number("event_time_tol_s", "s", s.integration.event_time_tol_s, positive());
     integ.finish();
     // Fixed-step RK4 is unstable beyond w dt = 2.8; contact must be resolved well inside that.
     // The 2-DOF tube on its contact spring is the stiffest oscillator the step must follow. The
@@ -271,8 +273,8 @@ RunConfig parse_run_config(const nlohmann::json& doc) {
     }
 
     ConfigNode metrics = root.object("metrics");
-    s.metrics_window_start_s = metrics.number("window_start_s", 0.0, closed(0.0, s.integration.duration_s));
-    s.reversal_min_eccentricity = metrics.number("reversal_min_eccentricity", s.reversal_min_eccentricity, closed(0.0, 1.0));
+    s.metrics_window_start_s = metrics.number("window_start_s", "s", 0.0, closed(0.0, s.integration.duration_s));
+    s.reversal_min_eccentricity = metrics.number("reversal_min_eccentricity", "1", s.reversal_min_eccentricity, closed(0.0, 1.0));
     metrics.finish();
 
     ConfigNode output = root.object("output");
@@ -290,6 +292,7 @@ RunConfig parse_run_config(const nlohmann::json& doc) {
     }
     output.finish();
     root.finish();
+    out.units = *root.units();
     return out;
 }
 

@@ -11,6 +11,7 @@ namespace hxtube {
 struct RunConfig {
     RunSpec spec;
     nlohmann::json resolved;  // every parameter as used, defaults filled in
+    UnitMap units;            // the unit of every number, by JSON pointer
 };
 
 // Throws ConfigError on the first problem, naming its JSON pointer.

@@ -81,8 +81,8 @@ private:
 
 HXTUBE_REGISTER_ANALYSIS("model_ratio", 2, [](ConfigNode& n, const json&) -> std::unique_ptr<Analysis> {
     ModelRatioOptions o;
-    o.window_start_s = n.number("window_start_s", o.window_start_s, non_negative());
-    o.threshold_fraction = n.number("threshold_fraction", o.threshold_fraction, {0.0, 1.0, false, true});
+    o.window_start_s = n.number("window_start_s", "s", o.window_start_s, non_negative());
+    o.threshold_fraction = n.number("threshold_fraction", "1", o.threshold_fraction, {0.0, 1.0, false, true});
     o.history_every = n.integer("history_every", 0, 0, 1'000'000'000);
     return std::make_unique<ModelRatioAnalysis>(o);
 });

@@ -1,6 +1,5 @@
 #include "sweep_config.hpp"
 
-#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
@@ -39,8 +38,8 @@ std::vector<double> axis_values(ConfigNode& n) {
         return out;
     }
     const std::string scale = n.choice("scale", "lin", {"lin", "log"});
-    const double a = n.required_number("start", any_number());
-    const double b = n.required_number("stop", any_number());
+    const double a = n.required_number("start", "", any_number());
+    const double b = n.required_number("stop", "", any_number());
     const auto num = n.integer("num", 0, 1, 1'000'000);
     if (scale == "log" && !(a > 0 && b > 0)) n.fail("start", "start and stop > 0 on a log axis");
     std::vector<double> out;
@@ -74,19 +73,6 @@ void check_path(const json& base, const std::string& ptr, ConfigNode& at, const 
 
 }  // namespace
 
-std::string unit_from_key(const std::string& key) {
-    // Longest suffix first, so "_N_per_m" wins over "_m".
-    static const std::array<std::pair<const char*, const char*>, 14> suffixes{{
-        {"_kg_per_m3", "kg/m^3"}, {"_N_s_per_m", "N s/m"}, {"_N_per_m", "N/m"}, {"_s_per_m", "s/m"},
-        {"_m_per_s", "m/s"}, {"_Pa_s", "Pa s"}, {"_Pa", "Pa"}, {"_Hz", "Hz"}, {"_deg", "deg"},
-        {"_rad", "rad"}, {"_kg", "kg"}, {"_N", "N"}, {"_m", "m"}, {"_s", "s"}}};
-    for (const auto& [suffix, unit] : suffixes) {
-        const std::string s(suffix);
-        if (key.size() > s.size() && key.compare(key.size() - s.size(), s.size(), s) == 0) return unit;
-    }
-    return "1";
-}
-
 std::vector<std::string> SweepPlan::analysis_names() const {
     std::vector<std::string> n;
     for (const auto& a : analyses)
@@ -96,8 +82,20 @@ std::vector<std::string> SweepPlan::analysis_names() const {
 
 namespace {
 
-// The base: inline, or a run config file; returns it as given and as resolved.
-std::pair<json, json> read_base(ConfigNode& root, const std::string& base_dir) {
+struct Base {
+    json given, resolved;
+    UnitMap units;  // of every number of the run config
+};
+
+// The unit a run-config key declares; a sweep can only vary numbers.
+std::string unit_of(const Base& base, const std::string& path, ConfigNode& at, const std::string& key) {
+    const auto it = base.units.find(path);
+    if (it == base.units.end()) at.fail(key, fmt::format("a path to a numeric parameter of the run config ({} is not one)", path));
+    return it->second;
+}
+
+// The base: inline, or a run config file; as given and as resolved.
+Base read_base(ConfigNode& root, const std::string& base_dir) {
     json base;
     if (root.has("base") && root.has("base_config")) root.fail("base_config", "either \"base\" or \"base_config\", not both");
     if (const json* b = root.raw("base")) {
@@ -110,21 +108,22 @@ std::pair<json, json> read_base(ConfigNode& root, const std::string& base_dir) {
         base = json::object();
     }
     try {
-        return {base, parse_run_config(base).resolved};
+        RunConfig rc = parse_run_config(base);
+        return {base, std::move(rc.resolved), std::move(rc.units)};
     } catch (const ConfigError& e) {
         throw ConfigError("/base" + e.path(), fmt::format("in the sweep's base: {}", e.what()));
     }
 }
 
-std::vector<Axis> read_axes(ConfigNode& root, const json& base_resolved) {
+std::vector<Axis> read_axes(ConfigNode& root, const Base& base) {
     std::vector<Axis> axes;
     for (ConfigNode& a : root.objects("axes")) {
         Axis ax;
         ax.column.path = a.text("path", "");
-        check_path(base_resolved, ax.column.path, a, "path");
+        check_path(base.resolved, ax.column.path, a, "path");
         const std::string leaf = json::json_pointer(ax.column.path).back();
         ax.column.name = a.text("name", leaf);
-        ax.column.unit = unit_from_key(leaf);
+        ax.column.unit = unit_of(base, ax.column.path, a, "path");
         ax.values = axis_values(a);
         a.finish();
         axes.push_back(std::move(ax));
@@ -136,9 +135,10 @@ std::vector<Axis> read_axes(ConfigNode& root, const json& base_resolved) {
 struct Tube {
     std::string name;
     std::vector<std::pair<std::string, json>> set;
+    UnitMap units;  // of the numbers it sets
 };
 
-std::vector<Tube> read_tubes(ConfigNode& root, const json& base_resolved) {
+std::vector<Tube> read_tubes(ConfigNode& root, const Base& base) {
     std::vector<Tube> tubes;
     for (ConfigNode& t : root.objects("tubes")) {
         Tube tube;
@@ -146,8 +146,9 @@ std::vector<Tube> read_tubes(ConfigNode& root, const json& base_resolved) {
         ConfigNode set = t.object("set");
         if (const json* s = t.raw("set"); s) {
             for (auto it = s->begin(); it != s->end(); ++it) {
-                check_path(base_resolved, it.key(), set, it.key());
+                check_path(base.resolved, it.key(), set, it.key());
                 tube.set.emplace_back(it.key(), it.value());
+                if (it.value().is_number()) tube.units[it.key()] = unit_of(base, it.key(), set, it.key());
             }
         }
         tubes.push_back(std::move(tube));
@@ -191,7 +192,7 @@ std::vector<ParameterColumn> parameter_columns(const std::vector<Axis>& axes, co
             std::string name = leaf;
             for (int k = 2; names.count(name); ++k) name = fmt::format("{}_{}", leaf, k);
             names.insert(name);
-            params.push_back({name, path, unit_from_key(leaf)});
+            params.push_back({name, path, t.units.at(path)});
         }
     return params;
 }
@@ -247,26 +248,26 @@ SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir) {
     json resolved_sweep;
     ConfigNode root(&doc, resolved_sweep, "");
     root.text("description", "");
-    const auto [base, base_resolved] = read_base(root, base_dir);
-    const std::vector<Axis> axes = read_axes(root, base_resolved);
+    const Base base = read_base(root, base_dir);
+    const std::vector<Axis> axes = read_axes(root, base);
     const bool zip = root.choice("combine", "grid", {"grid", "zip"}) == "zip";
     if (zip)
         for (std::size_t i = 1; i < axes.size(); ++i)
             if (axes[i].values.size() != axes[0].values.size())
                 throw ConfigError(fmt::format("/axes/{}", i), fmt::format("config error at /axes/{}: zipped axes "
                                   "need equal lengths ({} vs {})", i, axes[i].values.size(), axes[0].values.size()));
-    const std::vector<Tube> tubes = read_tubes(root, base_resolved);
+    const std::vector<Tube> tubes = read_tubes(root, base);
     for (const Tube& t : tubes) plan.tube_names.push_back(t.name);
-    plan.analyses = read_analyses(root, base);
+    plan.analyses = read_analyses(root, base.given);
     root.finish();
 
     plan.params = parameter_columns(axes, tubes);
-    plan.points = expand_points(base, axes, zip, tubes, plan.params);
+    plan.points = expand_points(base.given, axes, zip, tubes, plan.params);
     for (const auto& a : plan.analyses)
         for (const SweepPoint& p : plan.points) a->validate(p);
 
     plan.config = doc;
-    plan.config["base"] = base_resolved;
+    plan.config["base"] = base.resolved;
     plan.config.erase("base_config");
     plan.config_hash = fnv1a(plan.config.dump());
     return plan;

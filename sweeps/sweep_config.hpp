@@ -33,7 +33,4 @@ struct SweepPlan {
 // `base_dir` resolves a "base_config" file name. Throws ConfigError naming the sweep key.
 SweepPlan parse_sweep_config(const nlohmann::json& doc, const std::string& base_dir);
 
-// The unit a key's suffix names (clearance_m -> m, K_N_per_m -> N/m; "1" when none).
-std::string unit_from_key(const std::string& key);
-
 }  // namespace hxtube

@@ -104,6 +104,24 @@ TEST_CASE("a sweep config expands grid, zip and tubes in a documented order") {
         if (p.params[i].name == "y_m") CHECK(p.points[4].params[i] == doctest::Approx(0.17e-3));  // the base's, resolved
 }
 
+TEST_CASE("a swept parameter takes the unit its run-config key declares") {
+    json j = small_sweep();
+    j["base"]["tube"] = {{"model", "6dof"}, {"dofs", {{"rx", json::object()}}}};
+    j["axes"] = {{{"path", "/tube/dofs/rx/stiffness_N_m_per_rad"}, {"values", {1.0, 2.0}}},
+                 {{"path", "/tube/dofs/rx/inertia_kg_m2"}, {"values", {1e-4}}},
+                 {{"path", "/excitation/0/duration_s"}, {"values", {0.01}}},
+                 {{"path", "/support/friction/mu0"}, {"values", {0.3}}}};
+    j["base"]["excitation"] = {{{"amplitude_N", 1.0}, {"frequency_Hz", 50.0}}};
+    const SweepPlan p = parse_sweep_config(j, ".");
+    CHECK(p.params[0].unit == "N m/rad");
+    CHECK(p.params[1].unit == "kg m^2");
+    CHECK(p.params[2].unit == "s");
+    CHECK(p.params[3].unit == "1");
+    // Only numbers can be swept.
+    j["axes"] = {{{"path", "/film/inertia"}, {"values", {1.0}}}};
+    CHECK_THROWS_WITH_AS(parse_sweep_config(j, "."), doctest::Contains("/axes/0/path"), ConfigError);
+}
+
 TEST_CASE("sweep config errors name the sweep key and the point") {
     auto error = [](const json& j) {
         try { parse_sweep_config(j, "."); } catch (const ConfigError& e) { return std::string(e.what()); }

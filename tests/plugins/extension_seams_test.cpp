@@ -51,7 +51,7 @@ private:
 };
 
 HXTUBE_REGISTER_ANALYSIS("test_start_energy", 100, [](ConfigNode& n, const json&) -> std::unique_ptr<Analysis> {
-    return std::make_unique<StartEnergy>(n.number("scale", 1.0, positive()));
+    return std::make_unique<StartEnergy>(n.number("scale", "1", 1.0, positive()));
 });
 
 json case1_sweep() {
