@@ -104,16 +104,21 @@ bool ConfigNode::boolean(const std::string& key, bool fallback) {
 
 std::string ConfigNode::choice(const std::string& key, const std::string& fallback,
                                std::initializer_list<const char*> allowed) {
+    return choice(key, fallback, std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+std::string ConfigNode::choice(const std::string& key, const std::string& fallback,
+                               const std::vector<std::string>& allowed) {
     const nlohmann::json* v = lookup(key);
     std::string x = fallback;
     std::string expected = "one of";
-    for (const char* a : allowed) expected += fmt::format(" \"{}\"", a);
+    for (const std::string& a : allowed) expected += fmt::format(" \"{}\"", a);
     if (v) {
         if (!v->is_string()) fail(key, expected);
         x = v->get<std::string>();
     }
     bool ok = false;
-    for (const char* a : allowed) ok = ok || x == a;
+    for (const std::string& a : allowed) ok = ok || x == a;
     if (!ok) fail(key, expected);
     (*resolved_)[key] = x;
     return x;

@@ -58,6 +58,7 @@ public:
     bool boolean(const std::string& key, bool fallback);
     std::string choice(const std::string& key, const std::string& fallback,
                        std::initializer_list<const char*> allowed);
+    std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed);
     std::string text(const std::string& key, const std::string& fallback);
     ConfigNode object(const std::string& key);
     // Each element of an optional array of objects (missing: empty).

@@ -248,17 +248,20 @@ RunConfig parse_run_config(const nlohmann::json& doc) {
     if (s.fe && s.initial.squaredNorm() > 0) init.fail("y_m", "an fe tube starting at rest (all initial values 0)");
 
     ConfigNode integ = root.object("integration");
-    const std::string scheme = integ.choice("scheme", "rk4_added_mass", {"rk4_added_mass", "rk4_lagged", "dopri5_events"});
-    s.integration.scheme = scheme == "rk4_added_mass" ? Scheme::rk4_added_mass
-                           : scheme == "rk4_lagged"   ? Scheme::rk4_lagged
-                                                      : Scheme::dopri5_events;
-    const bool adaptive = s.integration.scheme == Scheme::dopri5_events;
+    std::vector<std::string> names;
+    for (const SchemeTraits& t : schemes()) names.emplace_back(t.name);
+    s.integration.scheme = find_scheme(integ.choice("scheme", traits(s.integration.scheme).name, names))->scheme;
+    const bool adaptive = traits(s.integration.scheme).adaptive;
     s.integration.duration_s = integ.number("duration_s", "s", s.integration.duration_s, positive());
     s.integration.dt_s = integ.number("dt_s", "s", s.integration.dt_s, {0.0, s.integration.duration_s, true, false});
-    for (const char* key : {"rtol", "event_time_tol_s"})
-        if (!adaptive && integ.has(key)) integ.fail(key, fmt::format("no \"{}\": it is for \"scheme\": \"dopri5_events\"", key));
-    s.integration.rtol = integ.number("rtol", "1", s.integration.rtol, {1e-14, 1e-1, true, true});
-    s.integration.event_time_tol_s = integ.number("event_time_tol_s", "s", s.integration.event_time_tol_s, positive());
+    // The adaptive scheme's keys exist only for it, so that the resolved config runs again as is.
+    if (adaptive) {
+        s.integration.rtol = integ.number("rtol", "1", s.integration.rtol, closed(1e-14, 1e-1));
+        s.integration.event_time_tol_s = integ.number("event_time_tol_s", "s", s.integration.event_time_tol_s, positive());
+    } else {
+        for (const char* key : {"rtol", "event_time_tol_s"})
+            if (integ.has(key)) integ.fail(key, fmt::format("no \"{}\": it is for an adaptive scheme", key));
+    }
     integ.finish();
     // Fixed-step RK4 is unstable beyond w dt = 2.8; contact must be resolved well inside that.
     // The 2-DOF tube on its contact spring is the stiffest oscillator the step must follow. The

@@ -74,17 +74,13 @@ public:
     }
 
 private:
-    // A second run at a tighter setting, and the difference scaled to the error of the first.
-    // The RK4 schemes at half the step: first order here (docs/PERFORMANCE.md), so the error of
-    // m(dt) is about 2 |m(dt) - m(dt/2)|. dopri5_events at a tenth of the tolerance, its error
-    // being about proportional to it: |m(rtol) - m(rtol/10)| / 0.9.
+    // A second run at the scheme's tighter setting, and the difference scaled to the error of
+    // the first (SchemeTraits).
     void error_estimate(const SweepPoint& p, const ImpactMetrics& coarse, PointOutput& out) const {
         RunSpec fine = p.spec;
-        const bool adaptive = p.spec.integration.scheme == Scheme::dopri5_events;
-        if (adaptive) fine.integration.rtol *= 0.1;
-        else fine.integration.dt_s *= 0.5;
+        fine.integration = refined(p.spec.integration);
         const RunResult r = run_single(fine);
-        const double factor = adaptive ? 1.0 / 0.9 : 2.0;
+        const double factor = traits(p.spec.integration.scheme).error_factor;
         for (const char* name : kEstimated) {
             const auto& read = impact_metric_column(name).read;
             const double a = read(coarse).is_number() ? read(coarse).get<double>() : NAN;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <optional>
 
 namespace hxtube {
 
@@ -28,9 +27,8 @@ Settled settle(const RunSpec& base, const FrequencyResponseOptions& o, double f,
     const auto per_cycle = static_cast<std::int64_t>(std::ceil(period / spec.integration.dt_s - 1e-9));
     const double dt = period / static_cast<double>(per_cycle);
     restart(sys, tr, 0.0, dt);
-    // The adaptive scheme runs each block to its end time, dt_s its largest step.
-    std::optional<AdaptiveIntegrator<Tube2Dof>> adaptive;
-    if (spec.integration.scheme == Scheme::dopri5_events) adaptive.emplace(sys, adaptive_options(spec.integration));
+    // Each block to its end time: fixed steps of dt, or the adaptive scheme with dt_s its largest.
+    Integrator<Tube2Dof> integrator = make_integrator(sys, spec.integration, dt);
 
     Settled out;
     out.point.frequency_Hz = f;
@@ -41,8 +39,7 @@ Settled settle(const RunSpec& base, const FrequencyResponseOptions& o, double f,
             lo = std::min(lo, s.x[dir]);
             hi = std::max(hi, s.x[dir]);
         };
-        const IntegrateResult r = adaptive ? adaptive->advance_to(sys, tr, tr.t + o.block_cycles * period, observe)
-                                           : advance(sys, Rk4<Tube2Dof>{}, tr, per_cycle * o.block_cycles, dt, observe);
+        const IntegrateResult r = integrator.advance_to(sys, tr, tr.t + o.block_cycles * period, observe);
         out.run.steps += r.steps;
         out.run.status = r.status;
         if (r.status != StepStatus::ok) break;
@@ -57,7 +54,7 @@ Settled settle(const RunSpec& base, const FrequencyResponseOptions& o, double f,
         previous = amplitude;
     }
     out.end = tr;
-    out.evaluations = adaptive ? adaptive->counters().evaluations : 4 * out.run.steps;
+    out.evaluations = integrator.evaluations();
     return out;
 }
 

@@ -5,23 +5,6 @@
 
 namespace hxtube {
 
-AdaptiveOptions adaptive_options(const IntegrationParams& p) {
-    AdaptiveOptions o;
-    o.rtol = p.rtol;
-    o.max_step_s = p.dt_s;
-    o.initial_step_s = std::min(p.dt_s, 1e-6);
-    o.event_time_tol_s = p.event_time_tol_s;
-    return o;
-}
-
-WallRate wall_rate(const RunSpec& spec) {
-    return spec.integration.scheme == Scheme::dopri5_events ? WallRate::bdf2 : WallRate::backward_difference;
-}
-
-InertiaScheme inertia_scheme(const RunSpec& spec) {
-    return spec.integration.scheme == Scheme::rk4_lagged ? InertiaScheme::lagged : InertiaScheme::exact_added_mass;
-}
-
 RunSpec paper_case1() {
     RunSpec s;
     s.initial << 0.17e-3, 0.0, 0.0, 0.34;
@@ -30,7 +13,8 @@ RunSpec paper_case1() {
 }
 
 Support make_support(const RunSpec& spec) {
-    return Support(spec.support, spec.fluid, spec.film, inertia_scheme(spec), spec.skips, wall_rate(spec));
+    const SchemeTraits& t = traits(spec.integration.scheme);
+    return Support(spec.support, spec.fluid, spec.film, t.inertia, spec.skips, t.wall_rate);
 }
 
 Tube2Dof make_tube_2dof(const RunSpec& spec) { return Tube2Dof(spec.tube, make_support(spec), spec.excitation); }
@@ -54,7 +38,8 @@ std::int64_t step_count(const RunSpec& spec) {
 }
 
 RunResult run_fe(const RunSpec& spec, std::chrono::steady_clock::time_point start) {
-    const FeTube sys(*spec.fe, inertia_scheme(spec), spec.skips, wall_rate(spec));
+    const SchemeTraits& t = traits(spec.integration.scheme);
+    const FeTube sys(*spec.fe, t.inertia, spec.skips, t.wall_rate);
     std::vector<ImpactMetricsObserver> metrics;
     RunResult out;
     out.modes = sys.mode_data();

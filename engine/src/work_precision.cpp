@@ -9,13 +9,8 @@ namespace hxtube {
 
 namespace {
 
-const char* scheme_name(Scheme s) {
-    switch (s) {
-        case Scheme::rk4_lagged: return "rk4_lagged (paper)";
-        case Scheme::rk4_added_mass: return "rk4_added_mass";
-        case Scheme::dopri5_events: return "dopri5_events";
-    }
-    return "?";
+std::string scheme_name(Scheme s) {
+    return s == Scheme::rk4_lagged ? std::string(traits(s).name) + " (paper)" : traits(s).name;
 }
 
 // One transient run with the trajectory sampled every `sample_s`, by cubic Hermite
@@ -59,12 +54,10 @@ Measured measure(const RunSpec& spec, double sample_s) {
         x_prev = s.x;
         d_prev = s.ev.dxdt;
     };
-    AdaptiveCounters counters;
-    m.run.integration = integrate_run(sys, spec.initial, spec.integration, observe, &counters);
+    m.run.integration = integrate_run(sys, spec.initial, spec.integration, observe);
     m.run.metrics = metrics.result();
     m.newton_per_evaluation = static_cast<double>(newton) / static_cast<double>(std::max<std::int64_t>(1, accepted));
-    m.evaluations = spec.integration.scheme == Scheme::dopri5_events ? counters.evaluations
-                                                                     : 4 * m.run.integration.steps + 2;
+    m.evaluations = m.run.integration.evaluations;
     return m;
 }
 
@@ -104,7 +97,7 @@ void for_each_setting(const RunSpec& spec0, const WorkPrecisionGrid& g, WorkPrec
         WorkPrecisionPoint p;
         p.scheme = scheme_name(s);
         p.dt_s = dt;
-        if (s == Scheme::dopri5_events) p.rtol = rtol;
+        if (traits(s).adaptive) p.rtol = rtol;
         measure_point(with_scheme(spec0, s, dt, rtol), p);
         c.points.push_back(p);
     };

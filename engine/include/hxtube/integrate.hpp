@@ -9,6 +9,7 @@
 
 #include "hxtube/dopri5.hpp"
 #include "hxtube/rk4.hpp"
+#include "hxtube/step_control.hpp"
 
 namespace hxtube {
 
@@ -32,7 +33,20 @@ struct IntegrateResult {
     StepStatus status = StepStatus::ok;
     double t_end = 0;
     std::int64_t steps = 0;
+    std::int64_t evaluations = 0;  // force evaluations
 };
+
+// Numerical constants of the time loops, with their origin.
+// The end of an interval is reached when within this relative distance (rounding of t).
+inline constexpr double kEndTimeRelTol = 1e-12;
+// The shortest free step: a millionth of the event tolerance, or 64 ulp of t, the larger.
+inline constexpr double kShortestStepOfEventTol = 1e-6;
+inline constexpr double kShortestStepUlps = 64;
+// A step whose evaluation failed (no wall balance, non-finite state) is retried at a quarter:
+// the failure says nothing about the error, so the controller has no estimate to go by.
+inline constexpr double kFailedStepShrink = 0.25;
+// start_trajectory evaluates the start twice.
+inline constexpr std::int64_t kStartEvaluations = 2;
 
 // Re-evaluates the trajectory's state under `sys` at time t, e.g. at the start or after the
 // excitation changed. The wall balance is solved as if the memory had been accepted `h0` earlier
@@ -71,11 +85,15 @@ IntegrateResult advance(const System& sys, const Stepper& stepper, Trajectory<Sy
     IntegrateResult res;
     const double t0 = tr.t;
     for (std::int64_t i = 0; i < n; ++i) {
-        double t = tr.t;
-        res.status = stepper.do_step(sys, t, tr.x, tr.ev, tr.mem, dt);
-        if (res.status != StepStatus::ok) break;
+        const StepTrial<System> s = stepper.attempt(sys, tr.t, tr.x, tr.ev, tr.mem, dt);
+        res.status = s.status;
+        if (!s.ok()) break;
         // Time from the step count, so long runs carry no accumulated rounding.
         tr.t = t0 + static_cast<double>(i + 1) * dt;
+        tr.x = s.x;
+        tr.ev = s.ev;
+        tr.mem = sys.commit(tr.ev);
+        res.evaluations += s.evaluations;
         observe(Sample<typename System::State, typename System::Evaluation>{tr.t, dt, tr.x, tr.ev});
         ++res.steps;
     }
@@ -83,32 +101,69 @@ IntegrateResult advance(const System& sys, const Stepper& stepper, Trajectory<Sy
     return res;
 }
 
-template <class System, class Stepper, class Observer>
-IntegrateResult integrate_const(const System& sys, const Stepper& stepper,
-                                const typename System::State& x0, double t0, double t1, double dt,
-                                Observer&& observe) {
-    Trajectory<System> tr = start_trajectory(sys, x0, t0);
-    observe(Sample<typename System::State, typename System::Evaluation>{t0, 0.0, tr.x, tr.ev});
-    const auto n = static_cast<std::int64_t>(std::llround((t1 - t0) / dt));
-    return advance(sys, stepper, tr, n, dt, observe);
+// Fixed steps of any stepper: from tr.t to t1 in a whole number of steps of about dt.
+template <class System, class Stepper>
+class FixedStepIntegrator {
+public:
+    explicit FixedStepIntegrator(double dt) : dt_(dt) {}
+    template <class Observer>
+    IntegrateResult advance_to(const System& sys, Trajectory<System>& tr, double t1, Observer&& observe) {
+        const auto n = static_cast<std::int64_t>(std::llround((t1 - tr.t) / dt_));
+        const IntegrateResult r = advance(sys, stepper_, tr, n, dt_, observe);
+        evaluations_ += r.evaluations;
+        return r;
+    }
+    std::int64_t evaluations() const { return evaluations_; }
+
+private:
+    Stepper stepper_;
+    double dt_;
+    std::int64_t evaluations_ = 0;
+};
+
+// Where the discrete mode (System::mode) changes inside a trial step of length h from tr:
+// bisection for the last step that keeps the mode, until the switch lies in an interval of
+// at most `tol`. A trial that fails or misses the tolerance counts as changed.
+template <class System>
+struct SwitchLocation {
+    double lo = 0, hi = 0;          // the mode holds up to lo and has changed by hi
+    StepTrial<System> before;       // the trial of length lo (when lo > 0)
+};
+
+template <class System, class Attempt, class Accept>
+SwitchLocation<System> locate_switch(const System& sys, const Trajectory<System>& tr, double h, double tol,
+                                              Attempt&& attempt, Accept&& acceptable) {
+    SwitchLocation<System> out;
+    out.hi = h;
+    while (out.hi - out.lo > tol) {
+        const double mid = 0.5 * (out.lo + out.hi);
+        const StepTrial<System> m = attempt(mid);
+        if (acceptable(m) && sys.mode(m.ev) == sys.mode(tr.ev)) { out.lo = mid; out.before = m; }
+        else out.hi = mid;
+    }
+    return out;
 }
 
-// Adaptive steps (Dopri5, PI control, events) that continue a trajectory, keeping the step,
-// the controller and the error scales from one call to the next (a stepped sine runs one block
-// of cycles a call). A step that fails (wall Newton, non-finite state) or misses the tolerance
-// is retried shorter; a step whose end is in another discrete mode (System::mode) is cut back
-// by bisection until the switch lies in a step of at most event_time_tol_s, which is then taken
-// if it meets the tolerance (else shortened). The observer sees every accepted step.
-template <class System>
+// Adaptive steps of an embedded stepper under an error controller that continue a
+// trajectory, keeping the step, the controller and the error scales from one call to the next
+// (a stepped sine runs one block of cycles a call). A step that fails (wall Newton, non-finite
+// state) or misses the tolerance is retried shorter; a step whose end is in another discrete
+// mode (System::mode) is cut back (locate_switch) until the switch lies in a step of at most
+// event_time_tol_s, which is then taken if it meets the tolerance (else shortened). The
+// observer sees every accepted step.
+template <class System, class Stepper = Dopri5<System>, class Controller = PiController>
 class AdaptiveIntegrator {
+    static_assert(Stepper::has_error_estimate, "an adaptive integrator needs a stepper with an error estimate");
+
 public:
     using State = typename System::State;
-    using Trial = typename Dopri5<System>::Trial;
+    using Trial = StepTrial<System>;
 
     AdaptiveIntegrator(const System& sys, const AdaptiveOptions& o)
         : o_(o), h_(o.initial_step_s), scale_(sys.typical_scale()) {}
 
     const AdaptiveCounters& counters() const { return n_; }
+    std::int64_t evaluations() const { return n_.evaluations; }
     void count_evaluations(std::int64_t k) { n_.evaluations += k; }
 
     // From tr.t to t1 under `sys`.
@@ -116,7 +171,14 @@ public:
     IntegrateResult advance_to(const System& sys, Trajectory<System>& tr, double t1, Observer&& observe) {
         IntegrateResult res;
         scale_ = scale_.cwiseMax(tr.x.cwiseAbs());
-        auto try_step = [&](double h) { return dp_.attempt(sys, tr.t, tr.x, tr.ev, tr.mem, h, scale_, o_.rtol, n_); };
+        auto try_step = [&](double h) {
+            Trial s = stepper_.attempt(sys, tr.t, tr.x, tr.ev, tr.mem, h);
+            n_.evaluations += s.evaluations;
+            res.evaluations += s.evaluations;
+            errors_ = scaled_error(sys, s, tr.x, scale_, o_.rtol);
+            return s;
+        };
+        auto good = [&](const Trial& s) { return s.ok() && errors_ <= 1.0; };
         auto accept = [&](const Trial& s, double h) {
             tr.t = tr.t + h;
             tr.x = s.x;
@@ -128,7 +190,7 @@ public:
             observe(Sample<State, typename System::Evaluation>{tr.t, h, tr.x, tr.ev});
         };
         int rejections = 0;
-        const double end_tol = 1e-12 * std::max(1.0, std::abs(t1));
+        const double end_tol = kEndTimeRelTol * std::max(1.0, std::abs(t1));
         const double max_steps = o_.max_steps_factor * ((t1 - tr.t) / o_.max_step_s + 1);
         while (t1 - tr.t > end_tol) {
             if (static_cast<double>(res.steps) > max_steps) {
@@ -140,57 +202,47 @@ public:
             const double h_free = std::min(h_, o_.max_step_s);
             const bool to_end = t1 - tr.t < h_free;
             const double h = to_end ? t1 - tr.t : h_free;
-            // A step that time can barely resolve would be accepted with rates divided by ~0:
-            // a force law the controller cannot get past is a failure, not a stall.
-            if (!to_end && h < std::max(1e-6 * o_.event_time_tol_s, 64 * std::numeric_limits<double>::epsilon() * std::abs(tr.t))) {
+            if (!to_end && h < shortest_step(tr.t)) {
                 res.status = StepStatus::step_limit;
                 break;
             }
             const Trial s = try_step(h);
-            if (!s.ok || s.err > 1.0) {
+            const double err = errors_;
+            const bool failed = !s.ok() || !std::isfinite(err);
+            if (failed || err > 1.0) {
                 ++n_.rejected;
                 if (++rejections > o_.max_rejections) {
-                    res.status = s.ok ? StepStatus::step_limit : StepStatus::wall_newton_failed;
+                    res.status = failed ? failure_of(s) : StepStatus::step_limit;
                     break;
                 }
-                h_ = s.ok ? std::min(0.9 * h, pi_.next(h, s.err)) : 0.25 * h;
-                pi_.rejected_last = true;
+                h_ = failed ? kFailedStepShrink * h : std::min(0.9 * h, controller_.next(h, err));
+                controller_.rejected();
                 continue;
             }
             rejections = 0;
             if (sys.mode(s.ev) != sys.mode(tr.ev) && h > o_.event_time_tol_s) {
-                // Bisect for the last step that keeps the mode; a trial that fails or misses the
-                // tolerance counts as changed.
-                double lo = 0.0, hi = h;
-                Trial before;
-                while (hi - lo > o_.event_time_tol_s) {
-                    const double mid = 0.5 * (lo + hi);
-                    const Trial m = try_step(mid);
-                    if (m.ok && m.err <= 1.0 && sys.mode(m.ev) == sys.mode(tr.ev)) { lo = mid; before = m; }
-                    else hi = mid;
-                }
+                const auto at = locate_switch(sys, tr, h, o_.event_time_tol_s, try_step, good);
                 ++n_.events;
-                if (lo > 0) accept(before, lo);
+                if (at.lo > 0) accept(at.before, at.lo);
                 // The step onto the switch meets the tolerance like any other (a shorter one
                 // that stops short of the switch is fine: the next step finds it again).
-                double hc = hi - lo;
+                double hc = at.hi - at.lo;
                 Trial cross = try_step(hc);
-                for (int k = 0; (!cross.ok || cross.err > 1.0) && k < o_.max_rejections; ++k) {
+                for (int k = 0; !good(cross) && k < o_.max_rejections; ++k) {
                     ++n_.rejected;
-                    hc *= 0.25;
+                    hc *= kFailedStepShrink;
                     cross = try_step(hc);
                 }
-                if (!cross.ok || cross.err > 1.0) {
-                    res.status = cross.ok ? StepStatus::step_limit : StepStatus::wall_newton_failed;
+                if (!good(cross)) {
+                    res.status = cross.ok() && std::isfinite(errors_) ? StepStatus::step_limit : failure_of(cross);
                     break;
                 }
                 accept(cross, hc);
-                pi_.rejected_last = false;
+                controller_.rejected_last = false;
                 continue;  // the step before the event, retried by the controller from here
             }
-            const double next = pi_.next(h, s.err);
-            pi_.err_old = std::max(s.err, 1e-4);
-            pi_.rejected_last = false;
+            const double next = controller_.next(h, err);
+            controller_.accepted(err);
             accept(s, h);
             if (!to_end) h_ = next;
         }
@@ -199,25 +251,44 @@ public:
     }
 
 private:
-    Dopri5<System> dp_;
+    // A step that time can barely resolve would be accepted with rates divided by ~0: a force
+    // law the controller cannot get past is a failure, not a stall.
+    double shortest_step(double t) const {
+        return std::max(kShortestStepOfEventTol * o_.event_time_tol_s,
+                        kShortestStepUlps * std::numeric_limits<double>::epsilon() * std::abs(t));
+    }
+    // Why a failed trial failed (a finite state whose error norm is not finite counts as the
+    // wall balance's failure, as before the norm was separate).
+    static StepStatus failure_of(const Trial& s) {
+        return s.status == StepStatus::ok ? StepStatus::wall_newton_failed : s.status;
+    }
+
+    Stepper stepper_;
     AdaptiveOptions o_;
-    PiController pi_;
+    Controller controller_;
     AdaptiveCounters n_;
     double h_;
     State scale_;
+    double errors_ = 0;  // scaled error of the last trial
 };
 
-// Adaptive steps from t0 to t1 from the state x0 (see AdaptiveIntegrator).
-template <class System, class Observer>
-IntegrateResult integrate_adaptive(const System& sys, const typename System::State& x0, double t0, double t1,
-                                   const AdaptiveOptions& o, Observer&& observe, AdaptiveCounters* counters = nullptr) {
-    AdaptiveIntegrator<System> integrator(sys, o);
+// From x0 at t0 to t1 with any integrator; the observer sees the start and every accepted step.
+template <class System, class Integrator, class Observer>
+IntegrateResult integrate(const System& sys, Integrator& integrator, const typename System::State& x0, double t0,
+                          double t1, Observer&& observe) {
     Trajectory<System> tr = start_trajectory(sys, x0, t0);
-    integrator.count_evaluations(2);
     observe(Sample<typename System::State, typename System::Evaluation>{t0, 0.0, tr.x, tr.ev});
-    const IntegrateResult res = integrator.advance_to(sys, tr, t1, observe);
-    if (counters) *counters = integrator.counters();
+    IntegrateResult res = integrator.advance_to(sys, tr, t1, observe);
+    res.evaluations += kStartEvaluations;
     return res;
+}
+
+// Fixed steps of `stepper` from t0 to t1 (tests, benchmarks).
+template <class System, class Stepper, class Observer>
+IntegrateResult integrate_const(const System& sys, const Stepper&, const typename System::State& x0, double t0,
+                                double t1, double dt, Observer&& observe) {
+    FixedStepIntegrator<System, Stepper> integrator(dt);
+    return integrate(sys, integrator, x0, t0, t1, observe);
 }
 
 }  // namespace hxtube

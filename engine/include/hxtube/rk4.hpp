@@ -6,11 +6,9 @@
 // of the next step (first-same-as-last), so a step costs four force evaluations.
 #pragma once
 
+#include "hxtube/step_trial.hpp"
+
 namespace hxtube {
-
-enum class StepStatus { ok, wall_newton_failed, non_finite_state, step_limit };
-
-const char* describe(StepStatus s);
 
 template <class System>
 class Rk4 {
@@ -19,27 +17,24 @@ public:
     using Memory = typename System::Memory;
     using Evaluation = typename System::Evaluation;
 
-    // Advances (t, x) by dt. `ev` holds the evaluation at (t, x) and is replaced by the one at
-    // the new state; `mem` is replaced by the memory committed from it. On failure nothing moves.
-    StepStatus do_step(const System& sys, double& t, State& x, Evaluation& ev, Memory& mem,
-                       double dt) const {
+    static constexpr int order = 4;
+    static constexpr bool has_error_estimate = false;
+
+    StepTrial<System> attempt(const System& sys, double t, const State& x, const Evaluation& ev, const Memory& mem,
+                              double dt) const {
+        StepTrial<System> out;
         const double h2 = 0.5 * dt;
         const Evaluation e2 = sys.evaluate(t + h2, x + h2 * ev.dxdt, mem, h2);
         const Evaluation e3 = sys.evaluate(t + h2, x + h2 * e2.dxdt, mem, h2);
         const Evaluation e4 = sys.evaluate(t + dt, x + dt * e3.dxdt, mem, dt);
-        const State next = x + (dt / 6.0) * (ev.dxdt + 2.0 * (e2.dxdt + e3.dxdt) + e4.dxdt);
-        const Evaluation e5 = sys.evaluate(t + dt, next, mem, dt);
-        if (!(e2.ok() && e3.ok() && e4.ok() && e5.ok()))
-            return StepStatus::wall_newton_failed;
-        if (!next.allFinite()) return StepStatus::non_finite_state;
-        t += dt;
-        x = next;
-        ev = e5;
-        mem = sys.commit(ev);
-        return StepStatus::ok;
+        out.x = x + (dt / 6.0) * (ev.dxdt + 2.0 * (e2.dxdt + e3.dxdt) + e4.dxdt);
+        out.ev = sys.evaluate(t + dt, out.x, mem, dt);
+        out.err = State::Zero(x.size());
+        out.evaluations = 4;
+        if (!(e2.ok() && e3.ok() && e4.ok() && out.ev.ok())) out.status = StepStatus::wall_newton_failed;
+        else if (!out.x.allFinite()) out.status = StepStatus::non_finite_state;
+        return out;
     }
-
-    static constexpr int evaluations_per_step = 4;
 };
 
 }  // namespace hxtube

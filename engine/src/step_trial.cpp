@@ -1,4 +1,4 @@
-#include "hxtube/rk4.hpp"
+#include "hxtube/step_trial.hpp"
 
 namespace hxtube {
 

@@ -1,0 +1,52 @@
+// The integration schemes a run can choose and what each declares (docs/ARCHITECTURE.md, "Add
+// an integrator"): its name, whether it adapts its step, what the force model must do for it
+// (wall-rate formula, fluid inertia), and how an error estimate tightens it. The table in
+// scheme.cpp is the one place a scheme is known by name.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "hxtube/step_control.hpp"
+#include "hxtube/support.hpp"
+
+namespace hxtube {
+
+enum class Scheme {
+    rk4_added_mass,  // RK4 with the fluid inertia solved exactly with the tube's acceleration
+    rk4_lagged,      // the paper's eq. (20): RK4 with the previous step's acceleration
+    dopri5_events    // adaptive Dormand-Prince 5(4), exact added mass, located events
+};
+
+struct IntegrationParams {
+    Scheme scheme = Scheme::rk4_added_mass;
+    double dt_s = 1e-6;          // the step; the largest step of the adaptive scheme
+    double duration_s = 0.03;
+    double rtol = 1e-7;          // adaptive scheme: local error per step, relative
+    double event_time_tol_s = 1e-9;
+};
+
+struct SchemeTraits {
+    Scheme scheme;
+    const char* name;         // as in the config's integration.scheme
+    const char* description;
+    bool adaptive;            // steps chosen by an error controller (rtol); dt_s its largest step
+    InertiaScheme inertia;    // how the support treats the film's added mass
+    WallRate wall_rate;       // the wall-rate formula the support uses (its order matches the scheme's)
+    // An error estimate runs the point again with dt_s x refine_dt and rtol x refine_rtol; the
+    // first run's error is about error_factor |m_1 - m_2| (docs/SWEEPS.md).
+    double refine_dt, refine_rtol, error_factor;
+};
+
+// Every scheme, in the order the docs list them.
+const std::vector<SchemeTraits>& schemes();
+const SchemeTraits& traits(Scheme s);
+// Null when no scheme has that name.
+const SchemeTraits* find_scheme(const std::string& name);
+
+// The settings of an error estimate's second run.
+IntegrationParams refined(const IntegrationParams& p);
+// The adaptive integrator's options from the run's settings.
+AdaptiveOptions adaptive_options(const IntegrationParams& p);
+
+}  // namespace hxtube

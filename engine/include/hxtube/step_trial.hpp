@@ -1,0 +1,30 @@
+// The stepper concept shared by every integration scheme (docs/ARCHITECTURE.md, "Add an
+// integrator"). A Stepper<System> declares
+//   static constexpr int order;              // global order on a smooth problem (tested)
+//   static constexpr bool has_error_estimate;
+//   StepTrial<System> attempt(sys, t, x, ev, mem, h) const;
+// where `ev` is the evaluation at (t, x) and `mem` the support memory accepted there. An attempt
+// commits nothing: the time loop (FixedStepIntegrator, AdaptiveIntegrator) decides whether to
+// accept it. Steppers hold no state, so one object serves any number of trajectories.
+#pragma once
+
+#include <cstdint>
+
+namespace hxtube {
+
+enum class StepStatus { ok, wall_newton_failed, non_finite_state, step_limit };
+
+const char* describe(StepStatus s);
+
+template <class System>
+struct StepTrial {
+    StepStatus status = StepStatus::ok;
+    typename System::State x;       // the state at t + h
+    typename System::Evaluation ev;  // the evaluation there (the next step's first stage)
+    // The embedded local error estimate, componentwise (zero without an estimate).
+    typename System::State err;
+    int evaluations = 0;             // force evaluations this attempt made
+    bool ok() const { return status == StepStatus::ok; }
+};
+
+}  // namespace hxtube

@@ -1,0 +1,53 @@
+#include "hxtube/scheme.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace hxtube {
+
+const std::vector<SchemeTraits>& schemes() {
+    // The RK4 schemes converge at first order here (backward-differenced wall rates and
+    // stepped-over switches, docs/PERFORMANCE.md), so m(dt) errs by about 2 |m(dt) - m(dt/2)|;
+    // the adaptive scheme's error is about proportional to rtol: |m(rtol) - m(rtol/10)| / 0.9.
+    static const std::vector<SchemeTraits> s{
+        {Scheme::rk4_added_mass, "rk4_added_mass", "fixed-step RK4, the film's added mass solved with the tube's response",
+         false, InertiaScheme::exact_added_mass, WallRate::backward_difference, 0.5, 1.0, 2.0},
+        {Scheme::rk4_lagged, "rk4_lagged", "fixed-step RK4 with the previous step's acceleration, the paper's eq. (20)",
+         false, InertiaScheme::lagged, WallRate::backward_difference, 0.5, 1.0, 2.0},
+        {Scheme::dopri5_events, "dopri5_events",
+         "adaptive Dormand-Prince 5(4) with located events and second-order wall rates", true,
+         InertiaScheme::exact_added_mass, WallRate::bdf2, 1.0, 0.1, 1.0 / 0.9},
+    };
+    return s;
+}
+
+const SchemeTraits& traits(Scheme s) {
+    for (const SchemeTraits& t : schemes())
+        if (t.scheme == s) return t;
+    throw std::logic_error("a scheme without traits");
+}
+
+const SchemeTraits* find_scheme(const std::string& name) {
+    for (const SchemeTraits& t : schemes())
+        if (name == t.name) return &t;
+    return nullptr;
+}
+
+IntegrationParams refined(const IntegrationParams& p) {
+    const SchemeTraits& t = traits(p.scheme);
+    IntegrationParams r = p;
+    r.dt_s *= t.refine_dt;
+    r.rtol *= t.refine_rtol;
+    return r;
+}
+
+AdaptiveOptions adaptive_options(const IntegrationParams& p) {
+    AdaptiveOptions o;
+    o.rtol = p.rtol;
+    o.max_step_s = p.dt_s;
+    o.initial_step_s = std::min(p.dt_s, 1e-6);
+    o.event_time_tol_s = p.event_time_tol_s;
+    return o;
+}
+
+}  // namespace hxtube
