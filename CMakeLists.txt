@@ -35,9 +35,16 @@ add_library(hxtube_engine STATIC ${ENGINE_SOURCES})
 target_include_directories(hxtube_engine PUBLIC engine/include)
 target_link_libraries(hxtube_engine PUBLIC Eigen3::Eigen)
 
-# The default sweep is compiled in, so there is one source for it.
-file(READ configs/fig7.json HXTUBE_DEFAULT_SWEEP_JSON)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS configs/fig7.json io/embedded.hpp.in)
+# The shipped configs are compiled in (the built-in sweep, the benchmarks' paper cases), so there
+# is one source for each.
+file(GLOB HXTUBE_CONFIG_FILES CONFIGURE_DEPENDS configs/*.json)
+set(HXTUBE_EMBEDDED_CONFIGS "")
+foreach(f ${HXTUBE_CONFIG_FILES})
+  get_filename_component(name ${f} NAME)
+  file(READ ${f} text)
+  string(APPEND HXTUBE_EMBEDDED_CONFIGS "    {\"${name}\", R\"hxtube_embed(${text})hxtube_embed\"},\n")
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HXTUBE_CONFIG_FILES} io/embedded.hpp.in)
 configure_file(io/embedded.hpp.in ${CMAKE_BINARY_DIR}/generated/embedded.hpp @ONLY)
 
 # Configuration, HDF5 files, sweeps: everything around the kernel. An object library, so that
@@ -49,9 +56,15 @@ target_link_libraries(hxtube_io PUBLIC hxtube_engine nlohmann_json::nlohmann_jso
                       ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX MPI::MPI_CXX PkgConfig::MUPARSER)
 target_compile_definitions(hxtube_io PUBLIC HXTUBE_VERSION="${PROJECT_VERSION}")
 
+# Benchmarks (timings, not pass/fail): outside the engine, used by the CLI only.
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+add_library(hxtube_bench STATIC ${BENCH_SOURCES})
+target_include_directories(hxtube_bench PUBLIC bench)
+target_link_libraries(hxtube_bench PUBLIC hxtube_io)
+
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(hxtube ${CLI_SOURCES})
-target_link_libraries(hxtube PRIVATE hxtube_io CLI11::CLI11)
+target_link_libraries(hxtube PRIVATE hxtube_io hxtube_bench CLI11::CLI11)
 
 enable_testing()
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)

@@ -1,4 +1,4 @@
-// `hxtube bench kernel [CONFIG] [--json]`: kernel speed on Case 1 (or CONFIG).
+// `hxtube bench kernel|fe|skips|work-precision`: the benchmarks (bench/), timings not pass/fail.
 #include <fmt/format.h>
 #include <iostream>
 #include <algorithm>
@@ -6,18 +6,23 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "hxtube/kernel_benchmark.hpp"
-#include "hxtube/skip_benchmark.hpp"
-#include "hxtube/work_precision.hpp"
+#include "kernel_benchmark.hpp"
+#include "skip_benchmark.hpp"
+#include "work_precision.hpp"
 #include "config_reader.hpp"
 #include "run_config.hpp"
+#include "shipped_configs.hpp"
 
 namespace hxtube {
 
-void register_bench(CLI::App& app) {
-    CLI::App* bench = app.add_subcommand("bench", "Benchmarks (timings, not pass/fail)");
-    bench->require_subcommand(1);
-    struct Args { std::string config; bool json = false; int repeats = 5; };
+namespace {
+
+struct Args { std::string config; bool json = false; int repeats = 5; };
+
+nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+// Kernel speed on Case 1 (or CONFIG).
+void register_bench_kernel(CLI::App* bench) {
     auto args = std::make_shared<Args>();
     CLI::App* kernel = bench->add_subcommand("kernel", "ns per force evaluation and steps per second");
     kernel->add_option("config", args->config, "run configuration (default: the paper's Case 1)")
@@ -26,7 +31,7 @@ void register_bench(CLI::App& app) {
         ->check(CLI::Range(1, 1000));
     kernel->add_flag("--json", args->json, "print one JSON object");
     add_command(kernel, [args] {
-        const RunSpec spec = args->config.empty() ? paper_case1() : parse_run_config(read_json_file(args->config)).spec;
+        const RunSpec spec = args->config.empty() ? shipped_run("case1.json") : parse_run_config(read_json_file(args->config)).spec;
         const KernelTiming k = benchmark_kernel(spec, args->repeats);
         if (args->json) {
             nlohmann::json j{{"ns_per_force_evaluation", k.ns_per_force_evaluation},
@@ -42,8 +47,10 @@ void register_bench(CLI::App& app) {
         }
         return 0;
     });
+}
 
-    // Cost per step of the finite-element tube against its number of modes, beside the 2-DOF.
+// Cost per step of the finite-element tube against its number of modes, beside the 2-DOF.
+void register_bench_fe(CLI::App* bench) {
     auto fe = std::make_shared<Args>();
     fe->config = "configs/case3.json";
     CLI::App* fes = bench->add_subcommand("fe", "ns per step of the finite-element tube against the number of modes");
@@ -66,7 +73,7 @@ void register_bench(CLI::App& app) {
             }
             return best / static_cast<double>(steps) * 1e9;
         };
-        RunSpec two = paper_case1();
+        RunSpec two = shipped_run("case1.json");
         two.integration = spec.integration;
         two.keep_history = false;
         const double ref = ns_per_step(two);
@@ -88,8 +95,10 @@ void register_bench(CLI::App& app) {
                        r["ns_per_step"].get<double>() / ref);
         return 0;
     });
+}
 
-    // Each skip's speed-up and its effect on the results.
+// Each skip's speed-up and its effect on the results.
+void register_bench_skips(CLI::App* bench) {
     struct SkipArgs { bool json = false; int repeats = 5; bool quick = false; };
     auto sk = std::make_shared<SkipArgs>();
     CLI::App* sks = bench->add_subcommand("skips", "speed-up and effect of each piece of work a run leaves out");
@@ -114,8 +123,103 @@ void register_bench(CLI::App& app) {
                        m.effect_measure);
         return 0;
     });
+}
 
-    // Work against precision for every scheme on Case 1, Case 2 and one frequency point.
+// Case 1, Case 2 and one stepped-sine point of Fig. 7 (0.6 N), each as the shipped config has it.
+std::vector<WorkPrecisionCase> work_precision_cases(bool quick, int repeats) {
+    FrequencyResponseOptions fo;
+    fo.f_start_Hz = 80;
+    fo.f_stop_Hz = 88;
+    fo.num = quick ? 5 : 9;
+    fo.refine_levels = 1;
+    // The stepped sine's amplitudes settle to 1e-6 here (1e-3 by default), so that what is
+    // compared is the integration, not where each run happened to call a frequency steady.
+    fo.steady_rtol = 1e-6;
+    WorkPrecisionGrid transient, frequency;
+    transient.dts = quick ? std::vector<double>{8e-6, 4e-6} : std::vector<double>{8e-6, 4e-6, 2e-6, 1e-6, 5e-7, 2.5e-7, 1.25e-7};
+    transient.rtols = quick ? std::vector<double>{1e-4, 1e-6} : std::vector<double>{1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9};
+    // The stepped sine is smooth: larger steps, and a reference at a looser tolerance (each
+    // halving of rtol there costs seconds of CPU per response).
+    frequency.dts = quick ? std::vector<double>{1.6e-5} : std::vector<double>{1.6e-5, 8e-6, 4e-6, 2e-6};
+    frequency.rtols = quick ? std::vector<double>{1e-4} : std::vector<double>{1e-4, 1e-5, 1e-6, 1e-7};
+    frequency.adaptive_max_step_s = 1e-4;
+    frequency.reference_rtol = quick ? 1e-7 : 1e-9;
+    return {work_precision_transient("case1", shipped_run("case1.json"), transient, repeats),
+            work_precision_transient("case2", shipped_run("case2.json"), transient, repeats),
+            work_precision_frequency("frequency_response_0.6N", shipped_run("fig7.json"), fo, frequency, repeats)};
+}
+
+// CPU time of each scheme at 1e-4 relative error in Case 1's peak normal force and wear work
+// rate (null when its curve does not reach 1e-4 within the steps measured), the paper's
+// scheme's time over the best one's, and every point.
+nlohmann::json work_precision_json(const std::vector<WorkPrecisionCase>& cases) {
+    const std::string paper_scheme = std::string(traits(Scheme::rk4_lagged).name) + " (paper)";
+    nlohmann::json at = nlohmann::json::object();
+    double paper = NAN, best = NAN, paper_wear = NAN, best_wear = NAN;
+    for (const std::string scheme : {paper_scheme, std::string(traits(Scheme::rk4_added_mass).name),
+                                     std::string(traits(Scheme::dopri5_events).name)}) {
+        const double fn = cpu_at_error(cases[0], scheme, &WorkPrecisionPoint::peak_normal, 1e-4);
+        const double wear = cpu_at_error(cases[0], scheme, &WorkPrecisionPoint::wear, 1e-4);
+        at[scheme] = {{"peak_normal", num(fn)}, {"wear", num(wear)}};
+        if (scheme == paper_scheme) { paper = fn; paper_wear = wear; }
+        if (std::isfinite(fn) && !(fn >= best)) best = fn;
+        if (std::isfinite(wear) && !(wear >= best_wear)) best_wear = wear;
+    }
+    // When the paper's scheme does not reach 1e-4, its finest (slowest) point bounds the
+    // speed-up from below, if that point is still above 1e-4.
+    auto lower_bound = [&](double WorkPrecisionPoint::*error, double best_cpu) {
+        double cpu = 0, err = 0;
+        for (const WorkPrecisionPoint& p : cases[0].points)
+            if (p.scheme == paper_scheme && p.cpu_s > cpu) { cpu = p.cpu_s; err = p.*error; }
+        return err > 1e-4 ? cpu / best_cpu : NAN;
+    };
+    nlohmann::json out{{"speedup_at_1e-4", num(paper / best)}, {"speedup_at_1e-4_wear", num(paper_wear / best_wear)},
+                       {"speedup_at_1e-4_lower_bound", num(std::isnan(paper) ? lower_bound(&WorkPrecisionPoint::peak_normal, best) : NAN)},
+                       {"speedup_at_1e-4_wear_lower_bound",
+                        num(std::isnan(paper_wear) ? lower_bound(&WorkPrecisionPoint::wear, best_wear) : NAN)},
+                       {"cpu_s_at_1e-4", at}, {"cases", nlohmann::json::array()}};
+    for (const WorkPrecisionCase& c : cases) {
+        nlohmann::json cj{{"name", c.name}, {"reference_dt_s", c.reference_dt_s}, {"reference_rtol", c.reference_rtol},
+                          {"reference_self_change", num(c.reference_self_change)}, {"points", nlohmann::json::array()}};
+        for (const WorkPrecisionPoint& p : c.points)
+            cj["points"].push_back({{"scheme", p.scheme}, {"dt_s", p.dt_s}, {"rtol", num(p.rtol)}, {"cpu_s", p.cpu_s},
+                                    {"force_evaluations", p.force_evaluations},
+                                    {"newton_per_evaluation", p.newton_per_evaluation},
+                                    {"peak_normal", num(p.peak_normal)}, {"peak_tangential", num(p.peak_tangential)},
+                                    {"wear", num(p.wear)}, {"trajectory_l2", num(p.trajectory_l2)},
+                                    {"entry_time_s", num(p.entry_time_s)}, {"exit_time_s", num(p.exit_time_s)},
+                                    {"zeta", num(p.zeta)}, {"resonance", num(p.resonance)}});
+        out["cases"].push_back(cj);
+    }
+    return out;
+}
+
+void print_work_precision(const std::vector<WorkPrecisionCase>& cases, const nlohmann::json& out) {
+    for (const WorkPrecisionCase& c : cases) {
+        fmt::print("{}: reference dopri5_events at rtol {:.3g} (largest step {:.3g} s), which itself moves by {:.2g} "
+                   "when rtol is halved\n", c.name, c.reference_rtol, c.reference_dt_s, c.reference_self_change);
+        const bool freq = c.name.rfind("frequency", 0) == 0;
+        if (freq) fmt::print("  {:<20} {:>9} {:>7} {:>10} {:>10} {:>10}\n", "scheme", "dt_s", "rtol", "cpu_s", "zeta", "f_n");
+        else fmt::print("  {:<20} {:>9} {:>7} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "scheme", "dt_s", "rtol",
+                        "cpu_s", "peak Fn", "peak Ft", "wear", "traj L2", "entry s", "newton/ev");
+        for (const WorkPrecisionPoint& p : c.points) {
+            const std::string rtol = std::isnan(p.rtol) ? "" : fmt::format("{:.0e}", p.rtol);
+            if (freq) fmt::print("  {:<20} {:9.3g} {:>7} {:10.4g} {:10.2e} {:10.2e}\n", p.scheme, p.dt_s, rtol, p.cpu_s,
+                                 p.zeta, p.resonance);
+            else fmt::print("  {:<20} {:9.3g} {:>7} {:10.4g} {:10.2e} {:10.2e} {:10.2e} {:10.2e} {:10.2e} {:10.2f}\n",
+                            p.scheme, p.dt_s, rtol, p.cpu_s, p.peak_normal, p.peak_tangential, p.wear, p.trajectory_l2,
+                            p.entry_time_s, p.newton_per_evaluation);
+        }
+    }
+    for (const auto& [scheme, v] : out["cpu_s_at_1e-4"].items())
+        fmt::print("{:<20} CPU at 1e-4 in Case 1: peak Fn {} s, wear {} s\n", scheme, v["peak_normal"].dump(), v["wear"].dump());
+    fmt::print("speedup_at_1e-4 (Case 1, paper scheme / best): peak Fn {}, wear {}; lower bounds where the paper's "
+               "scheme does not reach 1e-4: {}, {}\n", out["speedup_at_1e-4"].dump(), out["speedup_at_1e-4_wear"].dump(),
+               out["speedup_at_1e-4_lower_bound"].dump(), out["speedup_at_1e-4_wear_lower_bound"].dump());
+}
+
+// Work against precision for every scheme on Case 1, Case 2 and one frequency point.
+void register_bench_work_precision(CLI::App* bench) {
     struct WpArgs { bool json = false; int repeats = 5; bool quick = false; };
     auto wp = std::make_shared<WpArgs>();
     CLI::App* wps = bench->add_subcommand("work-precision", "error against CPU time for each scheme and step");
@@ -123,101 +227,23 @@ void register_bench(CLI::App& app) {
     wps->add_flag("--json", wp->json, "print one JSON object");
     wps->add_flag("--quick", wp->quick, "fewer steps and a narrower frequency band (a smoke run)");
     add_command(wps, [wp] {
-        const RunSpec c1 = paper_case1();
-        RunSpec c2;
-        c2.initial << 0.1e-3, 0.0, 0.0, 0.1;
-        c2.excitation.harmonics = {Harmonic{0, 10.0, 90.0}, Harmonic{1, 20.0, 26.0}};
-        c2.integration.duration_s = 0.024;
-        RunSpec fr;
-        fr.excitation.harmonics = {Harmonic{1, 0.6, 85.0}};
-        FrequencyResponseOptions fo;
-        fo.f_start_Hz = 80;
-        fo.f_stop_Hz = 88;
-        fo.num = wp->quick ? 5 : 9;
-        fo.refine_levels = 1;
-        // The stepped sine's amplitudes settle to 1e-6 here (1e-3 by default), so that what is
-        // compared is the integration, not where each run happened to call a frequency steady.
-        fo.steady_rtol = 1e-6;
-        WorkPrecisionGrid transient, frequency;
-        transient.dts = wp->quick ? std::vector<double>{8e-6, 4e-6}
-                                  : std::vector<double>{8e-6, 4e-6, 2e-6, 1e-6, 5e-7, 2.5e-7, 1.25e-7};
-        transient.rtols = wp->quick ? std::vector<double>{1e-4, 1e-6} : std::vector<double>{1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9};
-        // The stepped sine is smooth: larger steps, and a reference at a looser tolerance (each
-        // halving of rtol there costs seconds of CPU per response).
-        frequency.dts = wp->quick ? std::vector<double>{1.6e-5} : std::vector<double>{1.6e-5, 8e-6, 4e-6, 2e-6};
-        frequency.rtols = wp->quick ? std::vector<double>{1e-4} : std::vector<double>{1e-4, 1e-5, 1e-6, 1e-7};
-        frequency.adaptive_max_step_s = 1e-4;
-        frequency.reference_rtol = wp->quick ? 1e-7 : 1e-9;
-        std::vector<WorkPrecisionCase> cases{work_precision_transient("case1", c1, transient, wp->repeats),
-                                             work_precision_transient("case2", c2, transient, wp->repeats),
-                                             work_precision_frequency("frequency_response_0.6N", fr, fo, frequency, wp->repeats)};
-        auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
-        // CPU time of each scheme at 1e-4 relative error in Case 1's peak normal force and wear
-        // work rate (null when its curve does not reach 1e-4 within the steps measured), and
-        // the paper's scheme's time over the best one's.
-        nlohmann::json at = nlohmann::json::object();
-        double paper = NAN, best = NAN, paper_wear = NAN, best_wear = NAN;
-        for (const char* scheme : {"rk4_lagged (paper)", "rk4_added_mass", "dopri5_events"}) {
-            const double fn = cpu_at_error(cases[0], scheme, &WorkPrecisionPoint::peak_normal, 1e-4);
-            const double wear = cpu_at_error(cases[0], scheme, &WorkPrecisionPoint::wear, 1e-4);
-            at[scheme] = {{"peak_normal", num(fn)}, {"wear", num(wear)}};
-            if (std::string(scheme) == "rk4_lagged (paper)") { paper = fn; paper_wear = wear; }
-            if (std::isfinite(fn) && !(fn >= best)) best = fn;
-            if (std::isfinite(wear) && !(wear >= best_wear)) best_wear = wear;
-        }
-        // When the paper's scheme does not reach 1e-4, its finest (slowest) point bounds the
-        // speed-up from below, if that point is still above 1e-4.
-        auto lower_bound = [&](double WorkPrecisionPoint::*error, double best_cpu) {
-            double cpu = 0, err = 0;
-            for (const WorkPrecisionPoint& p : cases[0].points)
-                if (p.scheme == "rk4_lagged (paper)" && p.cpu_s > cpu) { cpu = p.cpu_s; err = p.*error; }
-            return err > 1e-4 ? cpu / best_cpu : NAN;
-        };
-        nlohmann::json out{{"speedup_at_1e-4", num(paper / best)}, {"speedup_at_1e-4_wear", num(paper_wear / best_wear)},
-                           {"speedup_at_1e-4_lower_bound", num(std::isnan(paper) ? lower_bound(&WorkPrecisionPoint::peak_normal, best) : NAN)},
-                           {"speedup_at_1e-4_wear_lower_bound",
-                            num(std::isnan(paper_wear) ? lower_bound(&WorkPrecisionPoint::wear, best_wear) : NAN)},
-                           {"cpu_s_at_1e-4", at}, {"cases", nlohmann::json::array()}};
-        for (const WorkPrecisionCase& c : cases) {
-            nlohmann::json cj{{"name", c.name}, {"reference_dt_s", c.reference_dt_s}, {"reference_rtol", c.reference_rtol},
-                              {"reference_self_change", num(c.reference_self_change)}, {"points", nlohmann::json::array()}};
-            for (const WorkPrecisionPoint& p : c.points)
-                cj["points"].push_back({{"scheme", p.scheme}, {"dt_s", p.dt_s}, {"rtol", num(p.rtol)}, {"cpu_s", p.cpu_s},
-                                        {"force_evaluations", p.force_evaluations},
-                                        {"newton_per_evaluation", p.newton_per_evaluation},
-                                        {"peak_normal", num(p.peak_normal)}, {"peak_tangential", num(p.peak_tangential)},
-                                        {"wear", num(p.wear)}, {"trajectory_l2", num(p.trajectory_l2)},
-                                        {"entry_time_s", num(p.entry_time_s)}, {"exit_time_s", num(p.exit_time_s)},
-                                        {"zeta", num(p.zeta)}, {"resonance", num(p.resonance)}});
-            out["cases"].push_back(cj);
-        }
-        if (wp->json) {
-            std::cout << out.dump() << '\n';
-            return 0;
-        }
-        for (const WorkPrecisionCase& c : cases) {
-            fmt::print("{}: reference dopri5_events at rtol {:.3g} (largest step {:.3g} s), which itself moves by {:.2g} "
-                       "when rtol is halved\n", c.name, c.reference_rtol, c.reference_dt_s, c.reference_self_change);
-            const bool freq = c.name.rfind("frequency", 0) == 0;
-            if (freq) fmt::print("  {:<20} {:>9} {:>7} {:>10} {:>10} {:>10}\n", "scheme", "dt_s", "rtol", "cpu_s", "zeta", "f_n");
-            else fmt::print("  {:<20} {:>9} {:>7} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "scheme", "dt_s", "rtol",
-                            "cpu_s", "peak Fn", "peak Ft", "wear", "traj L2", "entry s", "newton/ev");
-            for (const WorkPrecisionPoint& p : c.points) {
-                const std::string rtol = std::isnan(p.rtol) ? "" : fmt::format("{:.0e}", p.rtol);
-                if (freq) fmt::print("  {:<20} {:9.3g} {:>7} {:10.4g} {:10.2e} {:10.2e}\n", p.scheme, p.dt_s, rtol, p.cpu_s,
-                                     p.zeta, p.resonance);
-                else fmt::print("  {:<20} {:9.3g} {:>7} {:10.4g} {:10.2e} {:10.2e} {:10.2e} {:10.2e} {:10.2e} {:10.2f}\n",
-                                p.scheme, p.dt_s, rtol, p.cpu_s, p.peak_normal, p.peak_tangential, p.wear, p.trajectory_l2,
-                                p.entry_time_s, p.newton_per_evaluation);
-            }
-        }
-        for (const auto& [scheme, v] : at.items())
-            fmt::print("{:<20} CPU at 1e-4 in Case 1: peak Fn {} s, wear {} s\n", scheme, v["peak_normal"].dump(), v["wear"].dump());
-        fmt::print("speedup_at_1e-4 (Case 1, paper scheme / best): peak Fn {}, wear {}; lower bounds where the paper's "
-                   "scheme does not reach 1e-4: {}, {}\n", out["speedup_at_1e-4"].dump(), out["speedup_at_1e-4_wear"].dump(),
-                   out["speedup_at_1e-4_lower_bound"].dump(), out["speedup_at_1e-4_wear_lower_bound"].dump());
+        const std::vector<WorkPrecisionCase> cases = work_precision_cases(wp->quick, wp->repeats);
+        const nlohmann::json out = work_precision_json(cases);
+        if (wp->json) std::cout << out.dump() << '\n';
+        else print_work_precision(cases, out);
         return 0;
     });
+}
+
+}  // namespace
+
+void register_bench(CLI::App& app) {
+    CLI::App* bench = app.add_subcommand("bench", "Benchmarks (timings, not pass/fail)");
+    bench->require_subcommand(1);
+    register_bench_kernel(bench);
+    register_bench_fe(bench);
+    register_bench_skips(bench);
+    register_bench_work_precision(bench);
 }
 
 }  // namespace hxtube

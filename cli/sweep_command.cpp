@@ -8,7 +8,7 @@
 
 #include "commands.hpp"
 #include "config_reader.hpp"
-#include "embedded.hpp"
+#include "shipped_configs.hpp"
 #include "sweep_runner.hpp"
 
 namespace hxtube {
@@ -22,7 +22,7 @@ struct SweepArgs {
 
 // The sweep config, with each fragment merged into its base.
 SweepPlan load_plan(const std::string& config, const std::vector<std::string>& merges) {
-    nlohmann::json doc = config.empty() ? parse_json_text(embedded::default_sweep, "the built-in sweep") : read_json_file(config);
+    nlohmann::json doc = config.empty() ? shipped_config("fig7.json") : read_json_file(config);
     if (!merges.empty() && doc.contains("base_config"))
         throw ConfigError("/base_config", "config error at /base_config: --merge needs an inline \"base\"");
     for (const std::string& m : merges) merge_fragment(doc["base"], m);

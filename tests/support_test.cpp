@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "hxtube/single_run.hpp"
-#include "hxtube/skip_benchmark.hpp"
 #include "test_support.hpp"
 
 using namespace hxtube;
@@ -178,7 +177,7 @@ TEST_CASE("skipping the wall Newton without a film changes the forces by under 1
     RunSpec without = with;
     without.skips.dry_wall_balance = false;
     const RunResult a = run_single(with), b = run_single(without);
-    CHECK(max_normal_force_change(a, b) < 1e-6);
+    CHECK(a.history->max_change(*b.history, "Fn") < 1e-6);
     CHECK(a.metrics.contact_count == b.metrics.contact_count);
     CHECK(a.metrics.contact_count > 0);
 }

@@ -5,13 +5,6 @@
 
 namespace hxtube {
 
-RunSpec paper_case1() {
-    RunSpec s;
-    s.initial << 0.17e-3, 0.0, 0.0, 0.34;
-    s.integration.duration_s = 0.02;
-    return s;
-}
-
 Support make_support(const RunSpec& spec) {
     const SchemeTraits& t = traits(spec.integration.scheme);
     return Support(spec.support, spec.fluid, spec.film, t.inertia, spec.skips, t.wall_rate);

@@ -2,7 +2,10 @@
 // reserved up front so the step loop does not allocate.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <limits>
 #include <cstdint>
 #include <stdexcept>
 #include <string_view>
@@ -48,6 +51,16 @@ public:
 
     const std::vector<double>& column(std::size_t i) const { return data_[i]; }
     std::size_t size() const { return data_[0].size(); }
+
+    // The largest difference of one column between two histories, sample by sample (infinite
+    // when they differ in length): how far two runs of one problem drift apart.
+    double max_change(const History& other, std::string_view name) const {
+        const std::vector<double>&x = column(index(name)), &y = other.column(index(name));
+        if (x.size() != y.size()) return std::numeric_limits<double>::infinity();
+        double d = 0;
+        for (std::size_t i = 0; i < x.size(); ++i) d = std::max(d, std::abs(x[i] - y[i]));
+        return d;
+    }
 
 private:
     std::int64_t every_, count_ = 0;

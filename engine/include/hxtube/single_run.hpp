@@ -47,10 +47,6 @@ struct RunResult {
     bool ok() const { return integration.status == StepStatus::ok; }
 };
 
-// The paper's Case 1 (Section 5: a free orbit from e = 0.17 mm at 0.34 m/s, 20 ms), as
-// configs/case1.json has it.
-RunSpec paper_case1();
-
 Support make_support(const RunSpec& spec);
 Tube2Dof make_tube_2dof(const RunSpec& spec);
 Tube6Dof make_tube_6dof(const RunSpec& spec);

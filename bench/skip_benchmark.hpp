@@ -17,9 +17,4 @@ struct SkipMeasurement {
 
 std::vector<SkipMeasurement> benchmark_skips(int repeats, bool quick);
 
-struct RunResult;
-// The largest difference of the normal force between two runs' histories, sample by sample
-// (infinite when they differ in length).
-double max_normal_force_change(const RunResult& a, const RunResult& b);
-
 }  // namespace hxtube

@@ -1,4 +1,4 @@
-#include "hxtube/skip_benchmark.hpp"
+#include "skip_benchmark.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,8 @@
 
 #include "hxtube/frequency_response.hpp"
 #include "hxtube/single_run.hpp"
-#include "hxtube/stopwatch.hpp"
+#include "shipped_configs.hpp"
+#include "stopwatch.hpp"
 
 namespace hxtube {
 
@@ -24,18 +25,9 @@ void time_both(SkipMeasurement& m, int repeats, const std::function<void()>& wit
 
 }  // namespace
 
-double max_normal_force_change(const RunResult& a, const RunResult& b) {
-    constexpr std::size_t Fn = History::index("Fn");
-    const std::vector<double>&x = a.history->column(Fn), &y = b.history->column(Fn);
-    if (x.size() != y.size()) return std::numeric_limits<double>::infinity();
-    double d = 0;
-    for (std::size_t i = 0; i < x.size(); ++i) d = std::max(d, std::abs(x[i] - y[i]));
-    return d;
-}
-
 std::vector<SkipMeasurement> benchmark_skips(int repeats, bool quick) {
     std::vector<SkipMeasurement> out;
-    RunSpec base = paper_case1();
+    RunSpec base = shipped_run("case1.json");
     base.history_every = 1;
     if (quick) base.integration.duration_s = 0.005;
     {
@@ -45,7 +37,7 @@ std::vector<SkipMeasurement> benchmark_skips(int repeats, bool quick) {
         RunSpec without = with;
         without.skips.dry_wall_balance = false;
         SkipMeasurement m{"no wall Newton without a film", "case1, dry_circular", 0, 0, 0, ""};
-        m.effect = max_normal_force_change(run_single(with), run_single(without));
+        m.effect = run_single(with).history->max_change(*run_single(without).history, "Fn");
         m.effect_measure = "max |change of Fn| over every step, N";
         with.keep_history = without.keep_history = false;
         time_both(m, repeats, [&] { run_single(with); }, [&] { run_single(without); });
@@ -66,8 +58,7 @@ std::vector<SkipMeasurement> benchmark_skips(int repeats, bool quick) {
         // One Fig. 7 point: stop each frequency at its detected steady state, or always run the
         // cycle limit (steady_rtol = 0 never detects one).
         SkipMeasurement m{"frequency points stop at a detected steady state", "frequency response, 0.6 N, 80-88 Hz", 0, 0, 0, ""};
-        RunSpec fr;
-        fr.excitation.harmonics = {Harmonic{1, 0.6, 85.0}};
+        RunSpec fr = shipped_run("fig7.json");
         fr.integration.dt_s = 4e-6;
         FrequencyResponseOptions with;
         with.f_start_Hz = 80;

@@ -1,9 +1,9 @@
-#include "hxtube/work_precision.hpp"
+#include "work_precision.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "hxtube/stopwatch.hpp"
+#include "stopwatch.hpp"
 
 namespace hxtube {
 

@@ -1,10 +1,10 @@
-#include "hxtube/kernel_benchmark.hpp"
+#include "kernel_benchmark.hpp"
 
 #include <algorithm>
 #include <limits>
 #include <vector>
 
-#include "hxtube/stopwatch.hpp"
+#include "stopwatch.hpp"
 
 namespace hxtube {
 
