@@ -1,6 +1,7 @@
 #include "run_output.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include "h5.hpp"
 #include "metric_columns.hpp"
@@ -85,7 +86,7 @@ void write_run_file(const std::string& path, const RunConfig& cfg, const RunResu
         const Modes& m = *r.modes;
         std::vector<double> f, plane;
         for (int i = 0; i < m.omega_rad_per_s.size(); ++i) {
-            f.push_back(m.omega_rad_per_s[i] / (2 * 3.141592653589793));
+            f.push_back(m.omega_rad_per_s[i] / (2 * std::numbers::pi));
             plane.push_back(m.plane[static_cast<std::size_t>(i)]);
         }
         h5::write_column(g.get(), "frequency", f, "Hz");

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "h5.hpp"
+#include "hxtube/invariant.hpp"
 
 namespace hxtube {
 
@@ -57,11 +58,9 @@ void write_table(hid_t parent, const std::string& name, const std::vector<Column
     for (std::size_t r = 0; r < rows.size(); ++r) {
         unsigned char* rec = buf.data() + r * size;
         const json& row = *rows[r];
-        if (row.is_array() && row.size() != cols.size())
-            throw std::logic_error(fmt::format("a row of /{} has {} cells for {} columns", name, row.size(), cols.size()));
+        HXTUBE_INVARIANT(!row.is_array() || row.size() == cols.size(), "a table row has a cell per column: /" + name);
         for (std::size_t i = 0; i < cols.size(); ++i) {
-            if (row.is_object() && !row.contains(cols[i].name))
-                throw std::logic_error(fmt::format("a row of /{} has no column {}", name, cols[i].name));
+            HXTUBE_INVARIANT(!row.is_object() || row.contains(cols[i].name), "a row of /" + name + " has " + cols[i].name);
             put(rec + offset[i], cols[i], row.is_array() ? row[i] : row[cols[i].name]);
         }
     }

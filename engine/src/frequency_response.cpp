@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 
+#include "hxtube/numerics.hpp"
+
 namespace hxtube {
 
 namespace {
@@ -24,7 +26,7 @@ Settled settle(const RunSpec& base, const FrequencyResponseOptions& o, double f,
     const Tube2Dof sys = make_tube_2dof(spec);
     // A whole number of steps per cycle, no coarser than the configured step.
     const double period = 1.0 / f;
-    const auto per_cycle = static_cast<std::int64_t>(std::ceil(period / spec.integration.dt_s - 1e-9));
+    const auto per_cycle = static_cast<std::int64_t>(std::ceil(period / spec.integration.dt_s - numerics::kStepsPerCycleSlack));
     const double dt = period / static_cast<double>(per_cycle);
     restart(sys, tr, 0.0, dt);
     // Each block to its end time: fixed steps of dt, or the adaptive scheme with dt_s its largest.
@@ -133,8 +135,8 @@ FrequencyResponse frequency_response(const RunSpec& base, const FrequencyRespons
             const double a = c[i].frequency_Hz, b = c[i + 1].frequency_Hz;
             auto holds = [&](double x) { return !std::isnan(x) && x >= a && x <= b; };
             const bool near_peak = holds(fr.resonant_frequency_Hz) ||
-                                   std::abs(a - fr.resonant_frequency_Hz) < 1e-12 ||
-                                   std::abs(b - fr.resonant_frequency_Hz) < 1e-12;
+                                   std::abs(a - fr.resonant_frequency_Hz) < numerics::kSameFrequency_Hz ||
+                                   std::abs(b - fr.resonant_frequency_Hz) < numerics::kSameFrequency_Hz;
             if (near_peak || holds(fr.half_power_low_Hz) || holds(fr.half_power_high_Hz)) add.push_back(0.5 * (a + b));
         }
         for (double f : add)

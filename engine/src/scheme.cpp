@@ -1,7 +1,8 @@
 #include "hxtube/scheme.hpp"
 
 #include <algorithm>
-#include <stdexcept>
+
+#include "hxtube/invariant.hpp"
 
 namespace hxtube {
 
@@ -24,7 +25,8 @@ const std::vector<SchemeTraits>& schemes() {
 const SchemeTraits& traits(Scheme s) {
     for (const SchemeTraits& t : schemes())
         if (t.scheme == s) return t;
-    throw std::logic_error("a scheme without traits");
+    HXTUBE_INVARIANT(false, "every scheme has traits");
+    return schemes().front();
 }
 
 const SchemeTraits* find_scheme(const std::string& name) {

@@ -6,14 +6,9 @@
 #include <numbers>
 
 #include "hxtube/contact.hpp"
+#include "hxtube/numerics.hpp"
 
 namespace hxtube {
-
-namespace {
-// The effective eccentricity is kept within 1 - kClosure of the wall: the film force is finite
-// there (gamma ~ 1.4e-6) and the residual has long since changed sign.
-constexpr double kClosure = 1e-12;
-}  // namespace
 
 Support::Support(const SupportParams& s, const FluidParams& f, const FilmParams& film,
                  InertiaScheme scheme, SupportSkips skips, WallRate wall_rate)
@@ -28,8 +23,8 @@ Support::Support(const SupportParams& s, const FluidParams& f, const FilmParams&
       solve_wall_(has_film_ || !skips.dry_wall_balance), wall_rate_(wall_rate),
       bar_normal_(std::cos(s.bar_normal_deg * std::numbers::pi / 180.0),
                   std::sin(s.bar_normal_deg * std::numbers::pi / 180.0)) {
-    // The wall balance to 1e-9 N: far below any force of interest, far above rounding of K Xw.
-    newton_.residual_tol = 1e-9;
+    newton_.residual_tol = numerics::kWallResidualTol_N;
+    newton_.max_iterations = numerics::kWallMaxIterations;
 }
 
 FilmForce Support::film(double e, double vn, double vt) const {
@@ -44,7 +39,7 @@ namespace {
 // cannot move (no mobility: the 2-DOF tube's axis, a held DOF) needs none.
 Eigen::Vector2d holding_force(const Eigen::Matrix2d& B, const Eigen::Vector2d& A) {
     const bool circ = B(0, 0) > 0, axial = B(1, 1) > 0;
-    if (circ && axial && B.determinant() > 1e-12 * B(0, 0) * B(1, 1)) return -(B.inverse() * A);
+    if (circ && axial && B.determinant() > numerics::kSingularMobility * B(0, 0) * B(1, 1)) return -(B.inverse() * A);
     Eigen::Vector2d w = Eigen::Vector2d::Zero();
     if (circ) w[0] = -A[0] / B(0, 0);
     if (axial) w[1] = -A[1] / B(1, 1);
@@ -103,31 +98,38 @@ Support::Friction Support::friction(const Eigen::Vector2d& n, const Eigen::Vecto
     return {phi0 + phi.dot(w) + w[0], w[1], G.bottomRows<4>() * w, fr.stick};
 }
 
-SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v,
-                              const TubeResponse& r, const SupportMemory& mem, double h) const {
-    SupportEval out;
+// The evaluation in named steps: the kinematics at the support, the film's wall balance of
+// eq. (9) with its local error, the zone and the forces of the zone, the force law's mode.
+Support::Kinematics Support::kinematics(const Eigen::Vector2d& x, const Eigen::Vector2d& v, const TubeResponse& r) const {
+    Kinematics k;
     // n: from the support's centre toward the wall the tube is nearer to; e: the distance along it.
-    double e;
-    Eigen::Vector2d n;
     if (s_.geometry == SupportGeometry::flat_bar) {
         const double d = x.dot(bar_normal_);
-        e = std::abs(d);
-        n = d >= 0 ? bar_normal_ : Eigen::Vector2d(-bar_normal_);
+        k.e = std::abs(d);
+        k.n = d >= 0 ? bar_normal_ : Eigen::Vector2d(-bar_normal_);
     } else {
-        e = x.norm();
+        k.e = x.norm();
         // At e = 0 the film is isotropic (eq. 18), so any normal is right.
-        n = e > 0 ? Eigen::Vector2d(x / e) : Eigen::Vector2d(1, 0);
+        k.n = k.e > 0 ? Eigen::Vector2d(x / k.e) : Eigen::Vector2d(1, 0);
     }
-    const Eigen::Vector2d t(-n.y(), n.x());
-    const double vn = v.dot(n), vt = v.dot(t);
+    k.t = Eigen::Vector2d(-k.n.y(), k.n.x());
+    k.vn = v.dot(k.n);
+    k.vt = v.dot(k.t);
     // The surface's velocity at the contact point: circumferential (with the spin about X) and
     // axial (with the rocking about Y and Z).
-    Eigen::Vector2d slip(vt, 0.0);
+    k.slip = Eigen::Vector2d(k.vt, 0.0);
     if (r.extra) {
         const Eigen::Vector4d& u = r.extra->v;
         const double rt = s_.tube_radius();
-        slip += Eigen::Vector2d(rt * u[1], u[0] + rt * (u[2] * n.y() - u[3] * n.x()));
+        k.slip += Eigen::Vector2d(rt * u[1], u[0] + rt * (u[2] * k.n.y() - u[3] * k.n.x()));
     }
+    return k;
+}
+
+Support::FilmBalance Support::film_balance(const Kinematics& k, const TubeResponse& r, const SupportMemory& mem,
+                                           double h) const {
+    const Eigen::Vector2d &n = k.n, &t = k.t;
+    const double e = k.e, vn = k.vn, vt = k.vt;
     const double a0n = r.a_free.dot(n), a0t = r.a_free.dot(t);
     const double Cnn = n.dot(r.mobility * n), Cnt = n.dot(r.mobility * t);
     const double Ctn = t.dot(r.mobility * n), Ctt = t.dot(r.mobility * t);
@@ -135,14 +137,14 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
     const double aln = mem.a_lag.dot(n), alt = mem.a_lag.dot(t);
     const double Cr = s_.clearance_m, K = s_.K_N_per_m, beta = s_.beta_s_per_m;
 
-    // Fluid zone: normal and tangential film forces for a trial wall deflection, the wall rates
-    // by backward differences from the accepted memory (the paper's section 4.1).
-    struct Trial { double Fn, Ft, Xw_dot; };
+    // Normal and tangential film forces for a trial wall deflection, the wall rates by backward
+    // differences from the accepted memory (the paper's section 4.1), or BDF2.
     const double ratio = mem.step_before > 0 ? h / mem.step_before : 0.0;
-    const bool bdf2 = wall_rate_ == WallRate::bdf2 && h > 0 && ratio > 0 && ratio <= kBdf2MaxRatio;
-    auto fluid_trial = [&](double Xw) -> Trial {
+    FilmBalance out;
+    out.bdf2 = wall_rate_ == WallRate::bdf2 && h > 0 && ratio > 0 && ratio <= numerics::kBdf2MaxRatio;
+    auto fluid_trial = [&](double Xw) -> FilmTrial {
         double Xw_dot, Xw_ddot;
-        if (bdf2) {
+        if (out.bdf2) {
             // BDF2 on the wall's deflection and on its rate, as a first-order system (X, X'):
             // the slope at the end of the quadratic through the last two accepted values and
             // this one, for each.
@@ -177,76 +179,95 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
 
     // Without a film nothing deflects the wall: the balance K Xw (1 + 1.5 beta Xw') = 0 has the
     // root Xw = 0, which the iteration would find to 1e-9 N / K.
-    WallSolve ws{0.0, 0, true};
-    Trial film_balance{0.0, 0.0, 0.0};
+    out.solve = WallSolve{0.0, 0, true};
+    out.forces = FilmTrial{0.0, 0.0, 0.0};
     if (solve_wall_) {
-        Trial last{};
+        FilmTrial last{};
         double last_Xw = std::numeric_limits<double>::quiet_NaN();
         auto residual = [&](double Xw) {
             last = fluid_trial(Xw);
             last_Xw = Xw;
             return K * Xw + 1.5 * beta * K * std::abs(Xw) * last.Xw_dot + last.Fn;
         };
-        const double lo = e - Cr * (1.0 - kClosure), hi = e + Cr * (1.0 - kClosure);
+        const double lo = e - Cr * (1.0 - numerics::kClosure), hi = e + Cr * (1.0 - numerics::kClosure);
         double guess = h > 0 ? mem.Xw_film + mem.Xw_film_dot * h : mem.Xw_film;
         if (!(guess > lo && guess < hi)) guess = e;  // effective centre at the hole centre
-        ws = solve_wall_deflection(residual, guess, lo, hi, newton_);
-        film_balance = last_Xw == ws.Xw ? last : fluid_trial(ws.Xw);
+        out.solve = solve_wall_deflection(residual, guess, lo, hi, newton_);
+        out.forces = last_Xw == out.solve.Xw ? last : fluid_trial(out.solve.Xw);
     }
-    out.newton_iterations = ws.iterations;
-    out.ok = ws.converged;
+    if (solve_wall_ && h > 0) out.local_error = wall_local_error(out.solve.Xw, mem, h, out.bdf2);
+    return out;
+}
 
-    const double hs = hs_, hr = hr_;
-    const double Xw_contact = e - Cr + hr + hs;  // eq. (14)
-    out.e = e; out.vn = vn; out.vt = vt;
-    out.v_slip = slip.norm();
-    out.Xw_film = ws.Xw; out.Xw_film_dot = film_balance.Xw_dot;
-    out.memory_Xw_film = mem.Xw_film; out.memory_age = h;
-    out.memory_Xw_film_dot = mem.Xw_film_dot;
-    if (solve_wall_ && h > 0) {
-        // Milne's device: the corrector against the explicit predictor of the same order, from
-        // the memory. Backward Euler: X - (X0 + h X0') = h^2 X'', twice its error. BDF2: against
-        // the quadratic through X0, X0' and X(-h_before), X - P = h^3 X'''/9 at a constant
-        // step, half its error of 2/9 h^3 X'''.
-        double predicted = mem.Xw_film + h * mem.Xw_film_dot, factor = 0.5;
-        if (bdf2) {
-            const double hb = mem.step_before;
-            const double c = (mem.Xw_film_before - mem.Xw_film + mem.Xw_film_dot * hb) / (hb * hb);
-            predicted += c * h * h;
-            factor = 2.0;
-        }
-        out.Xw_film_error = factor * std::abs(ws.Xw - predicted);
+// Milne's device: the corrector against the explicit predictor of the same order, from the
+// memory. Backward Euler: X - (X0 + h X0') = h^2 X'', twice its error. BDF2: against the
+// quadratic through X0, X0' and X(-h_before), X - P = h^3 X'''/9 at a constant step, half its
+// error of 2/9 h^3 X'''.
+double Support::wall_local_error(double Xw, const SupportMemory& mem, double h, bool bdf2) {
+    double predicted = mem.Xw_film + h * mem.Xw_film_dot, factor = 0.5;
+    if (bdf2) {
+        const double hb = mem.step_before;
+        const double c = (mem.Xw_film_before - mem.Xw_film + mem.Xw_film_dot * hb) / (hb * hb);
+        predicted += c * h * h;
+        factor = 2.0;
     }
-    out.hx = Cr - e + ws.Xw;
-    // The asperities engage when they would push the wall further than the film does, i.e. when
-    // the film balance's thickness hx falls to hr + hs; contact ends when the film again holds
-    // the wall clear. At either crossing both deflections are equal, so K Xw is continuous.
-    if (Xw_contact < ws.Xw) {
+    return factor * std::abs(Xw - predicted);
+}
+
+// The asperities engage when they would push the wall further than the film does, i.e. when
+// the film balance's thickness hx falls to hr + hs; contact ends when the film again holds the
+// wall clear. At either crossing both deflections are equal, so K Xw is continuous.
+void Support::zone_forces(SupportEval& out, const Kinematics& k, const FilmBalance& fb, const TubeResponse& r,
+                          const SupportMemory& mem) const {
+    const double Cr = s_.clearance_m, K = s_.K_N_per_m, beta = s_.beta_s_per_m;
+    const double Xw_contact = k.e - Cr + hr_ + hs_;  // eq. (14)
+    if (Xw_contact < fb.solve.Xw) {
         out.zone = Zone::fluid;
-        out.Xw = ws.Xw; out.Xw_dot = film_balance.Xw_dot;
-        out.Fn = film_balance.Fn; out.Ft = film_balance.Ft;
+        out.Xw = fb.solve.Xw; out.Xw_dot = fb.forces.Xw_dot;
+        out.Fn = fb.forces.Fn; out.Ft = fb.forces.Ft;
         out.mu_k = mem.mu_k;
-    } else {
-        const double gap = s_.contact_zone_gap == ContactZoneGap::film ? out.hx : Cr - e;
-        out.zone = gap <= hs ? Zone::full_contact : Zone::transition;
-        out.Xw = Xw_contact; out.Xw_dot = vn;
-        out.Fn = out.Fn_contact = hunt_crossley(K, beta, Xw_contact, vn);
-        out.blend = roughness_blend(gap, hs, hr);
-        out.mu_k = mem.in_contact ? mem.mu_k : impact_angle_friction(s_.friction, vn, out.v_slip);
-        // With the wall riding on the asperities the film thickness stays hr + hs and its
-        // squeeze rate is zero; only the tangential film force remains.
-        const bool frozen = s_.contact_tangential_film == ContactTangentialFilm::paper_frozen &&
-                            out.zone == Zone::full_contact;
-        const FilmForce F = has_film_ ? film(frozen ? Cr - hs : Cr - hr - hs, 0.0, vt) : FilmForce{};
-        const Friction fr = friction(n, t, slip, r, F, out.Fn, alt, out.mu_k, out.blend);
-        out.Ft = fr.Ft; out.Fa = fr.Fa; out.F_extra = fr.F_extra; out.stick = fr.stick;
+        return;
     }
-    out.F = out.Fn * n + out.Ft * t;
+    const double gap = s_.contact_zone_gap == ContactZoneGap::film ? out.hx : Cr - k.e;
+    out.zone = gap <= hs_ ? Zone::full_contact : Zone::transition;
+    out.Xw = Xw_contact; out.Xw_dot = k.vn;
+    out.Fn = out.Fn_contact = hunt_crossley(K, beta, Xw_contact, k.vn);
+    out.blend = roughness_blend(gap, hs_, hr_);
+    out.mu_k = mem.in_contact ? mem.mu_k : impact_angle_friction(s_.friction, k.vn, out.v_slip);
+    // With the wall riding on the asperities the film thickness stays hr + hs and its squeeze
+    // rate is zero; only the tangential film force remains.
+    const bool frozen = s_.contact_tangential_film == ContactTangentialFilm::paper_frozen && out.zone == Zone::full_contact;
+    const FilmForce F = has_film_ ? film(frozen ? Cr - hs_ : Cr - hr_ - hs_, 0.0, k.vt) : FilmForce{};
+    const Friction fr = friction(k.n, k.t, k.slip, r, F, out.Fn, mem.a_lag.dot(k.t), out.mu_k, out.blend);
+    out.Ft = fr.Ft; out.Fa = fr.Fa; out.F_extra = fr.F_extra; out.stick = fr.stick;
+}
+
+// Where the force law switches (Support::mode).
+unsigned Support::mode_of(const SupportEval& out) const {
     const bool contact = out.zone != Zone::fluid;
     const bool band = contact && out.v_slip < s_.friction.stick_velocity_m_per_s;
     const bool capped = !contact && out.Fn >= max_suction_;
     const bool compressive = contact && out.Fn_contact < 0;
-    out.mode = (contact ? 1u : 0u) | (band ? 2u : 0u) | (capped ? 4u : 0u) | (compressive ? 8u : 0u);
+    return (contact ? 1u : 0u) | (band ? 2u : 0u) | (capped ? 4u : 0u) | (compressive ? 8u : 0u);
+}
+
+SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v,
+                              const TubeResponse& r, const SupportMemory& mem, double h) const {
+    const Kinematics k = kinematics(x, v, r);
+    const FilmBalance fb = film_balance(k, r, mem, h);
+    SupportEval out;
+    out.newton_iterations = fb.solve.iterations;
+    out.ok = fb.solve.converged;
+    out.e = k.e; out.vn = k.vn; out.vt = k.vt;
+    out.v_slip = k.slip.norm();
+    out.Xw_film = fb.solve.Xw; out.Xw_film_dot = fb.forces.Xw_dot;
+    out.memory_Xw_film = mem.Xw_film; out.memory_age = h;
+    out.memory_Xw_film_dot = mem.Xw_film_dot;
+    out.Xw_film_error = fb.local_error;
+    out.hx = s_.clearance_m - k.e + fb.solve.Xw;
+    zone_forces(out, k, fb, r, mem);
+    out.F = out.Fn * k.n + out.Ft * k.t;
+    out.mode = mode_of(out);
     return out;
 }
 

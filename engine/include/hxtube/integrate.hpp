@@ -8,6 +8,8 @@
 #include <limits>
 
 #include "hxtube/dopri5.hpp"
+#include "hxtube/invariant.hpp"
+#include "hxtube/numerics.hpp"
 #include "hxtube/rk4.hpp"
 #include "hxtube/step_control.hpp"
 
@@ -36,17 +38,6 @@ struct IntegrateResult {
     std::int64_t evaluations = 0;  // force evaluations
 };
 
-// Numerical constants of the time loops, with their origin.
-// The end of an interval is reached when within this relative distance (rounding of t).
-inline constexpr double kEndTimeRelTol = 1e-12;
-// The shortest free step: a millionth of the event tolerance, or 64 ulp of t, the larger.
-inline constexpr double kShortestStepOfEventTol = 1e-6;
-inline constexpr double kShortestStepUlps = 64;
-// A step whose evaluation failed (no wall balance, non-finite state) is retried at a quarter:
-// the failure says nothing about the error, so the controller has no estimate to go by.
-inline constexpr double kFailedStepShrink = 0.25;
-// start_trajectory evaluates the start twice.
-inline constexpr std::int64_t kStartEvaluations = 2;
 
 // Re-evaluates the trajectory's state under `sys` at time t, e.g. at the start or after the
 // excitation changed. The wall balance is solved as if the memory had been accepted `h0` earlier
@@ -105,7 +96,7 @@ IntegrateResult advance(const System& sys, const Stepper& stepper, Trajectory<Sy
 template <class System, class Stepper>
 class FixedStepIntegrator {
 public:
-    explicit FixedStepIntegrator(double dt) : dt_(dt) {}
+    explicit FixedStepIntegrator(double dt) : dt_(dt) { HXTUBE_INVARIANT(dt > 0, "a fixed step must be positive"); }
     template <class Observer>
     IntegrateResult advance_to(const System& sys, Trajectory<System>& tr, double t1, Observer&& observe) {
         const auto n = static_cast<std::int64_t>(std::llround((t1 - tr.t) / dt_));
@@ -160,7 +151,9 @@ public:
     using Trial = StepTrial<System>;
 
     AdaptiveIntegrator(const System& sys, const AdaptiveOptions& o)
-        : o_(o), h_(o.initial_step_s), scale_(sys.typical_scale()) {}
+        : o_(o), h_(o.initial_step_s), scale_(sys.typical_scale()) {
+        HXTUBE_INVARIANT(o.max_step_s > 0 && o.initial_step_s > 0 && o.rtol > 0, "adaptive options must be positive");
+    }
 
     const AdaptiveCounters& counters() const { return n_; }
     std::int64_t evaluations() const { return n_.evaluations; }
@@ -190,7 +183,7 @@ public:
             observe(Sample<State, typename System::Evaluation>{tr.t, h, tr.x, tr.ev});
         };
         int rejections = 0;
-        const double end_tol = kEndTimeRelTol * std::max(1.0, std::abs(t1));
+        const double end_tol = numerics::kEndTimeRelTol * std::max(1.0, std::abs(t1));
         const double max_steps = o_.max_steps_factor * ((t1 - tr.t) / o_.max_step_s + 1);
         while (t1 - tr.t > end_tol) {
             if (static_cast<double>(res.steps) > max_steps) {
@@ -215,7 +208,7 @@ public:
                     res.status = failed ? failure_of(s) : StepStatus::step_limit;
                     break;
                 }
-                h_ = failed ? kFailedStepShrink * h : std::min(0.9 * h, controller_.next(h, err));
+                h_ = failed ? numerics::kFailedStepShrink * h : std::min(0.9 * h, controller_.next(h, err));
                 controller_.rejected();
                 continue;
             }
@@ -230,7 +223,7 @@ public:
                 Trial cross = try_step(hc);
                 for (int k = 0; !good(cross) && k < o_.max_rejections; ++k) {
                     ++n_.rejected;
-                    hc *= kFailedStepShrink;
+                    hc *= numerics::kFailedStepShrink;
                     cross = try_step(hc);
                 }
                 if (!good(cross)) {
@@ -254,8 +247,8 @@ private:
     // A step that time can barely resolve would be accepted with rates divided by ~0: a force
     // law the controller cannot get past is a failure, not a stall.
     double shortest_step(double t) const {
-        return std::max(kShortestStepOfEventTol * o_.event_time_tol_s,
-                        kShortestStepUlps * std::numeric_limits<double>::epsilon() * std::abs(t));
+        return std::max(numerics::kShortestStepOfEventTol * o_.event_time_tol_s,
+                        numerics::kShortestStepUlps * std::numeric_limits<double>::epsilon() * std::abs(t));
     }
     // Why a failed trial failed (a finite state whose error norm is not finite counts as the
     // wall balance's failure, as before the norm was separate).
@@ -279,7 +272,7 @@ IntegrateResult integrate(const System& sys, Integrator& integrator, const typen
     Trajectory<System> tr = start_trajectory(sys, x0, t0);
     observe(Sample<typename System::State, typename System::Evaluation>{t0, 0.0, tr.x, tr.ev});
     IntegrateResult res = integrator.advance_to(sys, tr, t1, observe);
-    res.evaluations += kStartEvaluations;
+    res.evaluations += numerics::kStartEvaluations;
     return res;
 }
 

@@ -41,9 +41,8 @@ struct SupportSkips {
 // backward differences over the time since the last one (the paper's section 4.1; first
 // order), or the variable-step BDF2 formula on the deflection and on its rate (second order,
 // A-stable, for the adaptive scheme), falling back to the first where there is no earlier
-// point or the step ratio exceeds kBdf2MaxRatio (BDF2 loses zero-stability beyond 1 + sqrt 2).
+// point or the step ratio exceeds numerics::kBdf2MaxRatio.
 enum class WallRate { backward_difference, bdf2 };
-inline constexpr double kBdf2MaxRatio = 2.0;
 
 // The fluid inertia either enters exactly (solved with the tube's response) or, as in the
 // paper's eq. (20), from the previous step's acceleration.
@@ -122,6 +121,29 @@ public:
     unsigned mode(const SupportEval& ev) const { return ev.mode; }
 
 private:
+    // The tube's motion at the support: normal n (toward the nearer wall), tangent t, distance e
+    // along n, normal and tangential speeds, and the slip velocity at the contact point
+    // (circumferential, axial).
+    struct Kinematics {
+        Eigen::Vector2d n, t, slip;
+        double e = 0, vn = 0, vt = 0;
+    };
+    struct FilmTrial { double Fn, Ft, Xw_dot; };
+    // The film's wall balance of eq. (9): the deflection found, the film forces there, and the
+    // deflection's local error over the step.
+    struct FilmBalance {
+        WallSolve solve;
+        FilmTrial forces;
+        double local_error = 0;
+        bool bdf2 = false;
+    };
+    Kinematics kinematics(const Eigen::Vector2d& x, const Eigen::Vector2d& v, const TubeResponse& r) const;
+    FilmBalance film_balance(const Kinematics& k, const TubeResponse& r, const SupportMemory& mem, double h) const;
+    static double wall_local_error(double Xw, const SupportMemory& mem, double h, bool bdf2);
+    // The zone (fluid, transition, full contact) and its normal, tangential and friction forces.
+    void zone_forces(SupportEval& out, const Kinematics& k, const FilmBalance& fb, const TubeResponse& r,
+                     const SupportMemory& mem) const;
+    unsigned mode_of(const SupportEval& out) const;
     FilmForce film(double e, double vn, double vt) const;
     struct Friction { double Ft, Fa; Eigen::Vector4d F_extra; bool stick; };
     Friction friction(const Eigen::Vector2d& n, const Eigen::Vector2d& t, const Eigen::Vector2d& v,

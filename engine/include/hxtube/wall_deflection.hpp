@@ -11,6 +11,8 @@
 #include <cmath>
 #include <limits>
 
+#include "hxtube/numerics.hpp"
+
 namespace hxtube {
 
 struct WallSolve {
@@ -20,8 +22,8 @@ struct WallSolve {
 };
 
 struct WallSolverOptions {
-    double residual_tol = 1e-9;  // |R| in residual units (N for the wall balance)
-    int max_iterations = 200;
+    double residual_tol = numerics::kWallResidualTol_N;  // |R| in residual units (N for the wall balance)
+    int max_iterations = numerics::kWallMaxIterations;
 };
 
 // R must be negative toward lo and positive toward hi (true at both singular ends: the film
@@ -32,7 +34,7 @@ WallSolve solve_wall_deflection(Residual&& R, double guess, double lo, double hi
     double a = lo, b = hi;
     double x = guess, fx = R(x);
     // First slope by a forward difference scaled to the distance from the nearer singular end.
-    double xp = x + 1e-7 * std::fmin(x - lo, hi - x), fp = R(xp);
+    double xp = x + numerics::kWallSlopeStep * std::fmin(x - lo, hi - x), fp = R(xp);
     double step_before = b - a;
     WallSolve out;
     for (out.iterations = 1; out.iterations <= opt.max_iterations; ++out.iterations) {
@@ -40,7 +42,7 @@ WallSolve solve_wall_deflection(Residual&& R, double guess, double lo, double hi
         if (std::abs(fx) <= opt.residual_tol) { out.converged = true; break; }
         if (fx < 0) a = x; else b = x;
         // Nothing representable is left between the bracket ends.
-        if (b - a <= 4.0 * std::numeric_limits<double>::epsilon() * std::fmax(std::abs(a), std::abs(b))) {
+        if (b - a <= numerics::kWallBracketUlps * std::numeric_limits<double>::epsilon() * std::fmax(std::abs(a), std::abs(b))) {
             out.converged = true;
             break;
         }
@@ -55,7 +57,7 @@ WallSolve solve_wall_deflection(Residual&& R, double guess, double lo, double hi
     // the physical range, which must not pass as one. Converging onto the closing end (lo) is a
     // result: the film cannot keep the wall off, its thickness goes to zero and the asperities
     // take over.
-    if (out.converged && !(x < hi - 1e-9 * (hi - lo))) out.converged = false;
+    if (out.converged && !(x < hi - numerics::kWallFarEndFraction * (hi - lo))) out.converged = false;
     return out;
 }
 

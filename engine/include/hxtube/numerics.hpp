@@ -1,0 +1,50 @@
+// The engine's numerical constants in one place, each with why it has its value. Physical
+// parameters are not here (they are configuration, docs/CONFIG.md); these are the tolerances,
+// guards and ratios of the algorithms.
+#pragma once
+
+#include <cstdint>
+
+namespace hxtube::numerics {
+
+// --- Wall balance, eq. (9) (support.cpp, wall_deflection.hpp) ---
+// The effective eccentricity is kept within 1 - kClosure of the wall: the film force is finite
+// there (gamma ~ 1.4e-6) and the residual has long since changed sign.
+inline constexpr double kClosure = 1e-12;
+// The wall balance to 1e-9 N: far below any force of interest, far above rounding of K Xw.
+inline constexpr double kWallResidualTol_N = 1e-9;
+inline constexpr int kWallMaxIterations = 200;
+// The first Newton slope by a forward difference of this fraction of the distance to the
+// nearer singular end.
+inline constexpr double kWallSlopeStep = 1e-7;
+// A bracket narrower than this many ulp holds nothing representable but its ends.
+inline constexpr double kWallBracketUlps = 4.0;
+// A root within this fraction of the range from its far end is the end itself: no root.
+inline constexpr double kWallFarEndFraction = 1e-9;
+// BDF2 wall rates only up to this step ratio (zero-stability is lost beyond 1 + sqrt 2).
+inline constexpr double kBdf2MaxRatio = 2.0;
+
+// --- Friction (support.cpp) ---
+// The 2x2 slip mobility is solved as a whole unless it is this near singular (relative to its
+// diagonal), when each direction is held on its own.
+inline constexpr double kSingularMobility = 1e-12;
+
+// --- Time loops (integrate.hpp) ---
+// The end of an interval is reached when within this relative distance (rounding of t).
+inline constexpr double kEndTimeRelTol = 1e-12;
+// The shortest free step: a millionth of the event tolerance, or 64 ulp of t, the larger.
+inline constexpr double kShortestStepOfEventTol = 1e-6;
+inline constexpr double kShortestStepUlps = 64;
+// A step whose evaluation failed (no wall balance, non-finite state) is retried at a quarter:
+// the failure says nothing about the error, so the controller has no estimate to go by.
+inline constexpr double kFailedStepShrink = 0.25;
+// start_trajectory evaluates the start twice.
+inline constexpr std::int64_t kStartEvaluations = 2;
+
+// --- Stepped sine (frequency_response.cpp) ---
+// Steps per cycle round up unless the period is within this fraction of a whole number of dt.
+inline constexpr double kStepsPerCycleSlack = 1e-9;
+// Frequencies this close (Hz) are the same grid point.
+inline constexpr double kSameFrequency_Hz = 1e-12;
+
+}  // namespace hxtube::numerics
