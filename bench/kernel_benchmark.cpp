@@ -8,7 +8,16 @@
 
 namespace hxtube {
 
+RunSpec fixed_rk4(RunSpec spec) {
+    if (traits(spec.integration.scheme).adaptive) {
+        spec.integration.scheme = Scheme::rk4_added_mass;
+        spec.integration.dt_s = traits(Scheme::rk4_added_mass).default_dt_s;
+    }
+    return spec;
+}
+
 KernelTiming benchmark_kernel(RunSpec spec, int repeats) {
+    spec = fixed_rk4(spec);
     spec.keep_history = false;
     KernelTiming out;
     out.repeats = repeats;

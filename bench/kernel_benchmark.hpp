@@ -14,7 +14,12 @@ struct KernelTiming {
     int repeats = 0;
 };
 
-// Minimum over `repeats` timings of each measurement on `spec` (history off).
+// Minimum over `repeats` timings of each measurement on `spec` (history off), on fixed RK4
+// steps (fixed_rk4).
 KernelTiming benchmark_kernel(RunSpec spec, int repeats);
+
+// The run on rk4_added_mass: as given if it is on a fixed-step scheme already, else at that
+// scheme's default step. The per-step costs are measured on fixed steps, whose count is known.
+RunSpec fixed_rk4(RunSpec spec);
 
 }  // namespace hxtube

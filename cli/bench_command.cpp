@@ -58,7 +58,7 @@ void register_bench_fe(CLI::App* bench) {
     fes->add_option("--repeats", fe->repeats, "timings per measurement; the minimum is reported")->check(CLI::Range(1, 1000));
     fes->add_flag("--json", fe->json, "print one JSON object");
     add_command(fes, [fe] {
-        RunSpec spec = parse_run_config(read_json_file(fe->config)).spec;
+        RunSpec spec = fixed_rk4(parse_run_config(read_json_file(fe->config)).spec);
         if (!spec.fe) throw ConfigError("/tube/model", "config error at /tube/model: bench fe needs \"fe\"");
         spec.keep_history = false;
         // Long enough that building the modes (an 80-DOF eigensolve) does not count.
@@ -73,7 +73,7 @@ void register_bench_fe(CLI::App* bench) {
             }
             return best / static_cast<double>(steps) * 1e9;
         };
-        RunSpec two = shipped_run("case1.json");
+        RunSpec two = fixed_rk4(shipped_run("case1.json"));
         two.integration = spec.integration;
         two.keep_history = false;
         const double ref = ns_per_step(two);

@@ -253,7 +253,8 @@ RunConfig parse_run_config(const nlohmann::json& doc) {
     s.integration.scheme = find_scheme(integ.choice("scheme", traits(s.integration.scheme).name, names))->scheme;
     const bool adaptive = traits(s.integration.scheme).adaptive;
     s.integration.duration_s = integ.number("duration_s", "s", s.integration.duration_s, positive());
-    s.integration.dt_s = integ.number("dt_s", "s", s.integration.dt_s, {0.0, s.integration.duration_s, true, false});
+    s.integration.dt_s = integ.number("dt_s", "s", traits(s.integration.scheme).default_dt_s,
+                                      {0.0, s.integration.duration_s, true, false});
     // The adaptive scheme's keys exist only for it, so that the resolved config runs again as is.
     if (adaptive) {
         s.integration.rtol = integ.number("rtol", "1", s.integration.rtol, closed(1e-14, 1e-1));

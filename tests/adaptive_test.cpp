@@ -64,7 +64,9 @@ TEST_CASE("dopri5_events config: its keys only with it") {
         return std::string("(none)");
     };
     CHECK(path({{"integration", {{"scheme", "dopri5_events"}, {"rtol", 1e-9}, {"dt_s", 1e-5}}}}) == "(none)");
-    CHECK(path({{"integration", {{"rtol", 1e-9}}}}) == "/integration/rtol");
+    CHECK(path({{"integration", {{"rtol", 1e-9}}}}) == "(none)");  // the default scheme is adaptive
+    CHECK(path({{"integration", {{"scheme", "rk4_added_mass"}, {"rtol", 1e-9}}}}) == "/integration/rtol");
+    CHECK(path({{"integration", {{"scheme", "rk4_lagged"}, {"event_time_tol_s", 1e-9}}}}) == "/integration/event_time_tol_s");
     CHECK(path({{"tube", {{"model", "fe"}}}, {"supports", {{{"node", 10}}}}, {"integration", {{"scheme", "dopri5_events"}}}}) ==
           "(none)");
 }

@@ -55,7 +55,10 @@ TEST_CASE("the model ratio is a time mean: the adaptive scheme's uneven steps gi
     a.integration.scheme = Scheme::dopri5_events;
     a.integration.dt_s = 1e-5;
     a.integration.rtol = 1e-8;
-    const ModelRatio fixed = model_ratio(diametral(1.0), {}), adaptive = model_ratio(a, {});
+    RunSpec f = diametral(1.0);
+    f.integration.scheme = Scheme::rk4_added_mass;
+    f.integration.dt_s = 1e-6;
+    const ModelRatio fixed = model_ratio(f, {}), adaptive = model_ratio(a, {});
     REQUIRE(adaptive.status == StepStatus::ok);
     CHECK(adaptive.steps < fixed.steps);
     CHECK(adaptive.mean == doctest::Approx(fixed.mean).epsilon(1e-3));

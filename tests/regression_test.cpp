@@ -1,7 +1,9 @@
 // Every shipped config against tables recorded before a refactor (tests/data/regression/): the
 // fixed-step schemes must give them bit for bit. The cases run through the command line, so the
 // test holds whatever moves inside. Sweeps are cut to a few points and short settings so the
-// whole file costs seconds; a case pins its fixed-step scheme so that the default may change.
+// whole file costs seconds; a case pins its fixed-step scheme so that the default may change,
+// and the same cases on the default (adaptive) scheme must agree within the fixed-step tables'
+// own error.
 //
 // Record again (only when a change of the numbers is intended and explained in its commit):
 //   HXTUBE_RECORD_REGRESSION=1 build/hxtube_tests --source-file=*regression_test.cpp
@@ -96,6 +98,7 @@ struct Case {
     std::string name;
     std::string config;  // under configs/
     bool sweep;
+    double dt_s = 1e-6;  // the fixed step the tables were recorded with
 };
 
 const Case kCases[] = {
@@ -103,16 +106,19 @@ const Case kCases[] = {
     {"case2", "case2.json", false},         {"case3", "case3.json", false},
     {"avb_span", "avb_span.json", false},   {"fig6", "fig6.json", true},
     {"fig7", "fig7.json", true},            {"fig10", "fig10.json", true},
-    {"fmod_sensitivity", "fmod_sensitivity.json", true}, {"multispan", "multispan.json", true},
+    {"fmod_sensitivity", "fmod_sensitivity.json", true}, {"multispan", "multispan.json", true, 2e-6},
     {"tiny_points", "bench/tiny_points.json", true},
 };
 
 // The shipped config cut to a few seconds: runs shortened, each axis to its ends, the stepped
 // sine to a coarse grid, and the fixed-step scheme named.
-json reduced(const Case& c) {
+json reduced(const Case& c, bool fixed_steps = true) {
     json doc = read_json_file(test::source_path("configs/" + c.config));
     json& run = c.sweep ? doc["base"] : doc;
-    run["integration"]["scheme"] = "rk4_added_mass";
+    if (fixed_steps) {
+        run["integration"]["scheme"] = "rk4_added_mass";
+        if (!run["integration"].contains("dt_s")) run["integration"]["dt_s"] = c.dt_s;
+    }
     if (c.name == "avb_span") run["integration"]["duration_s"] = 0.01;
     if (c.name == "multispan") {
         run["integration"]["duration_s"] = 0.06;
@@ -138,8 +144,8 @@ json reduced(const Case& c) {
     return doc;
 }
 
-json run_case(const Case& c) {
-    const json doc = reduced(c);
+json run_case(const Case& c, bool fixed_steps = true) {
+    const json doc = reduced(c, fixed_steps);
     const fs::path cfg = scratch(c.name + ".json"), out = scratch(c.name + ".h5");
     std::ofstream(cfg) << doc.dump(2);
     fs::remove(out);
@@ -196,5 +202,49 @@ TEST_CASE("every shipped config gives the tables recorded before the refactor, b
             continue;
         }
         check_recorded(now, read_json_file(recorded_path(c)), c.name);
+    }
+}
+
+// The metrics each transient-like case is compared on when it runs on the default scheme, and
+// how far apart the two may be, relative to the metric's largest value in the case. The
+// recorded tables are 1 us RK4, first order here: measured, its own error is up to 0.9 % in
+// the peak forces (Case 2's peak Ft), and 4 % in the model ratio at L/D = 2 (RK4 at 2, 1, 0.5,
+// 0.25, 0.125 us gives 2.890, 2.810, 2.760, 2.721, 2.710; dopri5_events at rtol 1e-6 to 1e-10
+// gives 2.700 to 2.702), so the tolerance is RK4's error, not the adaptive scheme's.
+struct Compared {
+    const char* metric;
+    double tolerance;
+};
+const Compared kCompared[] = {{"max_normal_force_N", 0.01},        {"max_tangential_force_N", 0.015},
+                              {"wear_work_rate_W", 0.01},          {"contact_time_fraction", 0.01},
+                              {"normal_force_at_roughness_entry_N", 0.01}, {"model_ratio_mean", 0.06},
+                              {"model_ratio_force_weighted", 0.06}};
+
+TEST_CASE("configs that now run on dopri5_events agree with the recorded fixed-step tables within tolerance") {
+    for (const Case& c : kCases) {
+        // The stepped sine stays on fixed steps; tiny_points is a scheduler benchmark whose
+        // 0.2 ms runs have nothing but a film force of millinewtons, where 1 us RK4 is 30x off.
+        if (c.name == "fig6" || c.name == "fig7" || c.name == "tiny_points") continue;
+        CAPTURE(c.name);
+        const json now = run_case(c, false);
+        const json then = read_json_file(recorded_path(c));
+        const json& a = c.sweep ? now["points"] : now["summary"];
+        const json& b = c.sweep ? then["points"] : then["summary"];
+        CHECK(a.value("contact_count", json()) == b.value("contact_count", json()));
+        for (const Compared& m : kCompared) {
+            if (!b.contains(m.metric)) continue;
+            CAPTURE(m.metric);
+            const json va = c.sweep ? a[m.metric] : json::array({a[m.metric]});
+            const json vb = c.sweep ? b[m.metric] : json::array({b[m.metric]});
+            REQUIRE(va.size() == vb.size());
+            double scale = 0;
+            for (const json& x : vb)
+                if (x.is_number()) scale = std::max(scale, std::abs(x.get<double>()));
+            for (std::size_t i = 0; i < vb.size(); ++i) {
+                CAPTURE(i);
+                REQUIRE(va[i].is_number() == vb[i].is_number());
+                if (vb[i].is_number()) CHECK(std::abs(va[i].get<double>() - vb[i].get<double>()) <= m.tolerance * scale);
+            }
+        }
     }
 }

@@ -34,8 +34,7 @@ Trace trace(const RunSpec& spec) {
         tr.E.push_back(0.5 * m * s.x.template tail<2>().squaredNorm() + 0.5 * k * s.x.template head<2>().squaredNorm() +
                        0.5 * K * Xc * Xc);
     };
-    const IntegrateResult res = integrate_const(sys, Rk4<Tube2Dof>{}, spec.initial, 0.0,
-                                                spec.integration.duration_s, spec.integration.dt_s, obs);
+    const IntegrateResult res = integrate_run(sys, spec.initial, spec.integration, obs);
     REQUIRE(res.status == StepStatus::ok);
     return tr;
 }

@@ -247,13 +247,14 @@ TEST_CASE("kill -9 mid-sweep leaves a readable file; --resume computes only the 
 
 TEST_CASE("a point that fails numerically is recorded with its reason and the sweep goes on") {
     // A set from the randomised stress test whose wall balance has no root in the physical
-    // range (a 52 um clearance, a film 800 times as viscous as water), beside a sound one.
+    // range on 1 us RK4 steps (a 52 um clearance, a film 800 times as viscous as water), beside
+    // a sound one. (The adaptive scheme gets through it by shortening its steps.)
     json j = json::parse(R"({"base": {"support": {"clearance_m": 5.23781e-05, "K_N_per_m": 204819, "beta_s_per_m": 1.136,
         "length_over_diameter": 1.864, "friction": {"mu0": 0.5231}}, "fluid": {"density_kg_per_m3": 16.0301},
         "initial": {"y_m": 3.7605793e-05, "z_m": -6.2846913e-06, "vy_m_per_s": -0.115141, "vz_m_per_s": 0.346706},
         "excitation": [{"direction": "y", "amplitude_N": 115.989, "frequency_Hz": 64.3223, "phase_rad": 4.15587},
                        {"direction": "z", "amplitude_N": 58.3363, "frequency_Hz": 130.304, "phase_rad": 1.18748}],
-        "integration": {"dt_s": 1e-06, "duration_s": 0.001}},
+        "integration": {"scheme": "rk4_added_mass", "dt_s": 1e-06, "duration_s": 0.001}},
       "axes": [{"path": "/fluid/viscosity_Pa_s", "values": [0.001, 0.805246]}],
       "analyses": {"transient": {}}})");
     const std::string cfg = write_config("fail.json", j), out = scratch("fail.h5").string();

@@ -7,16 +7,18 @@
 namespace hxtube {
 
 const std::vector<SchemeTraits>& schemes() {
+    // Default steps: 1 us resolves Case 1's contact for RK4 (w dt = 0.008); 8 us is the adaptive
+    // scheme's largest step in the work-precision measurements (docs/PERFORMANCE.md).
     // The RK4 schemes converge at first order here (backward-differenced wall rates and
     // stepped-over switches, docs/PERFORMANCE.md), so m(dt) errs by about 2 |m(dt) - m(dt/2)|;
     // the adaptive scheme's error is about proportional to rtol: |m(rtol) - m(rtol/10)| / 0.9.
     static const std::vector<SchemeTraits> s{
         {Scheme::rk4_added_mass, "rk4_added_mass", "fixed-step RK4, the film's added mass solved with the tube's response",
-         false, InertiaScheme::exact_added_mass, WallRate::backward_difference, 0.5, 1.0, 2.0},
+         false, 1e-6, InertiaScheme::exact_added_mass, WallRate::backward_difference, 0.5, 1.0, 2.0},
         {Scheme::rk4_lagged, "rk4_lagged", "fixed-step RK4 with the previous step's acceleration, the paper's eq. (20)",
-         false, InertiaScheme::lagged, WallRate::backward_difference, 0.5, 1.0, 2.0},
+         false, 1e-6, InertiaScheme::lagged, WallRate::backward_difference, 0.5, 1.0, 2.0},
         {Scheme::dopri5_events, "dopri5_events",
-         "adaptive Dormand-Prince 5(4) with located events and second-order wall rates", true,
+         "adaptive Dormand-Prince 5(4) with located events and second-order wall rates", true, 8e-6,
          InertiaScheme::exact_added_mass, WallRate::bdf2, 1.0, 0.1, 1.0 / 0.9},
     };
     return s;

@@ -35,7 +35,6 @@ struct TubeSection {
 };
 
 // DOF order per node: 0 x, 1 y, 2 z, 3 rx, 4 ry, 5 rz.
-enum class Dof : int { x = 0, y = 1, z = 2, rx = 3, ry = 4, rz = 5 };
 
 struct NodeConstraint {
     int node = 0;  // 0-based

@@ -18,9 +18,11 @@ enum class Scheme {
     dopri5_events    // adaptive Dormand-Prince 5(4), exact added mass, located events
 };
 
+// The default: the adaptive scheme, the cheapest for a given accuracy in every transient case
+// measured (docs/PERFORMANCE.md, "Work against precision").
 struct IntegrationParams {
-    Scheme scheme = Scheme::rk4_added_mass;
-    double dt_s = 1e-6;          // the step; the largest step of the adaptive scheme
+    Scheme scheme = Scheme::dopri5_events;
+    double dt_s = 8e-6;          // the step; the largest step of the adaptive scheme
     double duration_s = 0.03;
     double rtol = 1e-7;          // adaptive scheme: local error per step, relative
     double event_time_tol_s = 1e-9;
@@ -31,6 +33,7 @@ struct SchemeTraits {
     const char* name;         // as in the config's integration.scheme
     const char* description;
     bool adaptive;            // steps chosen by an error controller (rtol); dt_s its largest step
+    double default_dt_s;      // dt_s when the config does not set it
     InertiaScheme inertia;    // how the support treats the film's added mass
     WallRate wall_rate;       // the wall-rate formula the support uses (its order matches the scheme's)
     // An error estimate runs the point again with dt_s x refine_dt and rtol x refine_rtol; the
