@@ -5,6 +5,8 @@
 #include <numbers>
 #include <fmt/format.h>
 
+#include "hxtube/support_geometry.hpp"
+
 namespace hxtube {
 
 namespace {
@@ -117,13 +119,15 @@ void read_friction(ConfigNode n, FrictionParams& f) {
 }
 
 void read_support(ConfigNode n, SupportParams& s) {
-    const std::string type = n.choice("type", "circular", {"circular", "dry_circular", "flat_bar"});
-    s.geometry = type == "flat_bar" ? SupportGeometry::flat_bar : SupportGeometry::circular;
-    s.wet = type == "circular";
-    if (s.geometry == SupportGeometry::flat_bar)
+    std::vector<std::string> names;
+    for (const SupportType& t : support_types()) names.emplace_back(t.name);
+    const SupportType& type = *find_support_type(n.choice("type", support_types().front().name, names));
+    s.geometry = type.geometry;
+    s.wet = type.wet;
+    if (type.has_bar_normal)
         s.bar_normal_deg = n.number("bar_normal_deg", "deg", s.bar_normal_deg, any_number());
     else if (n.has("bar_normal_deg"))
-        n.fail("bar_normal_deg", "no \"bar_normal_deg\": it is for \"type\": \"flat_bar\"");
+        n.fail("bar_normal_deg", fmt::format("no \"bar_normal_deg\": \"type\": \"{}\" has no bars", type.name));
     s.hole_diameter_m = n.number("hole_diameter_m", "m", s.hole_diameter_m, positive());
     s.clearance_m = n.number("clearance_m", "m", s.clearance_m, positive());
     if (s.clearance_m >= s.R()) n.fail("clearance_m", fmt::format("a clearance below the hole radius {:g} m", s.R()));
@@ -235,13 +239,11 @@ RunConfig parse_run_config(const nlohmann::json& doc) {
     ConfigNode init = root.object("initial");
     s.initial << init.number("y_m", "m", 0.0, any_number()), init.number("z_m", "m", 0.0, any_number()),
         init.number("vy_m_per_s", "m/s", 0.0, any_number()), init.number("vz_m_per_s", "m/s", 0.0, any_number());
-    const bool bars = s.support.geometry == SupportGeometry::flat_bar;
-    const double angle = s.support.bar_normal_deg * std::numbers::pi / 180.0;
-    const double reach = bars ? std::abs(s.initial[0] * std::cos(angle) + s.initial[1] * std::sin(angle))
-                              : s.initial.head<2>().norm();
-    if (reach >= s.support.clearance_m)
-        init.fail("y_m", fmt::format("an initial position inside the clearance ({} < {:g} m)",
-                                     bars ? "distance along the bars' normal" : "|(y, z)|", s.support.clearance_m));
+    const WallGap start = wall_gap(s.support.geometry, bar_normal(s.support), s.initial.head<2>());
+    if (start.e >= s.support.clearance_m)  // named at the coordinate that reaches furthest toward the wall
+        init.fail(std::abs(start.n[1] * s.initial[1]) > std::abs(start.n[0] * s.initial[0]) ? "z_m" : "y_m",
+                  fmt::format("an initial position inside the clearance (distance toward the wall {:g} m < {:g} m)",
+                              start.e, s.support.clearance_m));
     init.finish();
 
     read_excitation(root.objects("excitation"), s);

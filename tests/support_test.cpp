@@ -5,7 +5,10 @@
 #include <numbers>
 #include <vector>
 
+#include "config_reader.hpp"
 #include "hxtube/single_run.hpp"
+#include "hxtube/support_geometry.hpp"
+#include "run_config.hpp"
 #include "test_support.hpp"
 
 using namespace hxtube;
@@ -179,4 +182,27 @@ TEST_CASE("skipping the wall Newton without a film changes the forces by under 1
     CHECK(a.history->max_change(*b.history, "Fn") < 1e-6);
     CHECK(a.metrics.contact_count == b.metrics.contact_count);
     CHECK(a.metrics.contact_count > 0);
+}
+
+TEST_CASE("every support type: the config selects it, and its wall gap is a distance along a unit normal") {
+    for (const SupportType& t : support_types()) {
+        CAPTURE(t.name);
+        nlohmann::json cfg = {{"support", {{"type", t.name}}}};
+        if (t.has_bar_normal) cfg["support"]["bar_normal_deg"] = 30.0;
+        const RunSpec spec = parse_run_config(cfg).spec;
+        CHECK(spec.support.geometry == t.geometry);
+        CHECK(spec.support.wet == t.wet);
+        const Eigen::Vector2d normal = bar_normal(spec.support);
+        for (const Eigen::Vector2d x : {Eigen::Vector2d(1e-4, 0), Eigen::Vector2d(-3e-5, 7e-5), Eigen::Vector2d(2e-5, -9e-5)}) {
+            const WallGap g = wall_gap(t.geometry, normal, x);
+            CHECK(g.n.norm() == doctest::Approx(1.0));
+            CHECK(g.e >= 0);
+            CHECK(g.e == doctest::Approx(x.dot(g.n)));  // the normal points toward the tube
+            // The shape is symmetric about its centre: the opposite position faces the other wall.
+            const WallGap o = wall_gap(t.geometry, normal, -x);
+            CHECK(o.e == doctest::Approx(g.e));
+            CHECK((o.n + g.n).norm() < 1e-12);
+        }
+    }
+    CHECK(find_support_type("square") == nullptr);
 }

@@ -290,7 +290,8 @@ TEST_CASE("query: filters, selects, sorts; bad columns and expressions exit 2") 
 
 TEST_CASE("error estimates: 2 |m(dt) - m(dt/2)| tracks the true error of Case 1's metrics") {
     json j;
-    j["base_config"] = test::source_path("configs/case1.json");
+    j["base"] = read_json_file(test::source_path("configs/case1.json"));
+    j["base"]["integration"]["scheme"] = "rk4_added_mass";  // the first-order estimate is RK4's
     j["axes"] = {{{"path", "/integration/dt_s"}, {"values", {4e-6, 1e-6, 1.25e-7}}}};
     j["analyses"] = {{"transient", {{"error_estimate", true}}}};
     const SweepPlan plan = parse_sweep_config(j, ".");

@@ -6,14 +6,16 @@
 #include <numbers>
 
 #include "hxtube/contact.hpp"
+#include "hxtube/invariant.hpp"
 #include "hxtube/numerics.hpp"
+#include "hxtube/support_geometry.hpp"
 
 namespace hxtube {
 
 Support::Support(const SupportParams& s, const FluidParams& f, const FilmParams& film,
                  InertiaScheme scheme, SupportSkips skips, WallRate wall_rate)
-    // Only a wet drilled hole has a film (the paper computes none for other shapes).
-    : s_(s), fluid_(s.wet && s.geometry == SupportGeometry::circular ? f : FluidParams{0.0, 0.0}),
+    // Only a wet support type has a film (support_types()).
+    : s_(s), fluid_(s.wet ? f : FluidParams{0.0, 0.0}),
       film_(film), geom_{s.R(), s.clearance_m, s.L()}, scheme_(scheme),
       film_scale_(film.model == FilmModel::short_length_modified
                       ? fmod_factor(s.length_over_diameter, film.fmod)
@@ -21,8 +23,8 @@ Support::Support(const SupportParams& s, const FluidParams& f, const FilmParams&
       hs_(s.hs()), hr_(s.hr()), max_suction_(s.max_suction_N()),
       has_film_(fluid_.density_kg_per_m3 > 0 || fluid_.viscosity_Pa_s > 0),
       solve_wall_(has_film_ || !skips.dry_wall_balance), wall_rate_(wall_rate),
-      bar_normal_(std::cos(s.bar_normal_deg * std::numbers::pi / 180.0),
-                  std::sin(s.bar_normal_deg * std::numbers::pi / 180.0)) {
+      bar_normal_(bar_normal(s)) {
+    HXTUBE_INVARIANT(!s.wet || s.geometry == SupportGeometry::circular, "only a drilled hole holds the squeeze film");
     newton_.residual_tol = numerics::kWallResidualTol_N;
     newton_.max_iterations = numerics::kWallMaxIterations;
 }
@@ -103,15 +105,9 @@ Support::Friction Support::friction(const Eigen::Vector2d& n, const Eigen::Vecto
 Support::Kinematics Support::kinematics(const Eigen::Vector2d& x, const Eigen::Vector2d& v, const TubeResponse& r) const {
     Kinematics k;
     // n: from the support's centre toward the wall the tube is nearer to; e: the distance along it.
-    if (s_.geometry == SupportGeometry::flat_bar) {
-        const double d = x.dot(bar_normal_);
-        k.e = std::abs(d);
-        k.n = d >= 0 ? bar_normal_ : Eigen::Vector2d(-bar_normal_);
-    } else {
-        k.e = x.norm();
-        // At e = 0 the film is isotropic (eq. 18), so any normal is right.
-        k.n = k.e > 0 ? Eigen::Vector2d(x / k.e) : Eigen::Vector2d(1, 0);
-    }
+    const WallGap g = wall_gap(s_.geometry, bar_normal_, x);
+    k.e = g.e;
+    k.n = g.n;
     k.t = Eigen::Vector2d(-k.n.y(), k.n.x());
     k.vn = v.dot(k.n);
     k.vt = v.dot(k.t);

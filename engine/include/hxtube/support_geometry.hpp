@@ -1,0 +1,36 @@
+// The shapes of loose supports (docs/ARCHITECTURE.md, "Add a support geometry"): each is a row
+// of the table in support_geometry.cpp (its config name, whether it holds a squeeze film,
+// whether it has a bar normal) and a case of wall_gap, the one function that knows its shape.
+// Everything else (zones, contact, friction) works on the gap it returns.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "hxtube/parameters.hpp"
+
+namespace hxtube {
+
+struct SupportType {
+    const char* name;          // as in the config's support.type
+    SupportGeometry geometry;
+    bool wet;                  // a squeeze film (the paper computes one for the drilled hole only)
+    bool has_bar_normal;       // reads support.bar_normal_deg
+    const char* description;
+};
+
+const std::vector<SupportType>& support_types();
+const SupportType* find_support_type(const std::string& name);
+
+// Where the tube centre x (relative to the support centre) stands: its distance e from the
+// centre along the unit normal n toward the wall it is nearer to.
+struct WallGap {
+    double e = 0;
+    Eigen::Vector2d n = Eigen::Vector2d(1, 0);
+};
+// `normal` is bar_normal(s), computed once per support.
+WallGap wall_gap(SupportGeometry geometry, const Eigen::Vector2d& normal, const Eigen::Vector2d& x);
+Eigen::Vector2d bar_normal(const SupportParams& s);
+
+}  // namespace hxtube
