@@ -136,11 +136,12 @@ Support::FilmBalance Support::film_balance(const Kinematics& k, const TubeRespon
     // Normal and tangential film forces for a trial wall deflection, the wall rates by backward
     // differences from the accepted memory (the paper's section 4.1), or BDF2.
     const double ratio = mem.step_before > 0 ? h / mem.step_before : 0.0;
+    const bool bdf2 = wall_rate_ == WallRate::bdf2 && h > 0 && ratio > 0 && ratio <= numerics::kBdf2MaxRatio;
     FilmBalance out;
-    out.bdf2 = wall_rate_ == WallRate::bdf2 && h > 0 && ratio > 0 && ratio <= numerics::kBdf2MaxRatio;
+    out.bdf2 = bdf2;
     auto fluid_trial = [&](double Xw) -> FilmTrial {
         double Xw_dot, Xw_ddot;
-        if (out.bdf2) {
+        if (bdf2) {
             // BDF2 on the wall's deflection and on its rate, as a first-order system (X, X'):
             // the slope at the end of the quadratic through the last two accepted values and
             // this one, for each.
@@ -191,7 +192,7 @@ Support::FilmBalance Support::film_balance(const Kinematics& k, const TubeRespon
         out.solve = solve_wall_deflection(residual, guess, lo, hi, newton_);
         out.forces = last_Xw == out.solve.Xw ? last : fluid_trial(out.solve.Xw);
     }
-    if (solve_wall_ && h > 0) out.local_error = wall_local_error(out.solve.Xw, mem, h, out.bdf2);
+    if (solve_wall_ && h > 0) out.local_error = wall_local_error(out.solve.Xw, mem, h, bdf2);
     return out;
 }
 

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -29,8 +31,30 @@ struct WallGap {
     double e = 0;
     Eigen::Vector2d n = Eigen::Vector2d(1, 0);
 };
-// `normal` is bar_normal(s), computed once per support.
-WallGap wall_gap(SupportGeometry geometry, const Eigen::Vector2d& normal, const Eigen::Vector2d& x);
-Eigen::Vector2d bar_normal(const SupportParams& s);
+// The flat bars' normal (unused by other shapes), computed once per support.
+inline Eigen::Vector2d bar_normal(const SupportParams& s) {
+    return {std::cos(s.bar_normal_deg * std::numbers::pi / 180.0), std::sin(s.bar_normal_deg * std::numbers::pi / 180.0)};
+}
+
+// In the header, so that it inlines into the force evaluation.
+inline WallGap wall_gap(SupportGeometry geometry, const Eigen::Vector2d& normal, const Eigen::Vector2d& x) {
+    WallGap g;
+    switch (geometry) {
+        case SupportGeometry::flat_bar: {
+            const double d = x.dot(normal);
+            g.e = std::abs(d);
+            g.n = d >= 0 ? normal : Eigen::Vector2d(-normal);
+            break;
+        }
+        case SupportGeometry::circular:
+            g.e = x.norm();
+            // At e = 0 the film is isotropic (eq. 18), so any normal is right.
+            if (g.e > 0) g.n = x / g.e;
+            break;
+    }
+    return g;
+}
+
+
 
 }  // namespace hxtube
