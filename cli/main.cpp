@@ -1,5 +1,7 @@
 // hxtube: the command line. Exit codes: 0 ok, 1 run failed numerically, 2 bad input.
 #include <CLI/CLI.hpp>
+#include <csignal>
+#include <hdf5.h>
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
@@ -8,6 +10,13 @@
 #include "config_reader.hpp"
 
 int main(int argc, char** argv) {
+    // A file-size limit (ulimit -f) is a write error like a full disk, not a signal.
+    std::signal(SIGXFSZ, SIG_IGN);
+    // Every file is closed explicitly (and checked); HDF5's exit handler would retry a file whose
+    // close failed on a full disk and crash in it (HDF5 1.10), so it is not installed.
+    H5dont_atexit();
+    // HDF5 failures are reported by hxtube's own messages, not HDF5's error stack.
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     CLI::App app{"hxtube: squeeze-film and contact forces on heat-exchanger tubes"};
     app.require_subcommand(1);
     hxtube::register_commands(app);

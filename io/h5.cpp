@@ -30,7 +30,11 @@ Handle::~Handle() {
 }
 
 Handle create_file(const std::string& path) {
-    return {check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create " + path), H5Fclose};
+    // The 1.8 file format: attributes over 64 KiB (a large sweep's config) go into dense
+    // storage instead of failing; h5py and every HDF5 since 1.8 read it.
+    Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+    return {check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), "create " + path), H5Fclose};
 }
 
 Handle open_file_read(const std::string& path) {
@@ -135,9 +139,15 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::commit() {
-    H5Fflush(file_.get(), H5F_SCOPE_GLOBAL);
-    file_ = Handle();
-    std::filesystem::rename(partial_, path_);
+    // A file that did not reach the disk whole (a full disk, an I/O error) must not replace the
+    // last good one: every step is checked, and the file is read back before the rename.
+    const bool flushed = H5Fflush(file_.get(), H5F_SCOPE_GLOBAL) >= 0;
+    const bool closed = H5Fclose(file_.release()) >= 0;
+    const bool readable = flushed && closed && H5Fis_hdf5(partial_.c_str()) > 0;
+    if (!readable) throw std::runtime_error("cannot write " + path_ + " (disk full or I/O error); it is left as it was");
+    std::error_code ec;
+    std::filesystem::rename(partial_, path_, ec);
+    if (ec) throw std::runtime_error("cannot write " + path_ + ": " + ec.message());
     committed_ = true;
 }
 

@@ -21,6 +21,12 @@ public:
     Handle& operator=(const Handle&) = delete;
     ~Handle();
     hid_t get() const { return id_; }
+    // Gives up ownership (the caller closes it and checks the result).
+    hid_t release() {
+        const hid_t id = id_;
+        id_ = -1;
+        return id;
+    }
     explicit operator bool() const { return id_ >= 0; }
 
 private:

@@ -24,8 +24,9 @@ Journal::Journal(const std::string& path, const std::string& config_hash, std::s
     if (torn) std::fputc('\n', f_);
     if (!append) {
         const nlohmann::json header{{"hxtube_journal", 1}, {"config_hash", config_hash}, {"points_total", total}};
-        std::fputs((header.dump() + "\n").c_str(), f_);
-        std::fflush(f_);
+        const std::string line = header.dump() + "\n";
+        if (std::fwrite(line.data(), 1, line.size(), f_) != line.size() || std::fflush(f_) != 0)
+            throw std::runtime_error("cannot write the journal " + path_ + " (disk full?)");
     }
 }
 
@@ -35,8 +36,9 @@ Journal::~Journal() {
 
 void Journal::append(const PointResult& r) {
     const std::string line = to_json(r).dump() + "\n";
-    std::fwrite(line.data(), 1, line.size(), f_);
-    std::fflush(f_);  // into the kernel: survives the process being killed
+    // Into the kernel at once: survives the process being killed.
+    if (std::fwrite(line.data(), 1, line.size(), f_) != line.size() || std::fflush(f_) != 0)
+        throw std::runtime_error("cannot write the journal " + path_ + " (disk full?)");
 }
 
 void Journal::remove() {

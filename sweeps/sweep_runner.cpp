@@ -49,6 +49,11 @@ public:
         { std::lock_guard l(m_); closed_ = true; }
         cv_work_.notify_all();
     }
+    // Drops the queued points (an I/O failure ends the sweep; the journal keeps what is done).
+    void abandon() {
+        { std::lock_guard l(m_); work_.clear(); closed_ = true; }
+        cv_work_.notify_all();
+    }
     std::optional<std::int64_t> pop_work() {
         std::unique_lock l(m_);
         cv_work_.wait(l, [&] { return !work_.empty() || closed_; });
@@ -100,13 +105,29 @@ private:
 };
 
 // The OpenMP team that computes points; runs beside the communication (main) thread, which
-// alone calls MPI (MPI_THREAD_FUNNELED).
-std::thread start_compute(const SweepPlan& plan, LocalQueues& q, int threads) {
-    return std::thread([&plan, &q, threads] {
+// alone calls MPI (MPI_THREAD_FUNNELED). Joined however the main thread leaves: on an
+// exception (a full disk) the queue is dropped and the points under way finish first.
+class ComputeTeam {
+public:
+    ComputeTeam(const SweepPlan& plan, LocalQueues& q, int threads)
+        : q_(q), thread_([&plan, &q, threads] {
 #pragma omp parallel num_threads(threads)
-        while (auto id = q.pop_work()) q.push_result(run_point(plan, plan.points[static_cast<std::size_t>(*id)]));
-    });
-}
+              while (auto id = q.pop_work()) q.push_result(run_point(plan, plan.points[static_cast<std::size_t>(*id)]));
+          }) {}
+    ~ComputeTeam() {
+        if (thread_.joinable()) {
+            q_.abandon();
+            thread_.join();
+        }
+    }
+    ComputeTeam(const ComputeTeam&) = delete;
+    ComputeTeam& operator=(const ComputeTeam&) = delete;
+    void join() { thread_.join(); }
+
+private:
+    LocalQueues& q_;
+    std::thread thread_;
+};
 
 class Progress {
 public:
@@ -174,7 +195,7 @@ SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiS
     for (const SweepPoint& p : plan.points)
         if (!done.count(p.id)) q.push_work(p.id);
     q.close_work();
-    std::thread compute = start_compute(plan, q, threads);
+    ComputeTeam compute(plan, q, threads);
 
     Progress progress(opt.quiet, sum.total, static_cast<std::int64_t>(done.size()));
     auto record = [&](PointResult r) {
@@ -234,7 +255,7 @@ SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiS
 // kPrefetchSpan_s worth per thread, to hide the round trip.
 SweepSummary run_worker(const SweepPlan& plan, int threads) {
     LocalQueues q;
-    std::thread compute = start_compute(plan, q, threads);
+    ComputeTeam compute(plan, q, threads);
     bool waiting = false, exhausted = false;
     double busy_s = 0;
     std::int64_t finished = 0;

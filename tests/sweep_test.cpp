@@ -341,3 +341,22 @@ TEST_CASE("error estimates, adaptive scheme: |m(rtol) - m(rtol/10)| / 0.9 tracks
         CHECK(ew < tw * 3);
     }
 }
+
+TEST_CASE("a full disk: exit 1 with a message, the last snapshot readable, the journal resumes") {
+    // `ulimit -f` makes writes past a size fail as on a full disk (hxtube ignores SIGXFSZ).
+    const std::string cfg = write_config("full.json", small_sweep()), out = scratch("full.h5").string();
+    std::filesystem::remove(out);
+    std::filesystem::remove(out + ".journal");
+    CHECK(sh("ulimit -f 12; " + binary() + " sweep " + cfg + " --out " + out + " -q 2>/dev/null") == 1);
+    // Whatever snapshot reached the disk last is whole (or there is none yet); nothing partial.
+    if (std::filesystem::exists(out)) CHECK(read_root_attribute(out, "complete") == "0");
+    CHECK(!std::filesystem::exists(out + ".partial"));
+    CHECK(sh(binary() + " sweep " + cfg + " --out " + out + " --resume -q") == 0);
+    CHECK(read_table(out, "points").rows == 6);
+    // A run file: nothing half-written.
+    const std::string run = scratch("full_run.h5").string();
+    std::filesystem::remove(run);
+    CHECK(sh("ulimit -f 8; " + binary() + " run " + test::source_path("configs/case1.json") + " -o " + run + " > /dev/null 2>&1") == 1);
+    CHECK(!std::filesystem::exists(run));
+    CHECK(!std::filesystem::exists(run + ".partial"));
+}
