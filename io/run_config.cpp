@@ -73,7 +73,7 @@ void read_fe_tube(ConfigNode& n, FeTubeSpec& fe) {
             for (int i = 0; i < b.nodes(); ++i) nodes.push_back(i);
         } else if (nj && nj->is_array()) {
             for (const auto& v : *nj) {
-                if (!v.is_number_integer() || v.get<int>() < 0 || v.get<int>() >= b.nodes())
+                if (!v.is_number_integer() || v.get<std::int64_t>() < 0 || v.get<std::int64_t>() >= b.nodes())
                     c.fail("nodes", fmt::format("\"all\" or node indices 0..{}", b.nodes() - 1));
                 nodes.push_back(v.get<int>());
             }
@@ -291,7 +291,7 @@ RunConfig parse_run_config(const nlohmann::json& doc) {
                                           : std::string("no \"node_histories\": only the fe tube has nodes");
         if (!s.fe || !nodes->is_array()) output.fail("node_histories", expected);
         for (const auto& v : *nodes) {
-            if (!v.is_number_integer() || v.get<int>() < 0 || v.get<int>() >= s.fe->beam.nodes())
+            if (!v.is_number_integer() || v.get<std::int64_t>() < 0 || v.get<std::int64_t>() >= s.fe->beam.nodes())
                 output.fail("node_histories", expected);
             s.fe->history_nodes.push_back(v.get<int>());
         }

@@ -44,6 +44,18 @@ std::vector<Column> point_columns(const SweepPlan& plan) {
     return cols;
 }
 
+void check_column_names(const SweepPlan& plan) {
+    std::vector<Column> fixed = leading_columns();
+    for (const Column& c : trailing_columns()) fixed.push_back(c);
+    for (const auto& a : plan.analyses)
+        for (const ColumnGroup& g : a->active_column_groups()) fixed.insert(fixed.end(), g.columns.begin(), g.columns.end());
+    for (const ParameterColumn& p : plan.params)
+        for (const Column& c : fixed)
+            if (p.name == c.name)
+                throw ConfigError("/axes", fmt::format("config error at /axes: the swept parameter {} would be named \"{}\", "
+                                                       "a column the table already has; give its axis a \"name\"", p.path, p.name));
+}
+
 std::vector<TableSpec> plan_tables(const SweepPlan& plan) {
     std::vector<TableSpec> t;
     for (const auto& a : plan.analyses)

@@ -17,6 +17,9 @@ inline constexpr const char* kPointsDescription = "one row per finished point, s
 // The /points columns of a plan: leading, swept parameters, the analyses' active groups,
 // trailing.
 std::vector<Column> point_columns(const SweepPlan& plan);
+// Throws ConfigError if a swept parameter's column would have the name of another /points
+// column (an axis named "status" or "zeta").
+void check_column_names(const SweepPlan& plan);
 // The extra tables the plan writes (every analysis' active ones).
 std::vector<TableSpec> plan_tables(const SweepPlan& plan);
 

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "config_reader.hpp"
+#include "results_layout.hpp"
 #include "run_config.hpp"
 
 namespace hxtube {
@@ -29,7 +30,7 @@ struct Axis {
 std::vector<double> axis_values(ConfigNode& n) {
     if (n.has("values")) {
         const json* v = n.raw("values");
-        if (!v->is_array() || v->empty()) n.fail("values", "a non-empty array of numbers");
+        if (!v || !v->is_array() || v->empty()) n.fail("values", "a non-empty array of numbers");
         std::vector<double> out;
         for (const json& x : *v) {
             if (!x.is_number()) n.fail("values", "a non-empty array of numbers");
@@ -121,6 +122,8 @@ std::vector<Axis> read_axes(ConfigNode& root, const Base& base) {
         Axis ax;
         ax.column.path = a.text("path", "");
         check_path(base.resolved, ax.column.path, a, "path");
+        for (const Axis& other : axes)
+            if (other.column.path == ax.column.path) a.fail("path", "a path no other axis sweeps (combine them in one axis)");
         const std::string leaf = json::json_pointer(ax.column.path).back();
         ax.column.name = a.text("name", leaf);
         ax.column.unit = unit_of(base, ax.column.path, a, "path");
@@ -144,6 +147,7 @@ std::vector<Tube> read_tubes(ConfigNode& root, const Base& base) {
         Tube tube;
         tube.name = t.text("name", fmt::format("tube {}", tubes.size()));
         ConfigNode set = t.object("set");
+        t.finish();
         if (const json* s = t.raw("set"); s) {
             for (auto it = s->begin(); it != s->end(); ++it) {
                 check_path(base.resolved, it.key(), set, it.key());
@@ -197,13 +201,24 @@ std::vector<ParameterColumn> parameter_columns(const std::vector<Axis>& axes, co
     return params;
 }
 
+// The number of points, checked against kMaxSweepPoints before anything is expanded (the
+// product of the axes' lengths can overflow any integer type).
+std::size_t count_points(const std::vector<Axis>& axes, bool zip, std::size_t tubes) {
+    double n = static_cast<double>(tubes);
+    if (zip && !axes.empty()) n *= static_cast<double>(axes[0].values.size());
+    if (!zip)
+        for (const Axis& a : axes) n *= static_cast<double>(a.values.size());
+    if (n > static_cast<double>(kMaxSweepPoints))
+        throw ConfigError("/axes", fmt::format("config error at /axes: the sweep has {:.4g} points, more than the {} one "
+                                               "sweep may have; split it into several configs", n, kMaxSweepPoints));
+    return static_cast<std::size_t>(n);
+}
+
 // Tubes outermost, then the axes (grid: first axis slowest; zip: in step); every point parsed
 // as a run config.
 std::vector<SweepPoint> expand_points(const json& base, const std::vector<Axis>& axes, bool zip,
                                       const std::vector<Tube>& tubes, const std::vector<ParameterColumn>& params) {
-    std::size_t combos = axes.empty() ? 1 : (zip ? axes[0].values.size() : 1);
-    if (!zip)
-        for (const Axis& a : axes) combos *= a.values.size();
+    const std::size_t combos = count_points(axes, zip, tubes.size()) / tubes.size();
     std::vector<SweepPoint> points;
     for (std::size_t ti = 0; ti < tubes.size(); ++ti) {
         for (std::size_t c = 0; c < combos; ++c) {
@@ -262,6 +277,7 @@ SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir) {
     root.finish();
 
     plan.params = parameter_columns(axes, tubes);
+    check_column_names(plan);
     plan.points = expand_points(base.given, axes, zip, tubes, plan.params);
     for (const auto& a : plan.analyses)
         for (const SweepPoint& p : plan.points) a->validate(p);

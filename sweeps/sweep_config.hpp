@@ -12,6 +12,10 @@
 
 namespace hxtube {
 
+// The most points one sweep may have: each point is validated and held in memory before any
+// work starts (docs/SWEEPS.md).
+inline constexpr std::size_t kMaxSweepPoints = 10'000'000;
+
 struct ParameterColumn {
     std::string name;  // column in the results table
     std::string path;  // JSON pointer into the run config

@@ -360,3 +360,37 @@ TEST_CASE("a full disk: exit 1 with a message, the last snapshot readable, the j
     CHECK(!std::filesystem::exists(run));
     CHECK(!std::filesystem::exists(run + ".partial"));
 }
+
+TEST_CASE("hostile sweep configs: a clear error at the key, never a crash or a wrong table") {
+    auto path = [](const json& j) {
+        try { parse_sweep_config(j, "."); } catch (const ConfigError& e) { return e.path(); }
+        return std::string("(no error)");
+    };
+    json j = small_sweep();
+    j["axes"][1]["values"] = nullptr;
+    CHECK(path(j) == "/axes/1/values");
+    j = small_sweep();
+    j["tubes"] = json::parse(R"([{"name": "a", "sett": {"/support/clearance_m": 1e-4}}])");
+    CHECK(path(j) == "/tubes/0/sett");  // a typo no longer drops the parameter set
+    j = small_sweep();
+    j["axes"][1] = {{"path", "/support/K_N_per_m"}, {"values", {1e7}}};
+    CHECK(path(j) == "/axes/1/path");  // the same path twice
+    j = small_sweep();
+    j["axes"][1]["name"] = "status";
+    CHECK(path(j) == "/axes");
+    // 65536^4 points: counted without overflow and refused before anything is expanded.
+    j = small_sweep();
+    j["axes"] = json::array();
+    for (const char* p : {"/support/K_N_per_m", "/support/beta_s_per_m", "/support/friction/mu0", "/fluid/viscosity_Pa_s"})
+        j["axes"].push_back({{"path", p}, {"start", 0.1}, {"stop", 1.0}, {"num", 65536}});
+    CHECK(path(j) == "/axes");
+    // A node index beyond int: not taken modulo 2^32.
+    const json fe = json::parse(R"({"tube": {"model": "fe", "elements": 20}, "supports": [{"node": 10}],
+                                    "output": {"node_histories": [4294967316]}})");
+    try {
+        parse_run_config(fe);
+        FAIL("no error");
+    } catch (const ConfigError& e) {
+        CHECK(e.path() == "/output/node_histories");
+    }
+}
