@@ -1,6 +1,8 @@
 // `hxtube query FILE`: filter, select, sort and print a results table. Expressions are parsed
 // by muparser; "and"/"or" are accepted for "&&"/"||".
 #include <algorithm>
+#include <cstring>
+#include <deque>
 #include <cmath>
 #include <fmt/format.h>
 #include <iostream>
@@ -42,24 +44,70 @@ std::string names_of(const Table& t, bool numeric_only = false) {
     return s;
 }
 
+// A comparison of a string column with a quoted text, turned into a 0/1 variable per row.
+struct StringTest {
+    std::size_t column;
+    std::string text;
+    double value = 0;
+};
+
+// The --where text in muparser's syntax: and/or/not in any case to &&, ||, !; a lone "=" (an
+// assignment in muparser, which would select every row) refused; `col == "text"` and
+// `col != "text"` on string columns to variables in `tests`.
+std::string translate_where(const Table& t, const std::string& where, std::deque<StringTest>& tests) {
+    for (std::size_t i = 0; i < where.size(); ++i) {
+        if (where[i] != '=') continue;
+        const bool joined = (i > 0 && std::strchr("=!<>", where[i - 1])) || (i + 1 < where.size() && where[i + 1] == '=');
+        if (!joined)
+            throw ConfigError("--where", fmt::format("error in --where: \"=\" at character {} of \"{}\"; compare with \"==\"",
+                                                     i + 1, where));
+    }
+    std::string expr = where;
+    const std::pair<const char*, const char*> words[] = {{"\\band\\b", "&&"}, {"\\bor\\b", "||"}, {"\\bnot\\b", "!"}};
+    for (const auto& [word, op] : words) expr = std::regex_replace(expr, std::regex(word, std::regex::icase), op);
+    const std::regex str_cmp("([A-Za-z_][A-Za-z0-9_.]*)\\s*(==|!=)\\s*\"([^\"]*)\"");
+    std::string out;
+    auto begin = std::sregex_iterator(expr.begin(), expr.end(), str_cmp);
+    std::size_t last = 0;
+    for (auto it = begin; it != std::sregex_iterator(); ++it) {
+        const std::smatch& m = *it;
+        const int c = t.index(m[1]);
+        if (c < 0 || !t.is_string(static_cast<std::size_t>(c)))
+            throw ConfigError("--where", fmt::format("error in --where: \"{}\" is not a string column; string columns "
+                                                     "compare with \"==\" or \"!=\" to a quoted text", m[1].str()));
+        tests.push_back({static_cast<std::size_t>(c), m[3]});
+        out += expr.substr(last, static_cast<std::size_t>(m.position(0)) - last);
+        out += fmt::format("(_s{} {} 1)", tests.size() - 1, m[2].str());
+        last = static_cast<std::size_t>(m.position(0) + m.length(0));
+    }
+    return out + expr.substr(last);
+}
+
 // Rows whose --where expression is non-zero.
 std::vector<std::size_t> filter(const Table& t, const std::string& where) {
     std::vector<std::size_t> rows(t.rows);
     std::iota(rows.begin(), rows.end(), 0);
     if (where.empty()) return rows;
-    const std::string expr =
-        std::regex_replace(std::regex_replace(where, std::regex("\\band\\b"), "&&"), std::regex("\\bor\\b"), "||");
+    std::deque<StringTest> tests;  // stable addresses for muparser's variables
+    const std::string expr = translate_where(t, where, tests);
     mu::Parser p;
     std::vector<double> slot(t.columns.size(), 0.0);
-    for (std::size_t c = 0; c < t.columns.size(); ++c)
-        if (!t.is_string(c)) p.DefineVar(t.columns[c].name, &slot[c]);
     std::vector<std::size_t> keep;
     try {
+        for (std::size_t c = 0; c < t.columns.size(); ++c) {
+            if (t.is_string(c)) continue;
+            // A name muparser cannot take (a space in an axis' name) is not selectable in --where.
+            try { p.DefineVar(t.columns[c].name, &slot[c]); } catch (const mu::Parser::exception_type&) {}
+        }
+        for (std::size_t k = 0; k < tests.size(); ++k) p.DefineVar(fmt::format("_s{}", k), &tests[k].value);
+        // Logical not (muparser has none built in), binding as unary minus does.
+        p.DefineInfixOprt("!", [](double x) { return x == 0.0 ? 1.0 : 0.0; });
         p.SetExpr(expr);
         p.Eval();  // reports unknown names and syntax errors before any row
         for (std::size_t r : rows) {
             for (std::size_t c = 0; c < t.columns.size(); ++c)
                 if (!t.is_string(c)) slot[c] = t.numbers[c][r];
+            for (StringTest& s : tests) s.value = t.strings[s.column][r] == s.text ? 1.0 : 0.0;
             if (p.Eval() != 0.0) keep.push_back(r);
         }
     } catch (const mu::Parser::exception_type& e) {
@@ -69,6 +117,21 @@ std::vector<std::size_t> filter(const Table& t, const std::string& where) {
         throw ConfigError("--where", fmt::format("error in --where: malformed expression \"{}\": {}", where, e.GetMsg()));
     }
     return keep;
+}
+
+// One CSV field (RFC 4180): quoted when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& s) {
+    if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+    return q + "\"";
+}
+
+// A number exactly: integers as integers, doubles as their shortest round-trip text.
+std::string exact(const Table& t, std::size_t c, std::size_t r) {
+    const double x = t.numbers[c][r];
+    if (t.columns[c].dtype == "int64") return fmt::format("{}", static_cast<long long>(x));
+    return std::isnan(x) ? "nan" : fmt::format("{}", x);
 }
 
 std::string cell(const Table& t, std::size_t c, std::size_t r) {
@@ -95,7 +158,13 @@ void register_query(CLI::App& app) {
     sub->add_option("--format", a->format, "table, csv or json")->check(CLI::IsMember({"table", "csv", "json"}));
     sub->add_option("--limit", a->limit, "print at most this many rows");
     add_command(sub, [a] {
-        const Table t = read_table(a->file, a->table);
+        // Anything but a results table is bad input (exit 2), not a failure of hxtube's.
+        Table t;
+        try {
+            t = read_table(a->file, a->table);
+        } catch (const std::runtime_error& e) {
+            throw ConfigError("file", fmt::format("error: {}", e.what()));
+        }
         if (a->describe) {
             fmt::print("{}: /{} with {} rows (points done {} of {}, complete: {})\n", a->file, a->table, t.rows,
                        read_root_attribute(a->file, "points_done"), read_root_attribute(a->file, "points_total"),
@@ -128,22 +197,28 @@ void register_query(CLI::App& app) {
             }
         }
         if (a->format == "json") {
-            nlohmann::json out = nlohmann::json::array();
+            // Keys in column order, integers as integers, doubles exactly (shortest round trip).
+            nlohmann::ordered_json out = nlohmann::ordered_json::array();
             for (std::size_t r : rows) {
-                nlohmann::json o;
+                nlohmann::ordered_json o = nlohmann::ordered_json::object();
                 for (std::size_t c : cols) {
+                    const double x = t.is_string(c) ? 0.0 : t.numbers[c][r];
                     if (t.is_string(c)) o[t.columns[c].name] = t.strings[c][r];
-                    else if (std::isnan(t.numbers[c][r])) o[t.columns[c].name] = nullptr;
-                    else o[t.columns[c].name] = t.numbers[c][r];
+                    else if (std::isnan(x)) o[t.columns[c].name] = nullptr;
+                    else if (t.columns[c].dtype == "int64") o[t.columns[c].name] = static_cast<std::int64_t>(x);
+                    else o[t.columns[c].name] = x;
                 }
                 out.push_back(o);
             }
             std::cout << out.dump() << '\n';
         } else if (a->format == "csv") {
-            for (std::size_t i = 0; i < cols.size(); ++i) fmt::print("{}{}", i ? "," : "", t.columns[cols[i]].name);
+            for (std::size_t i = 0; i < cols.size(); ++i) fmt::print("{}{}", i ? "," : "", csv_field(t.columns[cols[i]].name));
             fmt::print("\n");
             for (std::size_t r : rows) {
-                for (std::size_t i = 0; i < cols.size(); ++i) fmt::print("{}{}", i ? "," : "", cell(t, cols[i], r));
+                for (std::size_t i = 0; i < cols.size(); ++i) {
+                    const std::size_t c = cols[i];
+                    fmt::print("{}{}", i ? "," : "", t.is_string(c) ? csv_field(t.strings[c][r]) : exact(t, c, r));
+                }
                 fmt::print("\n");
             }
         } else {

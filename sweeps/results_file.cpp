@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fmt/format.h>
 #include <stdexcept>
 
@@ -120,6 +121,9 @@ std::string read_root_attribute(const std::string& file, const std::string& name
 }
 
 Table read_table(const std::string& file, const std::string& dataset) {
+    // A FIFO or device would block or never end; only regular HDF5 files are opened.
+    if (!std::filesystem::is_regular_file(file) || H5Fis_hdf5(file.c_str()) <= 0)
+        throw std::runtime_error(fmt::format("{} is not an HDF5 results file", file));
     h5::Handle f = h5::open_file_read(file);
     if (!h5::exists(f.get(), dataset))
         throw std::runtime_error(fmt::format("{} has no table /{}", file, dataset));
@@ -127,11 +131,22 @@ Table read_table(const std::string& file, const std::string& dataset) {
     h5::Handle type(H5Dget_type(ds.get()), H5Tclose);
     if (H5Tget_class(type.get()) != H5T_COMPOUND) throw std::runtime_error("/" + dataset + " is not a table");
     h5::Handle space(H5Dget_space(ds.get()), H5Sclose);
+    if (H5Sget_simple_extent_ndims(space.get()) != 1) throw std::runtime_error("/" + dataset + " is not a 1-D table");
     hsize_t n = 0;
     H5Sget_simple_extent_dims(space.get(), &n, nullptr);
     json units = json::object(), descriptions = json::object();
-    if (H5Aexists(ds.get(), "units") > 0) units = json::parse(h5::read_string_attribute(ds.get(), "units"));
-    if (H5Aexists(ds.get(), "descriptions") > 0) descriptions = json::parse(h5::read_string_attribute(ds.get(), "descriptions"));
+    // Another program's table may have neither, or something else under those names.
+    auto object_attribute = [&](const char* name) {
+        if (H5Aexists(ds.get(), name) <= 0) return json::object();
+        json j = json::parse(h5::read_string_attribute(ds.get(), name), nullptr, false);
+        return j.is_object() ? j : json::object();
+    };
+    units = object_attribute("units");
+    descriptions = object_attribute("descriptions");
+    auto text_of = [](const json& o, const std::string& key) {
+        const auto it = o.find(key);
+        return it != o.end() && it->is_string() ? it->get<std::string>() : std::string();
+    };
 
     Table t;
     t.rows = n;
@@ -142,9 +157,11 @@ Table read_table(const std::string& file, const std::string& dataset) {
         H5free_memory(raw);
         h5::Handle mt(H5Tget_member_type(type.get(), static_cast<unsigned>(m)), H5Tclose);
         const H5T_class_t cls = H5Tget_class(mt.get());
+        if (cls != H5T_STRING && cls != H5T_INTEGER && cls != H5T_FLOAT)
+            throw std::runtime_error(fmt::format("/{} column {} is neither a number nor a string", dataset, name));
         Column c{name, cls == H5T_STRING ? fmt::format("string{}", H5Tget_size(mt.get()))
                                          : (cls == H5T_INTEGER ? "int64" : "float64"),
-                 units.value(name, ""), descriptions.value(name, "")};
+                 text_of(units, name), text_of(descriptions, name)};
         // Read this one field through a one-member compound.
         if (cls == H5T_STRING) {
             const std::size_t len = H5Tget_size(mt.get());
@@ -154,7 +171,8 @@ Table read_table(const std::string& file, const std::string& dataset) {
             h5::Handle one(H5Tcreate(H5T_COMPOUND, len), H5Tclose);
             H5Tinsert(one.get(), name.c_str(), 0, st.get());
             std::vector<char> buf(len * n + 1, 0);
-            if (n > 0) H5Dread(ds.get(), one.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data());
+            if (n > 0 && H5Dread(ds.get(), one.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
+                throw std::runtime_error(fmt::format("cannot read /{} column {}", dataset, name));
             std::vector<std::string> col;
             for (hsize_t r = 0; r < n; ++r) {
                 std::string s(buf.data() + r * len, len);
@@ -167,7 +185,8 @@ Table read_table(const std::string& file, const std::string& dataset) {
             h5::Handle one(H5Tcreate(H5T_COMPOUND, 8), H5Tclose);
             H5Tinsert(one.get(), name.c_str(), 0, H5T_NATIVE_DOUBLE);
             std::vector<double> col(n);
-            if (n > 0) H5Dread(ds.get(), one.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, col.data());
+            if (n > 0 && H5Dread(ds.get(), one.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, col.data()) < 0)
+                throw std::runtime_error(fmt::format("cannot read /{} column {}", dataset, name));
             t.numbers.push_back(std::move(col));
             t.strings.emplace_back();
         }

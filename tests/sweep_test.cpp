@@ -279,9 +279,49 @@ TEST_CASE("query: filters, selects, sorts; bad columns and expressions exit 2") 
     std::getline(in, r1);
     std::getline(in, r2);
     CHECK(header == "point_id,K_N_per_m");
-    CHECK(r1 == "5,1e+08");
-    CHECK(r2 == "3,1e+07");
+    CHECK(r1 == "5,100000000");
+    CHECK(r2 == "3,10000000");
     CHECK_FALSE(std::getline(in, r3));
+    // Exact: every double of the CSV and the JSON reads back to the table's bits; integers stay
+    // integers, keys in column order.
+    const Table t = read_table(out, "points");
+    const std::size_t wear = static_cast<std::size_t>(t.index("wear_work_rate_W"));
+    REQUIRE(sh(binary() + " query " + out + " --select wear_work_rate_W --format csv > " + csv) == 0);
+    std::ifstream in2(csv);
+    std::getline(in2, header);
+    for (std::size_t r = 0; r < t.rows; ++r) {
+        std::string line;
+        REQUIRE(std::getline(in2, line));
+        CHECK(std::stod(line) == t.numbers[wear][r]);
+    }
+    const std::string js = scratch("q.json").string();
+    REQUIRE(sh(binary() + " query " + out + " --format json > " + js) == 0);
+    const json rows = read_json_file(js);
+    REQUIRE(rows.size() == t.rows);
+    CHECK(rows[0]["point_id"].is_number_integer());
+    CHECK(rows[2]["wear_work_rate_W"].get<double>() == t.numbers[wear][2]);
+    std::ifstream raw(js);
+    std::string text((std::istreambuf_iterator<char>(raw)), std::istreambuf_iterator<char>());
+    CHECK(text.rfind("[{\"point_id\":0,\"tube_index\":0,", 0) == 0);  // column order, integers as integers
+    // "=" is an assignment in muparser (every row would pass): refused with a hint.
+    CHECK(sh(binary() + " query " + out + " --where \"point_id=1\" 2>/dev/null") == 2);
+    // String columns compare with a quoted text; and/or/not in any case.
+    REQUIRE(sh(binary() + " query " + out + " --where 'status == \"ok\" AND NOT (point_id < 4)' --select point_id --format csv > " + csv) == 0);
+    std::ifstream in3(csv);
+    std::string h3, a3, b3, c3;
+    std::getline(in3, h3);
+    std::getline(in3, a3);
+    std::getline(in3, b3);
+    CHECK(a3 == "4");
+    CHECK(b3 == "5");
+    CHECK_FALSE(std::getline(in3, c3));
+    CHECK(sh(binary() + " query " + out + " --where 'K_N_per_m == \"x\"' 2>/dev/null") == 2);
+    // Anything but a results file is bad input, and a FIFO does not hang.
+    CHECK(sh(binary() + " query " + test::source_path("configs/case1.json") + " 2>/dev/null") == 2);
+    const std::string fifo = scratch("fifo").string();
+    std::filesystem::remove(fifo);
+    REQUIRE(sh("mkfifo " + fifo) == 0);
+    CHECK(sh("timeout 10 " + binary() + " query " + fifo + " 2>/dev/null") == 2);
     CHECK(sh(binary() + " query " + out + " --where \"zeta > 1\" 2>/dev/null") == 2);
     CHECK(sh(binary() + " query " + out + " --where \"mu0 >> \" 2>/dev/null") == 2);
     CHECK(sh(binary() + " query " + out + " --select nope 2>/dev/null") == 2);
