@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "config_reader.hpp"
+#include "results_file.hpp"
 #include "shipped_configs.hpp"
 #include "sweep_runner.hpp"
 
@@ -30,15 +31,34 @@ SweepPlan load_plan(const std::string& config, const std::vector<std::string>& m
     return parse_sweep_config(doc, dir.empty() ? "." : dir);
 }
 
-// Refuses to clobber results unless asked to.
-void check_output(const SweepOptions& o) {
-    const bool journal = std::filesystem::exists(o.out + ".journal");
-    if (o.resume || o.force) return;
-    if (journal)
-        throw ConfigError("--out", fmt::format("error: {} is an interrupted sweep; use --resume to finish it or --force "
-                                               "to start over", o.out));
-    if (std::filesystem::exists(o.out))
-        throw ConfigError("--out", fmt::format("error: {} exists; use --force to overwrite it", o.out));
+// What the output holds decides whether the sweep may start, resume or has nothing to do; it
+// never writes onto another sweep's results unless forced.
+enum class Output { start, resume, complete };
+
+Output check_output(const SweepOptions& o, const SweepPlan& plan) {
+    if (o.out.empty()) throw ConfigError("--out", "error: --out needs a file name");
+    const bool journal = std::filesystem::exists(o.out + ".journal"), file = std::filesystem::exists(o.out);
+    if (o.force) return Output::start;
+    if (!o.resume) {
+        if (journal)
+            throw ConfigError("--out", fmt::format("error: {} is an interrupted sweep; use --resume to finish it or --force "
+                                                   "to start over", o.out));
+        if (file) throw ConfigError("--out", fmt::format("error: {} exists; use --force to overwrite it", o.out));
+        return Output::start;
+    }
+    if (file) {
+        std::string fingerprint;
+        try {
+            fingerprint = read_root_attribute(o.out, "fingerprint");
+        } catch (const std::exception&) {
+            // not an hxtube results file, or one from before fingerprints
+        }
+        if (fingerprint != plan.config_hash)
+            throw ConfigError("--out", fmt::format("error: {} holds the results of another sweep (or is no results file); "
+                                                   "use another --out, or --force to overwrite it", o.out));
+        if (!journal && read_root_attribute(o.out, "complete") == "1") return Output::complete;
+    }
+    return Output::resume;
 }
 }  // namespace
 
@@ -65,12 +85,22 @@ void register_sweep(CLI::App& app) {
             a->opt.out = !a->out.empty() ? a->out
                          : a->config.empty() ? std::string("fig7.h5")
                                              : std::filesystem::path(a->config).stem().string() + ".h5";
-            check_output(a->opt);
+            if (check_output(a->opt, plan) == Output::complete) {
+                const std::string failed = read_root_attribute(a->opt.out, "points_failed");
+                if (mpi.rank() == 0)
+                    fmt::print("{}: complete already ({} points, {} failed); nothing to do\n", a->opt.out,
+                               read_root_attribute(a->opt.out, "points_done"), failed);
+                return failed == "0" ? 0 : 1;
+            }
             const SweepSummary s = run_sweep(plan, a->opt, mpi);
             if (s.is_root && !a->opt.quiet)
                 fmt::print("{}: {} points ({} computed now, {} failed) on {} rank(s) x {} thread(s) in {:.2f} s\n",
                            a->opt.out, s.done, s.computed, s.failed, s.ranks, s.threads_per_rank, s.wall_time_s);
-            return 0;
+            // The table is written whole either way; a failed point is a numerical failure.
+            if (s.is_root && s.failed > 0)
+                std::cerr << fmt::format("hxtube sweep: {} of {} points failed (status \"failed\" and the reason in {})\n",
+                                         s.failed, s.done, a->opt.out);
+            return s.failed > 0 ? 1 : 0;
         } catch (const ConfigError& e) {
             if (mpi.rank() == 0) std::cerr << e.what() << '\n';
             if (mpi.active() && mpi.size() > 1) MPI_Abort(MPI_COMM_WORLD, 2);

@@ -82,8 +82,12 @@ std::int64_t ConfigNode::integer(const std::string& key, std::int64_t fallback, 
     std::int64_t x = fallback;
     const std::string expected = fmt::format("an integer in [{}, {}]", lo, hi);
     if (v) {
-        if (!v->is_number_integer()) fail(key, expected);
-        x = v->get<std::int64_t>();
+        // JSON has one number type: 3.0 is the integer 3 (a whole number in range), 3.5 is not.
+        if (!v->is_number()) fail(key, expected);
+        const double d = v->get<double>();
+        if (v->is_number_integer()) x = v->get<std::int64_t>();
+        else if (d == std::floor(d) && d >= static_cast<double>(lo) && d <= static_cast<double>(hi)) x = static_cast<std::int64_t>(d);
+        else fail(key, expected);
     }
     if (x < lo || x > hi) fail(key, expected);
     declare_unit(key, "1");

@@ -1,5 +1,7 @@
 // The sweep journal: every finished point appended as one JSON line and flushed at once, so a
-// kill at any moment loses at most the line being written. `--resume` reads it back.
+// kill at any moment loses at most the line being written. `--resume` reads it back. Each line
+// carries a checksum of its content; a line that fails it (cut short by a kill, edited, a bit
+// flipped) is not trusted: its point is computed again.
 #pragma once
 
 #include <cstdio>
@@ -12,8 +14,9 @@ namespace hxtube {
 
 class Journal {
 public:
-    // Starts a new journal (truncating) or, with append, continues an existing one.
-    Journal(const std::string& path, const std::string& config_hash, std::size_t points_total, bool append);
+    // Starts a new journal (truncating) or, with append, continues an existing one (writing the
+    // header first if it has none, e.g. an empty file).
+    Journal(const std::string& path, const std::string& fingerprint, std::size_t points_total, bool append);
     ~Journal();
     Journal(const Journal&) = delete;
     Journal& operator=(const Journal&) = delete;
@@ -21,11 +24,13 @@ public:
     void append(const PointResult& r);
     void remove();  // once the results file holds everything
 
-    // The points a journal holds; a torn last line (killed mid-write) is ignored. Throws
-    // ConfigError if the journal belongs to another configuration.
-    static std::map<std::int64_t, PointResult> read(const std::string& path, const std::string& config_hash);
+    // The points a journal holds whose lines pass their checksum and whose ids are points of
+    // this sweep. Throws ConfigError if the journal belongs to another sweep.
+    static std::map<std::int64_t, PointResult> read(const std::string& path, const std::string& fingerprint,
+                                                    std::size_t points_total);
 
 private:
+    void write_line(const std::string& line);
     std::string path_;
     std::FILE* f_ = nullptr;
 };

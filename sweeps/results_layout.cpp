@@ -70,8 +70,10 @@ const std::vector<RootAttribute>& root_attributes() {
         {"schema_version", "int64", "version of this layout", [](const P&, const S&) { return json(kResultsSchemaVersion); }},
         {"hxtube_version", "string", "version of the hxtube that wrote the file",
          [](const P&, const S&) { return json(HXTUBE_VERSION); }},
-        {"config_json", "string", "the sweep configuration as given, with the resolved base",
+        {"config_json", "string", "the sweep configuration as resolved (defaults filled in, the base inline): it runs again as is",
          [](const P& p, const S&) { return json(p.config.dump()); }},
+        {"fingerprint", "string", "the sweep's fingerprint (its canonical resolved config and this layout's version)",
+         [](const P& p, const S&) { return json(p.config_hash); }},
         {"parameter_columns", "string", "JSON list of {column, path, unit} for the swept parameters",
          [](const P& p, const S&) {
              json l = json::array();

@@ -16,6 +16,22 @@ namespace {
 
 using nlohmann::json;
 
+// The config as a fingerprint sees it: descriptions dropped and every number a double, so that
+// a new description or 2 written as 2.0 is not another sweep.
+json canonical(const json& j) {
+    if (j.is_number()) return json(j.get<double>());
+    if (j.is_array()) {
+        json a = json::array();
+        for (const json& x : j) a.push_back(canonical(x));
+        return a;
+    }
+    if (!j.is_object()) return j;
+    json o = json::object();
+    for (auto it = j.begin(); it != j.end(); ++it)
+        if (it.key() != "description") o[it.key()] = canonical(it.value());
+    return o;
+}
+
 std::string fnv1a(const std::string& s) {
     std::uint64_t h = 1469598103934665603ull;
     for (unsigned char c : s) { h ^= c; h *= 1099511628211ull; }
@@ -282,10 +298,12 @@ SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir) {
     for (const auto& a : plan.analyses)
         for (const SweepPoint& p : plan.points) a->validate(p);
 
-    plan.config = doc;
+    // As resolved (every analysis' options with their defaults), the base inline: it runs again
+    // as is.
+    plan.config = resolved_sweep;
     plan.config["base"] = base.resolved;
     plan.config.erase("base_config");
-    plan.config_hash = fnv1a(plan.config.dump());
+    plan.config_hash = fnv1a(canonical(plan.config).dump() + fmt::format(" schema {}", kResultsSchemaVersion));
     return plan;
 }
 

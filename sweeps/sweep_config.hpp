@@ -23,13 +23,15 @@ struct ParameterColumn {
 };
 
 struct SweepPlan {
-    nlohmann::json config;  // as given, with "base" resolved (defaults filled in)
+    nlohmann::json config;  // as resolved (defaults filled in), with the base inline
     std::vector<ParameterColumn> params;
     std::vector<std::string> tube_names;
     std::vector<SweepPoint> points;
     // In run order (the registry's); each point runs all of them.
     std::vector<std::shared_ptr<const Analysis>> analyses;
-    std::string config_hash;  // of the canonical config text: guards --resume
+    // The sweep's fingerprint: its canonical resolved config and the results layout's version
+    // (results files and journals carry it; guards --resume and writing onto another's file).
+    std::string config_hash;
     // The names of the active column groups (the file's `analyses` attribute).
     std::vector<std::string> analysis_names() const;
 };

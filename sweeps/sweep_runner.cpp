@@ -172,7 +172,8 @@ std::string recv_string(const MPI_Status& st) {
 SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiSession& mpi, int threads) {
     const std::string journal_path = opt.out + ".journal";
     std::map<std::int64_t, PointResult> done;
-    if (opt.resume && std::filesystem::exists(journal_path)) done = Journal::read(journal_path, plan.config_hash);
+    if (opt.resume && std::filesystem::exists(journal_path))
+        done = Journal::read(journal_path, plan.config_hash, plan.points.size());
     Journal journal(journal_path, plan.config_hash, plan.points.size(), opt.resume && std::filesystem::exists(journal_path));
 
     SweepSummary sum;

@@ -16,6 +16,7 @@
 
 #include "config_reader.hpp"
 #include "h5.hpp"
+#include "journal.hpp"
 #include "point_runner.hpp"
 #include "results_file.hpp"
 #include "sweep_config.hpp"
@@ -258,7 +259,8 @@ TEST_CASE("a point that fails numerically is recorded with its reason and the sw
       "axes": [{"path": "/fluid/viscosity_Pa_s", "values": [0.001, 0.805246]}],
       "analyses": {"transient": {}}})");
     const std::string cfg = write_config("fail.json", j), out = scratch("fail.h5").string();
-    REQUIRE(sh(binary() + " sweep " + cfg + " --out " + out + " --force -q") == 0);
+    // The table is written whole; the exit code says that a point failed.
+    REQUIRE(sh(binary() + " sweep " + cfg + " --out " + out + " --force -q 2>/dev/null") == 1);
     const Table t = read_table(out, "points");
     REQUIRE(t.rows == 2);
     const int s = t.index("status"), why = t.index("failure");
@@ -433,4 +435,63 @@ TEST_CASE("hostile sweep configs: a clear error at the key, never a crash or a w
     } catch (const ConfigError& e) {
         CHECK(e.path() == "/output/node_histories");
     }
+}
+
+namespace {
+std::string file_bytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+}  // namespace
+
+TEST_CASE("--resume never writes onto another sweep's results, and a complete sweep is a no-op") {
+    const std::string a = write_config("fp_a.json", small_sweep()), victim = scratch("victim.h5").string();
+    REQUIRE(sh(binary() + " sweep " + a + " --out " + victim + " --force -q") == 0);
+    const std::string before = file_bytes(victim);
+    json other = small_sweep();
+    other["axes"][1]["values"] = {0.2, 0.5};
+    const std::string b = write_config("fp_b.json", other);
+    CHECK(sh(binary() + " sweep " + b + " --out " + victim + " --resume -q 2>/dev/null") == 2);
+    CHECK(file_bytes(victim) == before);
+    // The same sweep, complete: nothing is computed again.
+    CHECK(sh(binary() + " sweep " + a + " --out " + victim + " --resume -q > /dev/null") == 0);
+    CHECK(file_bytes(victim) == before);
+    // A new description or 2 written as 2.0 is not a change of the sweep.
+    json same = small_sweep();
+    same["description"] = "the same sweep, described";
+    same["axes"][0]["num"] = 3.0;
+    same["axes"][0]["start"] = 1000000;
+    CHECK(sh(binary() + " sweep " + write_config("fp_c.json", same) + " --out " + victim + " --resume -q > /dev/null") == 0);
+    CHECK(file_bytes(victim) == before);
+}
+
+TEST_CASE("a damaged journal is not trusted: bad lines are computed again, foreign ids ignored") {
+    const std::string cfg = write_config("jr.json", small_sweep()), out = scratch("jr.h5").string();
+    REQUIRE(sh(binary() + " sweep " + cfg + " --out " + out + " --force -q") == 0);
+    const std::string reference = table_text(out);
+    // A journal as an interrupted run leaves it, then damaged: one line's number changed (its
+    // checksum no longer matches), one line with an id beyond the sweep, one cut short.
+    const SweepPlan plan = parse_sweep_config(small_sweep(), ".");
+    const std::string journal = out + ".journal";
+    {
+        Journal j(journal, plan.config_hash, plan.points.size(), false);
+        for (std::int64_t id : {0, 1, 2}) j.append(run_point(plan, plan.points[static_cast<std::size_t>(id)]));
+        PointResult far = run_point(plan, plan.points[3]);
+        far.id = 999;
+        j.append(far);
+    }
+    std::string text = file_bytes(journal);
+    const std::size_t at = text.find("\"max_normal_force_N\":") + 21;
+    text[at] = text[at] == '9' ? '8' : '9';  // one digit of point 0's peak force
+    text += "{\"id\": 4, \"row\":";        // a line a kill cut short
+    std::ofstream(journal, std::ios::binary) << text;
+    REQUIRE(sh(binary() + " sweep " + cfg + " --out " + out + " --resume -q") == 0);
+    CHECK(table_text(out) == reference);
+    CHECK(!std::filesystem::exists(journal));
+    // An empty journal (killed before its header was written) resumes, and a second resume
+    // still knows the sweep.
+    std::ofstream(journal).close();
+    std::filesystem::remove(out);
+    REQUIRE(sh(binary() + " sweep " + cfg + " --out " + out + " --resume -q") == 0);
+    CHECK(table_text(out) == reference);
 }
