@@ -47,18 +47,19 @@ void register_run(CLI::App& app) {
     auto args = std::make_shared<RunArgs>();
     CLI::App* sub = app.add_subcommand("run", "Run one tube and write its time history (HDF5)");
     sub->add_option("config", args->config, "run configuration (JSON)")->required()->check(CLI::ExistingFile);
-    sub->add_option("-o,--out", args->out, "output file (default: CONFIG stem + .h5)");
+    CLI::Option* out_option = sub->add_option("-o,--out", args->out, "output file (default: CONFIG stem + .h5)");
     sub->add_flag("--json", args->json, "print the summary as one JSON object");
     sub->add_option("--merge", args->merges, "merge a config fragment file (e.g. from fit-fmod --write-config)")
         ->check(CLI::ExistingFile);
     sub->add_option("--set", args->sets, "override a key: /json/pointer=value (repeatable, after --merge)");
-    add_command(sub, [args] {
+    add_command(sub, [args, out_option] {
         nlohmann::json doc = read_json_file(args->config);
         for (const std::string& m : args->merges) merge_fragment(doc, m);
         apply_overrides(doc, args->sets);
         const RunConfig cfg = parse_run_config(doc);
         const std::string out =
-            args->out.empty() ? std::filesystem::path(args->config).stem().string() + ".h5" : args->out;
+            out_option->count() == 0 ? std::filesystem::path(args->config).stem().string() + ".h5" : args->out;
+        check_writable_output(out, "--out");
         const RunResult r = run_single(cfg.spec);
         write_run_file(out, cfg, r);
         const nlohmann::json s = run_summary(r);

@@ -36,7 +36,7 @@ SweepPlan load_plan(const std::string& config, const std::vector<std::string>& m
 enum class Output { start, resume, complete };
 
 Output check_output(const SweepOptions& o, const SweepPlan& plan) {
-    if (o.out.empty()) throw ConfigError("--out", "error: --out needs a file name");
+    check_writable_output(o.out, "--out");
     const bool journal = std::filesystem::exists(o.out + ".journal"), file = std::filesystem::exists(o.out);
     if (o.force) return Output::start;
     if (!o.resume) {
@@ -67,7 +67,7 @@ void register_sweep(CLI::App& app) {
     CLI::App* sub = app.add_subcommand("sweep", "Run a parametric sweep into an HDF5 results table");
     sub->add_option("config", a->config, "sweep configuration (JSON; default: the built-in Fig. 7 sweep)")
         ->check(CLI::ExistingFile);
-    sub->add_option("-o,--out", a->out, "results file (default: CONFIG stem + .h5, or fig7.h5)");
+    CLI::Option* out = sub->add_option("-o,--out", a->out, "results file (default: CONFIG stem + .h5, or fig7.h5)");
     sub->add_option("--merge", a->merges, "merge a config fragment into the base (e.g. from fit-fmod --write-config)")
         ->check(CLI::ExistingFile);
     sub->add_flag("--resume", a->opt.resume, "finish an interrupted sweep: compute only the missing points");
@@ -78,11 +78,11 @@ void register_sweep(CLI::App& app) {
     sub->add_option("--snapshot-interval", a->opt.snapshot_interval_s,
                     "seconds between rewrites of the results file (the journal is written per point)")
         ->check(CLI::Range(0.0, 1e6));
-    add_command(sub, [a] {
+    add_command(sub, [a, out] {
         MpiSession mpi;
         try {
             const SweepPlan plan = load_plan(a->config, a->merges);
-            a->opt.out = !a->out.empty() ? a->out
+            a->opt.out = out->count() > 0 ? a->out
                          : a->config.empty() ? std::string("fig7.h5")
                                              : std::filesystem::path(a->config).stem().string() + ".h5";
             if (check_output(a->opt, plan) == Output::complete) {

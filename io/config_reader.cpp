@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <fmt/format.h>
+#include <filesystem>
 #include <fstream>
+#include <unistd.h>
 #include <sstream>
 
 namespace hxtube {
@@ -171,6 +173,14 @@ void ConfigNode::finish() const {
             throw ConfigError(p, fmt::format("config error at {}: unknown key", p));
         }
     }
+}
+
+void check_writable_output(const std::string& path, const std::string& option) {
+    if (path.empty()) throw ConfigError(option, fmt::format("error in {}: a file name is needed", option));
+    const std::filesystem::path p(path);
+    const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
+    if (std::filesystem::is_directory(p) || !std::filesystem::is_directory(dir) || access(dir.c_str(), W_OK) != 0)
+        throw ConfigError(option, fmt::format("error in {}: cannot write {} (no such directory, or not writable)", option, path));
 }
 
 void merge_fragment(nlohmann::json& doc, const std::string& file) {

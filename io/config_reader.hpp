@@ -85,6 +85,10 @@ private:
     std::shared_ptr<UnitMap> units_;
 };
 
+// Throws ConfigError (naming `option`) unless `path` is a file name in a writable directory:
+// checked before any work, so that a run does not compute for nothing.
+void check_writable_output(const std::string& path, const std::string& option);
+
 // Merges a config fragment file (RFC 7396 merge patch), e.g. one written by fit-fmod.
 void merge_fragment(nlohmann::json& doc, const std::string& file);
 

@@ -209,8 +209,12 @@ void read_fe_supports(const nlohmann::json& doc, nlohmann::json& resolved, RunSp
         if (!(*list)[i].is_object()) throw ConfigError(path, fmt::format("config error at {}: expected an object", path));
         nlohmann::json item = common;
         item.merge_patch((*list)[i]);
-        nlohmann::json& res = resolved["supports"].emplace_back(nlohmann::json::object());
-        ConfigNode n(&item, res, path, units);
+        // The resolved config keeps the item as given: its values over the resolved "support"
+        // block, so that a sweep axis on /support/... still reaches every support when the
+        // stored config is run again.
+        resolved["supports"].push_back((*list)[i]);
+        nlohmann::json merged_resolution;
+        ConfigNode n(&item, merged_resolution, path, units);
         LooseSupport s;
         s.node = static_cast<int>(n.integer("node", -1, 0, spec.fe->beam.nodes() - 1));
         if (s.node < 0) n.fail("node", fmt::format("the support's node, 0..{}", spec.fe->beam.nodes() - 1));

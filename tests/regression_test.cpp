@@ -248,3 +248,33 @@ TEST_CASE("configs that now run on dopri5_events agree with the recorded fixed-s
         }
     }
 }
+
+TEST_CASE("the resolved config stored in every output runs again as is and gives the identical result") {
+    for (const Case& c : kCases) {
+        CAPTURE(c.name);
+        const json first = run_case(c);
+        // run_case left its output at scratch(name.h5); its stored config becomes a new case.
+        const std::string stored = read_root_attribute(scratch(c.name + ".h5").string(), "config_json");
+        const fs::path again = scratch(c.name + "_again.json");
+        std::ofstream(again) << stored;
+        const fs::path out = scratch(c.name + "_again.h5");
+        fs::remove(out);
+        json second;
+        if (c.sweep) {
+            REQUIRE(sh(fmt::format("{} sweep {} --out {} -q --threads 1", HXTUBE_BINARY, again.string(), out.string())) == 0);
+            h5::Handle f = h5::open_file_read(out.string());
+            for (const char* t : {"points", "frequency_response", "impacts", "supports", "model_ratio_history"})
+                if (h5::exists(f.get(), t)) second[t] = table_json(out.string(), t);
+            // And it is the same sweep: the same fingerprint.
+            CHECK(read_root_attribute(out.string(), "fingerprint") ==
+                  read_root_attribute(scratch(c.name + ".h5").string(), "fingerprint"));
+        } else {
+            const fs::path summary = scratch(c.name + "_again.summary.json");
+            REQUIRE(sh(fmt::format("{} run {} -o {} --json > {}", HXTUBE_BINARY, again.string(), out.string(), summary.string())) == 0);
+            second["summary"] = read_json_file(summary.string());
+            second["summary"].erase("wall_time_s");
+        }
+        for (const char* key : {"points", "frequency_response", "impacts", "supports", "model_ratio_history", "summary"})
+            if (first.contains(key)) CHECK(second[key] == first[key]);
+    }
+}

@@ -495,3 +495,13 @@ TEST_CASE("a damaged journal is not trusted: bad lines are computed again, forei
     REQUIRE(sh(binary() + " sweep " + cfg + " --out " + out + " --resume -q") == 0);
     CHECK(table_text(out) == reference);
 }
+
+TEST_CASE("an output that cannot be written is bad input, found before any work") {
+    const std::string run = binary() + " run " + test::source_path("configs/case1.json");
+    CHECK(sh(run + " -o /nonexistent/x.h5 2>/dev/null") == 2);
+    CHECK(sh(run + " -o '' 2>/dev/null") == 2);
+    const std::string cfg = write_config("outcheck.json", small_sweep());
+    CHECK(sh(binary() + " sweep " + cfg + " --out '' -q 2>/dev/null") == 2);
+    CHECK(sh(binary() + " sweep " + cfg + " --out /nonexistent/x.h5 -q 2>/dev/null") == 2);
+    CHECK(!std::filesystem::exists(scratch("outcheck.h5")));
+}
