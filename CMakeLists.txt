@@ -54,7 +54,13 @@ add_library(hxtube_io OBJECT ${IO_SOURCES})
 target_include_directories(hxtube_io PUBLIC io sweeps ${CMAKE_BINARY_DIR}/generated ${HDF5_INCLUDE_DIRS})
 target_link_libraries(hxtube_io PUBLIC hxtube_engine nlohmann_json::nlohmann_json fmt::fmt
                       ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX MPI::MPI_CXX PkgConfig::MUPARSER)
-target_compile_definitions(hxtube_io PUBLIC HXTUBE_VERSION="${PROJECT_VERSION}")
+# The commit the build was configured at, for the provenance of every output file.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE HXTUBE_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT HXTUBE_GIT_COMMIT)
+  set(HXTUBE_GIT_COMMIT "unknown")
+endif()
+target_compile_definitions(hxtube_io PUBLIC HXTUBE_VERSION="${PROJECT_VERSION}" HXTUBE_GIT_COMMIT="${HXTUBE_GIT_COMMIT}")
 
 # Benchmarks (timings, not pass/fail): outside the engine, used by the CLI only.
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)

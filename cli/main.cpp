@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "config_reader.hpp"
+#include "provenance.hpp"
 
 int main(int argc, char** argv) {
     // A file-size limit (ulimit -f) is a write error like a full disk, not a signal.
@@ -17,7 +18,9 @@ int main(int argc, char** argv) {
     H5dont_atexit();
     // HDF5 failures are reported by hxtube's own messages, not HDF5's error stack.
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    hxtube::record_command_line(argc, argv);
     CLI::App app{"hxtube: squeeze-film and contact forces on heat-exchanger tubes"};
+    app.set_version_flag("--version", hxtube::version_text());
     app.require_subcommand(1);
     hxtube::register_commands(app);
     try {

@@ -5,6 +5,7 @@
 
 #include "h5.hpp"
 #include "metric_columns.hpp"
+#include "provenance.hpp"
 
 namespace hxtube {
 
@@ -59,6 +60,7 @@ nlohmann::json run_summary(const RunResult& r) {
 void write_run_file(const std::string& path, const RunConfig& cfg, const RunResult& r) {
     h5::AtomicFile file(path);
     h5::write_attribute(file.id(), "hxtube_version", std::string(HXTUBE_VERSION));
+    h5::write_attribute(file.id(), "provenance", provenance().dump());
     h5::write_attribute(file.id(), "config_json", cfg.resolved.dump());
     h5::write_attribute(file.id(), "summary_json", run_summary(r).dump());
     if (r.support_metrics.empty()) {

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "provenance.hpp"
+
 namespace hxtube {
 
 namespace {
@@ -70,6 +72,8 @@ const std::vector<RootAttribute>& root_attributes() {
         {"schema_version", "int64", "version of this layout", [](const P&, const S&) { return json(kResultsSchemaVersion); }},
         {"hxtube_version", "string", "version of the hxtube that wrote the file",
          [](const P&, const S&) { return json(HXTUBE_VERSION); }},
+        {"provenance", "string", "JSON: version, git commit, command line, UTC time, host and library versions of the run "
+         "that wrote this snapshot", [](const P&, const S&) { return json(provenance().dump()); }},
         {"config_json", "string", "the sweep configuration as resolved (defaults filled in, the base inline): it runs again as is",
          [](const P& p, const S&) { return json(p.config.dump()); }},
         {"fingerprint", "string", "the sweep's fingerprint (its canonical resolved config and this layout's version)",

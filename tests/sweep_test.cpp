@@ -185,6 +185,10 @@ TEST_CASE("the results file matches the generated layout") {
     CHECK(read_table(out, "frequency_response").rows == 3);
     CHECK(read_root_attribute(out, "complete") == "1");
     CHECK(read_root_attribute(out, "points_done") == "1");
+    const json prov = json::parse(read_root_attribute(out, "provenance"));
+    CHECK(prov["command_line"].get<std::string>().find(" sweep " + cfg) != std::string::npos);
+    CHECK(prov["git_commit"].get<std::string>().size() > 0);
+    CHECK(prov["libraries"].contains("hdf5"));
 }
 
 TEST_CASE("results are identical for 1 thread, 2 threads and 2 MPI ranks") {
