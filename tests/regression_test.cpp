@@ -25,17 +25,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / "hxtube_regression_test";
-    fs::create_directories(d);
-    return d / name;
-}
+fs::path scratch(const std::string& name) { return test::scratch_in("hxtube_regression_test", name); }
 
-int sh(const std::string& cmd) {
-    setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
-    setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
-    return WEXITSTATUS(std::system(cmd.c_str()));
-}
+using test::sh;
 
 std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h = 1469598103934665603ull) {
     const auto* p = static_cast<const unsigned char*>(data);
@@ -144,19 +136,20 @@ json reduced(const Case& c, bool fixed_steps = true) {
     return doc;
 }
 
-json run_case(const Case& c, bool fixed_steps = true) {
-    const json doc = reduced(c, fixed_steps);
-    const fs::path cfg = scratch(c.name + ".json"), out = scratch(c.name + ".h5");
+// A config (a run or a sweep) through the command line into scratch(name.h5): its tables
+// (sweeps), or its summary and the hashes of its datasets (runs).
+json run_through_cli(const json& doc, const std::string& name, bool sweep) {
+    const fs::path cfg = scratch(name + ".json"), out = scratch(name + ".h5");
     std::ofstream(cfg) << doc.dump(2);
     fs::remove(out);
     json result;
-    if (c.sweep) {
+    if (sweep) {
         REQUIRE(sh(fmt::format("{} sweep {} --out {} --force -q --threads 1", HXTUBE_BINARY, cfg.string(), out.string())) == 0);
         h5::Handle f = h5::open_file_read(out.string());
         for (const char* t : {"points", "frequency_response", "impacts", "supports", "model_ratio_history"})
             if (h5::exists(f.get(), t)) result[t] = table_json(out.string(), t);
     } else {
-        const fs::path summary = scratch(c.name + ".summary.json");
+        const fs::path summary = scratch(name + ".summary.json");
         REQUIRE(sh(fmt::format("{} run {} -o {} --json > {}", HXTUBE_BINARY, cfg.string(), out.string(), summary.string())) == 0);
         result["summary"] = read_json_file(summary.string());
         result["summary"].erase("wall_time_s");
@@ -168,6 +161,8 @@ json run_case(const Case& c, bool fixed_steps = true) {
     }
     return result;
 }
+
+json run_case(const Case& c, bool fixed_steps = true) { return run_through_cli(reduced(c, fixed_steps), c.name, c.sweep); }
 
 // Every recorded value is there, unchanged (objects may have gained keys: new columns).
 void check_recorded(const json& now, const json& then, const std::string& where) {
@@ -254,26 +249,11 @@ TEST_CASE("the resolved config stored in every output runs again as is and gives
         CAPTURE(c.name);
         const json first = run_case(c);
         // run_case left its output at scratch(name.h5); its stored config becomes a new case.
-        const std::string stored = read_root_attribute(scratch(c.name + ".h5").string(), "config_json");
-        const fs::path again = scratch(c.name + "_again.json");
-        std::ofstream(again) << stored;
-        const fs::path out = scratch(c.name + "_again.h5");
-        fs::remove(out);
-        json second;
-        if (c.sweep) {
-            REQUIRE(sh(fmt::format("{} sweep {} --out {} -q --threads 1", HXTUBE_BINARY, again.string(), out.string())) == 0);
-            h5::Handle f = h5::open_file_read(out.string());
-            for (const char* t : {"points", "frequency_response", "impacts", "supports", "model_ratio_history"})
-                if (h5::exists(f.get(), t)) second[t] = table_json(out.string(), t);
-            // And it is the same sweep: the same fingerprint.
-            CHECK(read_root_attribute(out.string(), "fingerprint") ==
-                  read_root_attribute(scratch(c.name + ".h5").string(), "fingerprint"));
-        } else {
-            const fs::path summary = scratch(c.name + "_again.summary.json");
-            REQUIRE(sh(fmt::format("{} run {} -o {} --json > {}", HXTUBE_BINARY, again.string(), out.string(), summary.string())) == 0);
-            second["summary"] = read_json_file(summary.string());
-            second["summary"].erase("wall_time_s");
-        }
+        const std::string first_out = scratch(c.name + ".h5").string();
+        const json second = run_through_cli(json::parse(read_root_attribute(first_out, "config_json")), c.name + "_again", c.sweep);
+        if (c.sweep)  // and it is the same sweep: the same fingerprint
+            CHECK(read_root_attribute(scratch(c.name + "_again.h5").string(), "fingerprint") ==
+                  read_root_attribute(first_out, "fingerprint"));
         for (const char* key : {"points", "frequency_response", "impacts", "supports", "model_ratio_history", "summary"})
             if (first.contains(key)) CHECK(second[key] == first[key]);
     }

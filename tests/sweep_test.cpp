@@ -30,11 +30,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / "hxtube_sweep_test";
-    fs::create_directories(d);
-    return d / name;
-}
+fs::path scratch(const std::string& name) { return test::scratch_in("hxtube_sweep_test", name); }
 
 json small_sweep(double duration = 0.005) {
     return json::parse(R"({
@@ -51,11 +47,7 @@ std::string write_config(const std::string& name, const json& j) {
     return p.string();
 }
 
-int sh(const std::string& cmd) {
-    setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
-    setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
-    return WEXITSTATUS(std::system(cmd.c_str()));
-}
+using test::sh;
 
 std::string binary() { return HXTUBE_BINARY; }
 
@@ -279,27 +271,21 @@ TEST_CASE("query: filters, selects, sorts; bad columns and expressions exit 2") 
     const std::string csv = scratch("q.csv").string();
     REQUIRE(sh(binary() + " query " + out + " --where \"K_N_per_m >= 1e7 and mu0 > 0.3\" --select point_id,K_N_per_m " +
                "--sort -K_N_per_m --format csv > " + csv) == 0);
-    std::ifstream in(csv);
-    std::string header, r1, r2, r3;
-    std::getline(in, header);
-    std::getline(in, r1);
-    std::getline(in, r2);
-    CHECK(header == "point_id,K_N_per_m");
-    CHECK(r1 == "5,100000000");
-    CHECK(r2 == "3,10000000");
-    CHECK_FALSE(std::getline(in, r3));
+    auto lines = [&] {
+        std::ifstream in(csv);
+        std::vector<std::string> v;
+        for (std::string l; std::getline(in, l);) v.push_back(l);
+        return v;
+    };
+    CHECK(lines() == std::vector<std::string>{"point_id,K_N_per_m", "5,100000000", "3,10000000"});
     // Exact: every double of the CSV and the JSON reads back to the table's bits; integers stay
     // integers, keys in column order.
     const Table t = read_table(out, "points");
     const std::size_t wear = static_cast<std::size_t>(t.index("wear_work_rate_W"));
     REQUIRE(sh(binary() + " query " + out + " --select wear_work_rate_W --format csv > " + csv) == 0);
-    std::ifstream in2(csv);
-    std::getline(in2, header);
-    for (std::size_t r = 0; r < t.rows; ++r) {
-        std::string line;
-        REQUIRE(std::getline(in2, line));
-        CHECK(std::stod(line) == t.numbers[wear][r]);
-    }
+    const std::vector<std::string> wears = lines();
+    REQUIRE(wears.size() == t.rows + 1);
+    for (std::size_t r = 0; r < t.rows; ++r) CHECK(std::stod(wears[r + 1]) == t.numbers[wear][r]);
     const std::string js = scratch("q.json").string();
     REQUIRE(sh(binary() + " query " + out + " --format json > " + js) == 0);
     const json rows = read_json_file(js);
@@ -313,14 +299,7 @@ TEST_CASE("query: filters, selects, sorts; bad columns and expressions exit 2") 
     CHECK(sh(binary() + " query " + out + " --where \"point_id=1\" 2>/dev/null") == 2);
     // String columns compare with a quoted text; and/or/not in any case.
     REQUIRE(sh(binary() + " query " + out + " --where 'status == \"ok\" AND NOT (point_id < 4)' --select point_id --format csv > " + csv) == 0);
-    std::ifstream in3(csv);
-    std::string h3, a3, b3, c3;
-    std::getline(in3, h3);
-    std::getline(in3, a3);
-    std::getline(in3, b3);
-    CHECK(a3 == "4");
-    CHECK(b3 == "5");
-    CHECK_FALSE(std::getline(in3, c3));
+    CHECK(lines() == std::vector<std::string>{"point_id", "4", "5"});
     CHECK(sh(binary() + " query " + out + " --where 'K_N_per_m == \"x\"' 2>/dev/null") == 2);
     // Anything but a results file is bad input, and a FIFO does not hang.
     CHECK(sh(binary() + " query " + test::source_path("configs/case1.json") + " 2>/dev/null") == 2);
