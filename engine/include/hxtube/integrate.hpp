@@ -123,7 +123,7 @@ struct SwitchLocation {
 
 template <class System, class Attempt, class Accept>
 SwitchLocation<System> locate_switch(const System& sys, const Trajectory<System>& tr, double h, double tol,
-                                              Attempt&& attempt, Accept&& acceptable) {
+                                     Attempt&& attempt, Accept&& acceptable) {
     SwitchLocation<System> out;
     out.hi = h;
     while (out.hi - out.lo > tol) {
@@ -157,7 +157,6 @@ public:
 
     const AdaptiveCounters& counters() const { return n_; }
     std::int64_t evaluations() const { return n_.evaluations; }
-    void count_evaluations(std::int64_t k) { n_.evaluations += k; }
 
     // From tr.t to t1 under `sys`.
     template <class Observer>
@@ -168,10 +167,10 @@ public:
             Trial s = stepper_.attempt(sys, tr.t, tr.x, tr.ev, tr.mem, h);
             n_.evaluations += s.evaluations;
             res.evaluations += s.evaluations;
-            errors_ = scaled_error(sys, s, tr.x, scale_, o_.rtol);
+            last_error_ = scaled_error(sys, s, tr.x, scale_, o_.rtol);
             return s;
         };
-        auto good = [&](const Trial& s) { return s.ok() && errors_ <= 1.0; };
+        auto good = [&](const Trial& s) { return s.ok() && last_error_ <= 1.0; };
         auto accept = [&](const Trial& s, double h) {
             tr.t = tr.t + h;
             tr.x = s.x;
@@ -200,7 +199,7 @@ public:
                 break;
             }
             const Trial s = try_step(h);
-            const double err = errors_;
+            const double err = last_error_;
             const bool failed = !s.ok() || !std::isfinite(err);
             if (failed || err > 1.0) {
                 ++n_.rejected;
@@ -227,7 +226,7 @@ public:
                     cross = try_step(hc);
                 }
                 if (!good(cross)) {
-                    res.status = cross.ok() && std::isfinite(errors_) ? StepStatus::step_limit : failure_of(cross);
+                    res.status = cross.ok() && std::isfinite(last_error_) ? StepStatus::step_limit : failure_of(cross);
                     break;
                 }
                 accept(cross, hc);
@@ -262,7 +261,7 @@ private:
     AdaptiveCounters n_;
     double h_;
     State scale_;
-    double errors_ = 0;  // scaled error of the last trial
+    double last_error_ = 0;  // scaled error of the last trial
 };
 
 // From x0 at t0 to t1 with any integrator; the observer sees the start and every accepted step.
