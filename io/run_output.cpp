@@ -25,20 +25,17 @@ void write_support(hid_t parent, const History* history, const ImpactMetrics& m)
             h5::write_column(g.get(), std::string(History::columns[i].name), history->column(i),
                              std::string(History::columns[i].unit));
     }
+    // The sweep's /impacts columns (io/metric_columns.cpp), one dataset each.
     h5::Handle g = h5::create_group(parent, "impacts");
-    const auto& im = m.impacts;
-    auto column = [&](auto field) {
+    for (const ColumnOf<ImpactRecord>& c : impact_record_columns()) {
         std::vector<double> v;
-        v.reserve(im.size());
-        for (const ImpactRecord& x : im) v.push_back(field(x));
-        return v;
-    };
-    h5::write_column(g.get(), "start", column([](const ImpactRecord& x) { return x.start_s; }), "s");
-    h5::write_column(g.get(), "duration", column([](const ImpactRecord& x) { return x.duration_s; }), "s");
-    h5::write_column(g.get(), "peak_force", column([](const ImpactRecord& x) { return x.peak_force_N; }), "N");
-    h5::write_column(g.get(), "impulse", column([](const ImpactRecord& x) { return x.impulse_N_s; }), "N s");
-    h5::write_column(g.get(), "impact_velocity",
-                     column([](const ImpactRecord& x) { return x.impact_velocity_m_per_s; }), "m/s");
+        v.reserve(m.impacts.size());
+        for (const ImpactRecord& x : m.impacts) {
+            const nlohmann::json cell = c.read(x);
+            v.push_back(cell.is_number() ? cell.get<double>() : NAN);
+        }
+        h5::write_column(g.get(), c.column.name, v, c.column.unit);
+    }
 }
 
 }  // namespace
