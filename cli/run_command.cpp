@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "run_config.hpp"
 #include "run_output.hpp"
+#include "sweep_config.hpp"
 
 namespace hxtube {
 
@@ -72,10 +73,24 @@ void register_run(CLI::App& app) {
 void register_validate(CLI::App& app) {
     auto config = std::make_shared<std::string>();
     CLI::App* sub = app.add_subcommand("validate", "Check a configuration without running it");
-    sub->add_option("config", *config, "configuration (JSON)")->required()->check(CLI::ExistingFile);
+    sub->add_option("config", *config, "run or sweep configuration (JSON)")->required()->check(CLI::ExistingFile);
     add_command(sub, [config] {
-        parse_run_config(read_json_file(*config));
-        fmt::print("{}: valid\n", *config);
+        const nlohmann::json doc = read_json_file(*config);
+        // A sweep config is one with any of the sweep's own keys; its every point is validated.
+        const bool sweep = doc.is_object() && (doc.contains("base") || doc.contains("base_config") ||
+                                               doc.contains("axes") || doc.contains("tubes") || doc.contains("analyses"));
+        if (!sweep) {
+            parse_run_config(doc);
+            fmt::print("{}: valid run config\n", *config);
+            return 0;
+        }
+        const std::string dir = std::filesystem::path(*config).parent_path().string();
+        const SweepPlan plan = parse_sweep_config(doc, dir.empty() ? "." : dir);
+        std::string names;
+        for (const std::string& n : plan.analysis_names()) names += (names.empty() ? "" : ", ") + n;
+        fmt::print("{}: valid sweep config, {} points ({}), analyses: {}\n", *config, plan.points.size(),
+                   plan.params.empty() ? std::string("no swept parameters") : fmt::format("{} swept parameters", plan.params.size()),
+                   names);
         return 0;
     });
 }

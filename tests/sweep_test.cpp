@@ -488,3 +488,16 @@ TEST_CASE("an output that cannot be written is bad input, found before any work"
     CHECK(sh(binary() + " sweep " + cfg + " --out /nonexistent/x.h5 -q 2>/dev/null") == 2);
     CHECK(!std::filesystem::exists(scratch("outcheck.h5")));
 }
+
+TEST_CASE("validate takes sweep configs too: every point checked, the count printed, nothing run") {
+    const std::string cfg = write_config("validate.json", small_sweep()), said = scratch("validate.txt").string();
+    REQUIRE(sh(binary() + " validate " + cfg + " > " + said) == 0);
+    std::ifstream in(said);
+    std::string line;
+    std::getline(in, line);
+    CHECK(line.find("valid sweep config, 6 points") != std::string::npos);
+    json bad = small_sweep();
+    bad["axes"][0] = {{"path", "/support/clearance_m"}, {"values", {1e-4, -1e-4}}};
+    CHECK(sh(binary() + " validate " + write_config("validate_bad.json", bad) + " 2>/dev/null") == 2);
+    CHECK(!std::filesystem::exists(scratch("validate.h5")));
+}
