@@ -18,8 +18,10 @@ bool register_analysis(const std::string& name, int order, AnalysisFactory make)
     auto& r = registry();
     if (std::any_of(r.begin(), r.end(), [&](const AnalysisInfo& a) { return a.name == name; }))
         throw std::logic_error("analysis \"" + name + "\" registered twice");
-    r.push_back({name, std::move(make), order});
-    std::stable_sort(r.begin(), r.end(), [](const AnalysisInfo& a, const AnalysisInfo& b) { return a.order < b.order; });
+    // In order, after any of the same order (insertion, not a sort: no temporary buffers during
+    // static initialisation).
+    const auto at = std::find_if(r.begin(), r.end(), [&](const AnalysisInfo& a) { return a.order > order; });
+    r.insert(at, {name, std::move(make), order});
     return true;
 }
 
