@@ -11,11 +11,11 @@ jobs=$(nproc --all)
 ctest --test-dir build --output-on-failure -j "$jobs"
 
 # Sanitizers. Open MPI's own allocations are not ours to report: leak detection off.
-# The stress test runs 1000 sets there (10000 above): the sanitizers look for memory and UB
-# errors, which the first thousand sets exercise as well as ten thousand.
+# The stress test runs 1000 sets there (10000 above), and the regression test one pass of its
+# three: the sanitizers look for memory and UB errors, which these exercise as well as the rest.
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DHXTUBE_SANITIZE=ON > /dev/null
 cmake --build build-asan -j "$jobs"
-HXTUBE_STRESS_N=1000 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+HXTUBE_STRESS_N=1000 HXTUBE_SANITIZED=1 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$jobs"
 
 # Fuzz the config parser for 30 s from the shipped configs and the regression corpus.
