@@ -2,6 +2,7 @@
 // impact, and for a finite-element tube every loose support; optionally an error estimate from
 // a second run at a tighter setting of the integrator.
 #include <fmt/format.h>
+#include <span>
 
 #include "analysis.hpp"
 #include "metric_columns.hpp"
@@ -68,7 +69,7 @@ public:
         append_rows(out, "impacts", json::array({p.id}), impact_record_columns(), r.metrics.impacts);
         for (std::size_t i = 0; i < r.support_metrics.size(); ++i)
             append_rows(out, "supports", json::array({p.id, static_cast<std::int64_t>(i), p.spec.fe->supports[i].node}),
-                        impact_metric_columns(), std::vector<ImpactMetrics>{r.support_metrics[i]});
+                        impact_metric_columns(), std::span<const ImpactMetrics>(&r.support_metrics[i], 1));
         if (!r.ok()) out.failure = std::string("transient: ") + describe(r.integration.status);
         else if (estimate_) error_estimate(p, r.metrics, out);
     }
