@@ -13,6 +13,12 @@ std::map<const CLI::App*, CommandAction>& actions() {
 
 void add_command(CLI::App* sub, CommandAction action) { actions()[sub] = std::move(action); }
 
+CLI::Option* add_max_steps(CLI::App* sub, double& cap) {
+    return sub->add_option("--max-steps", cap, "refuse a run or sweep that plans more integration steps than this")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+}
+
 void register_commands(CLI::App& app) {
     register_run(app);
     register_validate(app);

@@ -14,6 +14,9 @@ int run_selected(CLI::App& app);
 using CommandAction = std::function<int()>;
 void add_command(CLI::App* sub, CommandAction action);
 
+// --max-steps: the cap on planned integration steps (kDefaultMaxPlannedSteps, docs/SWEEPS.md).
+CLI::Option* add_max_steps(CLI::App* sub, double& cap);
+
 void register_run(CLI::App& app);
 void register_validate(CLI::App& app);
 void register_bench(CLI::App& app);

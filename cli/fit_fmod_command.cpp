@@ -50,10 +50,17 @@ void register_fit_fmod(CLI::App& app) {
                                   fmt::format("error: {} has no column \"{}\": fit-fmod needs a sweep with the model_ratio "
                                               "analysis and an axis on /support/length_over_diameter", a->file, need));
         // Group by every other swept parameter.
-        const nlohmann::json params = nlohmann::json::parse(read_root_attribute(a->file, "parameter_columns"));
+        const nlohmann::json params =
+            parse_json_text(read_root_attribute(a->file, "parameter_columns"), a->file + " /parameter_columns");
         std::vector<int> others;
-        for (const auto& p : params)
-            if (p["column"] != ld) others.push_back(t.index(p["column"].get<std::string>()));
+        for (const auto& p : params) {
+            const int c = p.is_object() && p.contains("column") && p["column"].is_string()
+                              ? t.index(p["column"].get<std::string>()) : -1;
+            if (c < 0)
+                throw ConfigError("/parameter_columns", fmt::format("error: {}: /parameter_columns names no column "
+                                                                    "of /points: {}", a->file, p.dump()));
+            if (p["column"] != ld) others.push_back(c);
+        }
         const int cx = t.index(ld), cy = t.index(a->column), cs = t.index("status");
         std::map<std::vector<double>, std::pair<std::vector<double>, std::vector<double>>> groups;
         std::vector<double> X, Y;

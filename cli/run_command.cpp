@@ -16,6 +16,7 @@ struct RunArgs {
     std::string config, out;
     std::vector<std::string> sets, merges;
     bool json = false;
+    double max_steps = kDefaultMaxPlannedSteps;
 };
 
 void print_human(const nlohmann::json& s, const std::string& out) {
@@ -53,11 +54,14 @@ void register_run(CLI::App& app) {
     sub->add_option("--merge", args->merges, "merge a config fragment file (e.g. from fit-fmod --write-config)")
         ->check(CLI::ExistingFile);
     sub->add_option("--set", args->sets, "override a key: /json/pointer=value (repeatable, after --merge)");
+    add_max_steps(sub, args->max_steps);
     add_command(sub, [args, out_option] {
         nlohmann::json doc = read_json_file(args->config);
         for (const std::string& m : args->merges) merge_fragment(doc, m);
         apply_overrides(doc, args->sets);
         const RunConfig cfg = parse_run_config(doc);
+        check_planned_steps(planned_steps(cfg.spec.integration), args->max_steps, "/integration/duration_s", "the run");
+        check_history_size(cfg.spec);
         const std::string out =
             out_option->count() == 0 ? std::filesystem::path(args->config).stem().string() + ".h5" : args->out;
         check_writable_output(out, "--out");
@@ -71,26 +75,36 @@ void register_run(CLI::App& app) {
 }
 
 void register_validate(CLI::App& app) {
-    auto config = std::make_shared<std::string>();
+    struct Args {
+        std::string config;
+        double max_steps = kDefaultMaxPlannedSteps;
+    };
+    auto a = std::make_shared<Args>();
     CLI::App* sub = app.add_subcommand("validate", "Check a configuration without running it");
-    sub->add_option("config", *config, "run or sweep configuration (JSON)")->required()->check(CLI::ExistingFile);
-    add_command(sub, [config] {
-        const nlohmann::json doc = read_json_file(*config);
+    sub->add_option("config", a->config, "run or sweep configuration (JSON)")->required()->check(CLI::ExistingFile);
+    add_max_steps(sub, a->max_steps);
+    add_command(sub, [a] {
+        const nlohmann::json doc = read_json_file(a->config);
         // A sweep config is one with any of the sweep's own keys; its every point is validated.
         const bool sweep = doc.is_object() && (doc.contains("base") || doc.contains("base_config") ||
                                                doc.contains("axes") || doc.contains("tubes") || doc.contains("analyses"));
         if (!sweep) {
-            parse_run_config(doc);
-            fmt::print("{}: valid run config\n", *config);
+            const RunConfig cfg = parse_run_config(doc);
+            const double steps = planned_steps(cfg.spec.integration);
+            check_planned_steps(steps, a->max_steps, "/integration/duration_s", "the run");
+            check_history_size(cfg.spec);
+            fmt::print("{}: valid run config, {:.3g} planned steps{}\n", a->config, steps,
+                       traits(cfg.spec.integration.scheme).adaptive ? " (at least: adaptive)" : "");
             return 0;
         }
-        const std::string dir = std::filesystem::path(*config).parent_path().string();
-        const SweepPlan plan = parse_sweep_config(doc, dir.empty() ? "." : dir);
+        const std::string dir = std::filesystem::path(a->config).parent_path().string();
+        const SweepPlan plan = parse_sweep_config(doc, dir.empty() ? "." : dir, a->max_steps);
         std::string names;
         for (const std::string& n : plan.analysis_names()) names += (names.empty() ? "" : ", ") + n;
-        fmt::print("{}: valid sweep config, {} points ({}), analyses: {}\n", *config, plan.points.size(),
+        fmt::print("{}: valid sweep config, {} points ({}), analyses: {}, {:.3g} planned steps\n", a->config,
+                   plan.points.size(),
                    plan.params.empty() ? std::string("no swept parameters") : fmt::format("{} swept parameters", plan.params.size()),
-                   names);
+                   names, plan.planned_steps);
         return 0;
     });
 }

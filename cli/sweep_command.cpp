@@ -17,18 +17,20 @@ namespace hxtube {
 namespace {
 struct SweepArgs {
     std::string config, out;
-    std::vector<std::string> merges;
+    std::vector<std::string> merges, sets;
+    double max_steps = kDefaultMaxPlannedSteps;
     SweepOptions opt;
 };
 
-// The sweep config, with each fragment merged into its base.
-SweepPlan load_plan(const std::string& config, const std::vector<std::string>& merges) {
-    nlohmann::json doc = config.empty() ? shipped_config("fig7.json") : read_json_file(config);
-    if (!merges.empty() && doc.contains("base_config"))
+// The sweep config, with each fragment merged into its base, then the overrides applied.
+SweepPlan load_plan(const SweepArgs& a) {
+    nlohmann::json doc = a.config.empty() ? shipped_config("fig7.json") : read_json_file(a.config);
+    if (!a.merges.empty() && doc.contains("base_config"))
         throw ConfigError("/base_config", "config error at /base_config: --merge needs an inline \"base\"");
-    for (const std::string& m : merges) merge_fragment(doc["base"], m);
-    const std::string dir = std::filesystem::path(config).parent_path().string();
-    return parse_sweep_config(doc, dir.empty() ? "." : dir);
+    for (const std::string& m : a.merges) merge_fragment(doc["base"], m);
+    apply_overrides(doc, a.sets);
+    const std::string dir = std::filesystem::path(a.config).parent_path().string();
+    return parse_sweep_config(doc, dir.empty() ? "." : dir, a.max_steps);
 }
 
 // What the output holds decides whether the sweep may start, resume or has nothing to do; it
@@ -70,6 +72,10 @@ void register_sweep(CLI::App& app) {
     CLI::Option* out = sub->add_option("-o,--out", a->out, "results file (default: CONFIG stem + .h5, or fig7.h5)");
     sub->add_option("--merge", a->merges, "merge a config fragment into the base (e.g. from fit-fmod --write-config)")
         ->check(CLI::ExistingFile);
+    sub->add_option("--set", a->sets,
+                    "override a key of the sweep config: /json/pointer=value, e.g. /base/support/clearance_m=2e-4 "
+                    "(repeatable, after --merge)");
+    add_max_steps(sub, a->max_steps);
     sub->add_flag("--resume", a->opt.resume, "finish an interrupted sweep: compute only the missing points");
     sub->add_flag("--force", a->opt.force, "overwrite an existing results file");
     sub->add_flag("-q,--quiet", a->opt.quiet, "no progress on stderr");
@@ -81,7 +87,7 @@ void register_sweep(CLI::App& app) {
     add_command(sub, [a, out] {
         MpiSession mpi;
         try {
-            const SweepPlan plan = load_plan(a->config, a->merges);
+            const SweepPlan plan = load_plan(*a);
             a->opt.out = out->count() > 0 ? a->out
                          : a->config.empty() ? std::string("fig7.h5")
                                              : std::filesystem::path(a->config).stem().string() + ".h5";

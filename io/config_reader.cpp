@@ -195,7 +195,7 @@ void apply_overrides(nlohmann::json& doc, const std::vector<std::string>& sets) 
         if (eq == std::string::npos || s.empty() || s[0] != '/')
             throw ConfigError("--set", fmt::format("error in --set \"{}\": expected /json/pointer=value", s));
         const std::string value = s.substr(eq + 1);
-        nlohmann::json v = nlohmann::json::parse(value, nullptr, false);
+        nlohmann::json v = parse_json_or_discarded(value);
         if (v.is_discarded()) v = value;
         try {
             doc[nlohmann::json::json_pointer(s.substr(0, eq))] = v;
@@ -205,16 +205,48 @@ void apply_overrides(nlohmann::json& doc, const std::vector<std::string>& sets) 
     }
 }
 
+namespace {
+
+struct TooDeep {};
+
+nlohmann::json parse_bounded(const std::string& text) {
+    return nlohmann::json::parse(text, [](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+        if (depth > kMaxJsonDepth) throw TooDeep{};
+        return true;
+    });
+}
+
+}  // namespace
+
 nlohmann::json parse_json_text(const std::string& text, const std::string& origin) {
     try {
-        return nlohmann::json::parse(text);
+        return parse_bounded(text);
+    } catch (const TooDeep&) {
+        throw ConfigError("/", fmt::format("config error in {}: JSON nested deeper than {} levels", origin,
+                                           kMaxJsonDepth));
     } catch (const nlohmann::json::exception& e) {
         // parse_error, and out_of_range for a number no double can hold (found by the fuzzer).
         throw ConfigError("/", fmt::format("config error in {}: not valid JSON ({})", origin, e.what()));
     }
 }
 
+nlohmann::json parse_json_or_discarded(const std::string& text) {
+    try {
+        return parse_bounded(text);
+    } catch (const TooDeep&) {
+    } catch (const nlohmann::json::exception&) {
+    }
+    return nlohmann::json(nlohmann::json::value_t::discarded);
+}
+
 nlohmann::json read_json_file(const std::string& file) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(file, ec);
+    if (ec || !std::filesystem::is_regular_file(status))
+        throw ConfigError("/", fmt::format("config error: cannot read {}: not a regular file", file));
+    if (std::filesystem::file_size(file, ec) > kMaxConfigBytes)
+        throw ConfigError("/", fmt::format("config error: {} is over {} MiB; not a config", file,
+                                           kMaxConfigBytes >> 20));
     std::ifstream in(file);
     if (!in) throw ConfigError("/", fmt::format("config error: cannot read {}", file));
     std::stringstream ss;

@@ -3,6 +3,7 @@
 // so the configuration actually used is recorded without a second list of keys.
 #pragma once
 
+#include <cstdint>
 #include <initializer_list>
 #include <limits>
 #include <map>
@@ -95,8 +96,18 @@ void merge_fragment(nlohmann::json& doc, const std::string& file);
 // Applies command-line overrides "/json/pointer=value" (value as JSON, else as a string).
 void apply_overrides(nlohmann::json& doc, const std::vector<std::string>& sets);
 
-// Parses text as JSON; syntax errors become ConfigError naming `origin`.
+// Configs nest a few levels; a hostile document nested 100,000 deep would overflow the stack
+// in every recursive walk of it (printing it in an error message, hashing it), so none is kept.
+inline constexpr int kMaxJsonDepth = 64;
+// Files larger than this are not configs (a device file, a results file named by mistake).
+inline constexpr std::uintmax_t kMaxConfigBytes = 64u << 20;
+
+// Parses text as JSON; syntax errors and nesting deeper than kMaxJsonDepth become ConfigError
+// naming `origin`.
 nlohmann::json parse_json_text(const std::string& text, const std::string& origin);
+// The same for text from another program or a damaged file: a discarded value instead of throwing.
+nlohmann::json parse_json_or_discarded(const std::string& text);
+// Reads a regular file of at most kMaxConfigBytes and parses it.
 nlohmann::json read_json_file(const std::string& file);
 
 }  // namespace hxtube

@@ -1,6 +1,7 @@
 #include "run_output.hpp"
 
 #include <cmath>
+#include <fmt/format.h>
 #include <numbers>
 
 #include "h5.hpp"
@@ -39,6 +40,15 @@ void write_support(hid_t parent, const History* history, const ImpactMetrics& m)
 }
 
 }  // namespace
+
+void check_history_size(const RunSpec& spec) {
+    const double rows = planned_steps(spec.integration) / static_cast<double>(spec.history_every);
+    if (spec.keep_history && rows > kMaxHistoryRows)
+        throw ConfigError("/output/history_every",
+                          fmt::format("config error at /output/history_every: the run would record {:.3g} history rows, "
+                                      "more than {:.3g}; record every {:.0f} steps or more", rows, kMaxHistoryRows,
+                                      std::ceil(planned_steps(spec.integration) / kMaxHistoryRows)));
+}
 
 nlohmann::json run_summary(const RunResult& r) {
     nlohmann::json j = metrics_json(r.metrics);

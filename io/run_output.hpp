@@ -8,6 +8,13 @@
 
 namespace hxtube {
 
+// The most history rows a run may plan (planned steps / output.history_every): its histories are
+// held in memory until the file is written, 16 doubles a row.
+inline constexpr double kMaxHistoryRows = 2.5e7;
+
+// Throws ConfigError at /output/history_every if the run's history would exceed kMaxHistoryRows.
+void check_history_size(const RunSpec& spec);
+
 nlohmann::json run_summary(const RunResult& r);
 
 // /history/<column> datasets (with units), /impacts table, and the resolved config and the

@@ -80,11 +80,17 @@ public:
     // Every group this analysis can add (the schema lists all) and those it adds as configured.
     virtual std::vector<ColumnGroup> column_groups() const = 0;
     virtual std::vector<ColumnGroup> active_column_groups() const { return column_groups(); }
-    // Every table it can write, and those it writes for these points as configured.
+    // Every table it can write, and those it writes as configured; `tube_heads` is the first
+    // point of each tube (SweepPlan: a point's structure is its tube's).
     virtual std::vector<TableSpec> table_specs() const { return {}; }
-    virtual std::vector<TableSpec> active_table_specs(const std::vector<SweepPoint>&) const { return table_specs(); }
+    virtual std::vector<TableSpec> active_table_specs(const std::vector<SweepPoint>& /*tube_heads*/) const {
+        return table_specs();
+    }
     // Throws ConfigError (at /analyses/NAME/...) if the point cannot run this analysis.
     virtual void validate(const SweepPoint&) const {}
+    // The integration steps running the point will take at most (for an adaptive scheme, as
+    // many as its largest step implies): checked against the sweep's cap before any work.
+    virtual double planned_steps(const SweepPoint& p) const { return ::hxtube::planned_steps(p.spec.integration); }
     // Fills every active column of `out.row` (NaN where undefined) and its tables' rows; a
     // numerical failure goes into out.failure, not an exception.
     virtual void run(const SweepPoint& p, PointOutput& out) const = 0;

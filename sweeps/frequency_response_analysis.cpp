@@ -91,6 +91,8 @@ public:
                               "config error at /analyses/frequency_response/excitation_index: a point has no such harmonic");
     }
 
+    double planned_steps(const SweepPoint& p) const override { return ::hxtube::planned_steps(p.spec, o_); }
+
     void run(const SweepPoint& p, PointOutput& out) const override {
         const FR fr = frequency_response(p.spec, o_);
         fill_row(out.row, point_columns(), fr);

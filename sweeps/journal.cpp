@@ -20,7 +20,7 @@ std::string checksum(const std::string& text) {
 
 // The line's object without its checksum, if the checksum matches; null otherwise.
 nlohmann::json verified(const std::string& line) {
-    nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+    nlohmann::json j = parse_json_or_discarded(line);
     if (!j.is_object() || !j.contains(kCheck) || !j[kCheck].is_string()) return nullptr;
     const std::string sum = j[kCheck].get<std::string>();
     j.erase(kCheck);
@@ -83,7 +83,7 @@ std::map<std::int64_t, PointResult> Journal::read(const std::string& path, const
     std::ifstream in(path);
     std::string line;
     if (!std::getline(in, line) || line.empty()) return out;  // empty: nothing journaled yet
-    const nlohmann::json header = nlohmann::json::parse(line, nullptr, false);
+    const nlohmann::json header = parse_json_or_discarded(line);
     if (!header.is_object() || header.value("fingerprint", "") != fingerprint)
         throw ConfigError("/", fmt::format("config error: {} belongs to a different sweep configuration; "
                                            "run without --resume (and with --force) to start over", path));

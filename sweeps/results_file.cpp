@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <stdexcept>
 
+#include "config_reader.hpp"
 #include "h5.hpp"
 #include "hxtube/invariant.hpp"
 
@@ -138,7 +139,7 @@ Table read_table(const std::string& file, const std::string& dataset) {
     // Another program's table may have neither, or something else under those names.
     auto object_attribute = [&](const char* name) {
         if (H5Aexists(ds.get(), name) <= 0) return json::object();
-        json j = json::parse(h5::read_string_attribute(ds.get(), name), nullptr, false);
+        json j = parse_json_or_discarded(h5::read_string_attribute(ds.get(), name));
         return j.is_object() ? j : json::object();
     };
     units = object_attribute("units");

@@ -61,7 +61,7 @@ void check_column_names(const SweepPlan& plan) {
 std::vector<TableSpec> plan_tables(const SweepPlan& plan) {
     std::vector<TableSpec> t;
     for (const auto& a : plan.analyses)
-        for (TableSpec& s : a->active_table_specs(plan.points)) t.push_back(std::move(s));
+        for (TableSpec& s : a->active_table_specs(plan.tube_heads)) t.push_back(std::move(s));
     return t;
 }
 

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "config_reader.hpp"
+#include "hxtube/invariant.hpp"
 #include "results_layout.hpp"
 #include "run_config.hpp"
 
@@ -230,51 +231,64 @@ std::size_t count_points(const std::vector<Axis>& axes, bool zip, std::size_t tu
     return static_cast<std::size_t>(n);
 }
 
-// Tubes outermost, then the axes (grid: first axis slowest; zip: in step); every point parsed
-// as a run config.
-std::vector<SweepPoint> expand_points(const json& base, const std::vector<Axis>& axes, bool zip,
-                                      const std::vector<Tube>& tubes, const std::vector<ParameterColumn>& params) {
-    const std::size_t combos = count_points(axes, zip, tubes.size()) / tubes.size();
-    std::vector<SweepPoint> points;
-    for (std::size_t ti = 0; ti < tubes.size(); ++ti) {
-        for (std::size_t c = 0; c < combos; ++c) {
-            json cfg = base;
-            for (const auto& [path, value] : tubes[ti].set) cfg[json::json_pointer(path)] = value;
-            std::string where;
-            std::size_t rest = c;
-            for (std::size_t ai = axes.size(); ai-- > 0;) {
-                const std::size_t n = axes[ai].values.size();
-                const std::size_t k = zip ? c : rest % n;
-                rest = zip ? rest : rest / n;
-                cfg[json::json_pointer(axes[ai].column.path)] = axes[ai].values[k];
-                where = fmt::format("{}={:g} ", axes[ai].column.name, axes[ai].values[k]) + where;
-            }
-            SweepPoint p;
-            p.id = static_cast<std::int64_t>(points.size());
-            p.tube_index = static_cast<std::int64_t>(ti);
-            try {
-                const RunConfig rc = parse_run_config(cfg);
-                p.spec = rc.spec;
-                for (const ParameterColumn& col : params) {
-                    const json& v = rc.resolved.contains(json::json_pointer(col.path))
-                                        ? rc.resolved.at(json::json_pointer(col.path))
-                                        : cfg.at(json::json_pointer(col.path));
-                    p.params.push_back(v.is_number() ? v.get<double>() : NAN);
-                }
-            } catch (const ConfigError& e) {
-                throw ConfigError(e.path(), fmt::format("in sweep point {} ({}{}): {}", p.id,
-                                                        tubes[ti].name.empty() ? "" : tubes[ti].name + ", ", where, e.what()));
-            }
-            p.spec.keep_history = false;
-            points.push_back(std::move(p));
-        }
-    }
-    return points;
-}
-
 }  // namespace
 
-SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir) {
+struct SweepPoints::Source {
+    json base;
+    std::vector<Axis> axes;
+    bool zip = false;
+    std::vector<Tube> tubes;
+    std::vector<ParameterColumn> params;
+    std::size_t combos = 0;  // points per tube
+
+    SweepPoint point(std::size_t id) const {
+        const std::size_t ti = id / combos, c = id % combos;
+        json cfg = base;
+        for (const auto& [path, value] : tubes[ti].set) cfg[json::json_pointer(path)] = value;
+        std::string where;
+        std::size_t rest = c;
+        for (std::size_t ai = axes.size(); ai-- > 0;) {
+            const std::size_t n = axes[ai].values.size();
+            const std::size_t k = zip ? c : rest % n;
+            rest = zip ? rest : rest / n;
+            cfg[json::json_pointer(axes[ai].column.path)] = axes[ai].values[k];
+            where = fmt::format("{}={:g} ", axes[ai].column.name, axes[ai].values[k]) + where;
+        }
+        SweepPoint p;
+        p.id = static_cast<std::int64_t>(id);
+        p.tube_index = static_cast<std::int64_t>(ti);
+        try {
+            const RunConfig rc = parse_run_config(cfg);
+            p.spec = rc.spec;
+            for (const ParameterColumn& col : params) {
+                const json& v = rc.resolved.contains(json::json_pointer(col.path)) ? rc.resolved.at(json::json_pointer(col.path))
+                                                                                   : cfg.at(json::json_pointer(col.path));
+                p.params.push_back(v.is_number() ? v.get<double>() : NAN);
+            }
+        } catch (const ConfigError& e) {
+            throw ConfigError(e.path(), fmt::format("in sweep point {} ({}{}): {}", p.id,
+                                                    tubes[ti].name.empty() ? "" : tubes[ti].name + ", ", where, e.what()));
+        }
+        p.spec.keep_history = false;
+        return p;
+    }
+};
+
+std::size_t SweepPoints::size() const { return src_ ? src_->combos * src_->tubes.size() : 0; }
+
+SweepPoint SweepPoints::operator[](std::size_t id) const {
+    HXTUBE_INVARIANT(id < size(), "a sweep point id within the sweep");
+    return src_->point(id);
+}
+
+void check_planned_steps(double steps, double cap, const std::string& path, const std::string& what) {
+    if (!(steps <= cap))
+        throw ConfigError(path, fmt::format("config error at {}: {} plans {:.3g} integration steps, more than the cap of "
+                                            "{:.3g} (a slip in a duration, step or band?); raise the cap with --max-steps "
+                                            "if this is meant", path, what, steps, cap));
+}
+
+SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir, double max_planned_steps) {
     SweepPlan plan;
     json resolved_sweep;
     ConfigNode root(&doc, resolved_sweep, "");
@@ -294,9 +308,23 @@ SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir) {
 
     plan.params = parameter_columns(axes, tubes);
     check_column_names(plan);
-    plan.points = expand_points(base.given, axes, zip, tubes, plan.params);
-    for (const auto& a : plan.analyses)
-        for (const SweepPoint& p : plan.points) a->validate(p);
+    auto source = std::make_shared<SweepPoints::Source>();
+    source->combos = count_points(axes, zip, tubes.size()) / tubes.size();
+    source->base = base.given;
+    source->axes = axes;
+    source->zip = zip;
+    source->tubes = tubes;
+    source->params = plan.params;
+    plan.points = SweepPoints(source);
+    // Every point built once: validated, its work counted, the first of each tube kept.
+    for (const SweepPoint& p : plan.points) {
+        for (const auto& a : plan.analyses) {
+            a->validate(p);
+            plan.planned_steps += a->planned_steps(p);
+        }
+        if (static_cast<std::size_t>(p.id) % source->combos == 0) plan.tube_heads.push_back(p);
+    }
+    check_planned_steps(plan.planned_steps, max_planned_steps, "/", "the sweep");
 
     // As resolved (every analysis' options with their defaults), the base inline: it runs again
     // as is.

@@ -193,8 +193,8 @@ SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiS
     snapshot(done.size() == plan.points.size());
 
     LocalQueues q;
-    for (const SweepPoint& p : plan.points)
-        if (!done.count(p.id)) q.push_work(p.id);
+    for (std::int64_t id = 0; id < sum.total; ++id)
+        if (!done.count(id)) q.push_work(id);
     q.close_work();
     ComputeTeam compute(plan, q, threads);
 

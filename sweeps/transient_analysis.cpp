@@ -55,11 +55,16 @@ public:
                            {{"support_index", "int64", "1", "index in the config's supports list"},
                             {"node", "int64", "1", "node of the support (0-based)"}})};
     }
-    std::vector<TableSpec> active_table_specs(const std::vector<SweepPoint>& points) const override {
+    std::vector<TableSpec> active_table_specs(const std::vector<SweepPoint>& tube_heads) const override {
         std::vector<TableSpec> t = table_specs();
-        const bool any_fe = std::any_of(points.begin(), points.end(), [](const SweepPoint& p) { return p.spec.fe.has_value(); });
+        const bool any_fe =
+            std::any_of(tube_heads.begin(), tube_heads.end(), [](const SweepPoint& p) { return p.spec.fe.has_value(); });
         if (!any_fe) t.pop_back();
         return t;
+    }
+    double planned_steps(const SweepPoint& p) const override {
+        const double run = ::hxtube::planned_steps(p.spec.integration);
+        return estimate_ ? run + ::hxtube::planned_steps(refined(p.spec.integration)) : run;
     }
 
     void run(const SweepPoint& p, PointOutput& out) const override {

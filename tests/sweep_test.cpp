@@ -350,7 +350,7 @@ TEST_CASE("error estimates, adaptive scheme: |m(rtol) - m(rtol/10)| / 0.9 tracks
     j["axes"] = {{{"path", "/integration/rtol"}, {"values", {1e-4, 1e-5}}}};
     j["analyses"] = {{"transient", {{"error_estimate", true}}}};
     const SweepPlan plan = parse_sweep_config(j, ".");
-    RunSpec tight = plan.points.front().spec;
+    RunSpec tight = plan.points[0].spec;
     tight.integration.rtol = 1e-11;
     const ImpactMetrics ref = run_single(tight).metrics;
     for (const SweepPoint& p : plan.points) {
@@ -500,4 +500,60 @@ TEST_CASE("validate takes sweep configs too: every point checked, the count prin
     bad["axes"][0] = {{"path", "/support/clearance_m"}, {"values", {1e-4, -1e-4}}};
     CHECK(sh(binary() + " validate " + write_config("validate_bad.json", bad) + " 2>/dev/null") == 2);
     CHECK(!std::filesystem::exists(scratch("validate.h5")));
+}
+
+TEST_CASE("unbounded work is refused before any work: points x steps against a cap a flag raises") {
+    // 6 points of 0.005 s at the adaptive scheme's largest step, 8 us: 625 steps each at least.
+    const SweepPlan plan = parse_sweep_config(small_sweep(), ".");
+    CHECK(plan.planned_steps == doctest::Approx(6 * 625));
+    CHECK_THROWS_AS(parse_sweep_config(small_sweep(), ".", 6 * 625 - 1), ConfigError);
+    // A stepped sine over [1e-300, 1e300] Hz, or 1e7 cycles at each of 1e5 frequencies.
+    json fr = json::parse(R"({"base": {"excitation": [{"amplitude_N": 0.3, "frequency_Hz": 80}]},
+                             "analyses": {"frequency_response": {}}})");
+    CHECK(parse_sweep_config(fr, ".").planned_steps < 1e10);
+    fr["analyses"]["frequency_response"]["band_Hz"] = {1e-300, 1e300};
+    CHECK_THROWS_AS(parse_sweep_config(fr, "."), ConfigError);
+    fr["analyses"]["frequency_response"] = {{"num", 100000}, {"refine_levels", 20}, {"max_cycles", 10000000}};
+    CHECK_THROWS_AS(parse_sweep_config(fr, "."), ConfigError);
+    // A run: a duration of 1e12 s, a step of 5e-324 s (no int64 overflow to 0 steps "ok"), and a
+    // history that would not fit in memory; each exit 2 at once, with nothing written.
+    const std::string run = binary() + " run " + test::source_path("configs/case1.json") + " -o " +
+                            scratch("cap.h5").string() + " ";
+    CHECK(sh(run + "--set /integration/duration_s=1e12 2>/dev/null") == 2);
+    CHECK(sh(run + "--set /integration/scheme=rk4_added_mass --set /integration/dt_s=5e-324 2>/dev/null") == 2);
+    CHECK(sh(run + "--set /integration/duration_s=1000 --set /output/history_every=1 --max-steps 1e9 2>/dev/null") == 2);
+    CHECK(!fs::exists(scratch("cap.h5")));
+    // Past the cap, the engine itself never reports uncountable steps as a finished run.
+    RunSpec tiny = parse_run_config(json::parse(R"({"integration": {"scheme": "rk4_added_mass", "dt_s": 5e-324}})")).spec;
+    tiny.keep_history = false;
+    CHECK(run_single(tiny).integration.status == StepStatus::step_limit);
+    const std::string cfg = write_config("cap.json", small_sweep());
+    fs::remove(scratch("cap_sweep.h5"));
+    CHECK(sh(binary() + " sweep " + cfg + " --out " + scratch("cap_sweep.h5").string() + " --max-steps 100 -q 2>/dev/null") == 2);
+    CHECK(!fs::exists(scratch("cap_sweep.h5")));
+    CHECK(sh(binary() + " sweep " + cfg + " --out " + scratch("cap_sweep.h5").string() + " --max-steps 1e4 -q --force") == 0);
+}
+
+TEST_CASE("sweep --set overrides a key of the sweep config, and a bad one names it") {
+    const std::string cfg = write_config("set.json", small_sweep()), out = scratch("set.h5").string();
+    REQUIRE(sh(binary() + " sweep " + cfg + " --out " + out + " --force -q --set /base/support/clearance_m=2e-4") == 0);
+    const json resolved = json::parse(read_root_attribute(out, "config_json"));
+    CHECK(resolved["base"]["support"]["clearance_m"].get<double>() == 2e-4);
+    CHECK(sh(binary() + " sweep " + cfg + " --out " + out + " --force -q --set /base/support/clearance_m=-1 2>/dev/null") == 2);
+}
+
+TEST_CASE("hostile documents: deep nesting, a device file, a huge file are config errors") {
+    const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+    CHECK_THROWS_AS(parse_json_text("{\"tube\": " + deep + "}", "deep"), ConfigError);
+    CHECK(parse_json_or_discarded(deep).is_discarded());
+    CHECK_THROWS_AS(read_json_file("/dev/zero"), ConfigError);
+    const fs::path big = scratch("big.json");
+    std::ofstream(big) << "{}";
+    fs::resize_file(big, kMaxConfigBytes + 1);  // sparse: no disk used
+    CHECK_THROWS_AS(read_json_file(big.string()), ConfigError);
+    // Through the CLI: exit 2, no signal.
+    std::ofstream(scratch("deep.json")) << "{\"tube\": " << deep << "}";
+    CHECK(sh(binary() + " run " + scratch("deep.json").string() + " -o " + scratch("deep.h5").string() + " 2>/dev/null") == 2);
+    std::ofstream(scratch("device.json")) << R"({"base_config": "/dev/zero", "analyses": {"transient": {}}})";
+    CHECK(sh(binary() + " sweep " + scratch("device.json").string() + " --out " + scratch("device.h5").string() + " -q 2>/dev/null") == 2);
 }

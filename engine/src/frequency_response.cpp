@@ -26,7 +26,8 @@ Settled settle(const RunSpec& base, const FrequencyResponseOptions& o, double f,
     const Tube2Dof sys = make_tube_2dof(spec);
     // A whole number of steps per cycle, no coarser than the configured step.
     const double period = 1.0 / f;
-    const auto per_cycle = static_cast<std::int64_t>(std::ceil(period / spec.integration.dt_s - numerics::kStepsPerCycleSlack));
+    const auto per_cycle = std::max<std::int64_t>(
+        1, static_cast<std::int64_t>(std::ceil(period / spec.integration.dt_s - numerics::kStepsPerCycleSlack)));
     const double dt = period / static_cast<double>(per_cycle);
     restart(sys, tr, 0.0, dt);
     // Each block to its end time: fixed steps of dt, or the adaptive scheme with dt_s its largest.
@@ -61,6 +62,12 @@ Settled settle(const RunSpec& base, const FrequencyResponseOptions& o, double f,
 }
 
 }  // namespace
+
+double planned_steps(const RunSpec& base, const FrequencyResponseOptions& o) {
+    const double frequencies = o.num + static_cast<double>(numerics::kMaxRefinedPerLevel) * o.refine_levels;
+    const double per_cycle = std::max(1.0, std::ceil(1.0 / (o.f_start_Hz * base.integration.dt_s)));
+    return frequencies * o.max_cycles * per_cycle;
+}
 
 void half_power_damping(FrequencyResponse& fr) {
     const auto& c = fr.curve;

@@ -18,7 +18,6 @@ ModelRatio model_ratio(const RunSpec& spec, const ModelRatioOptions& o) {
     const FilmGeometry g{s.R(), s.clearance_m, s.L()};
     const bool inertia = spec.film.inertia;
     std::vector<ModelRatioSample> all;
-    all.reserve(static_cast<std::size_t>(spec.integration.duration_s / spec.integration.dt_s) + 2);
     auto observe = [&](const auto& sm) {
         const SupportEval& ev = sm.ev.support;
         if (sm.t < o.window_start_s || ev.zone != Zone::fluid) return;

@@ -1,6 +1,7 @@
 #include "hxtube/scheme.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "hxtube/invariant.hpp"
 
@@ -36,6 +37,8 @@ const SchemeTraits* find_scheme(const std::string& name) {
         if (name == t.name) return &t;
     return nullptr;
 }
+
+double planned_steps(const IntegrationParams& p) { return std::ceil(p.duration_s / p.dt_s); }
 
 IntegrationParams refined(const IntegrationParams& p) {
     const SchemeTraits& t = traits(p.scheme);

@@ -26,10 +26,6 @@ ImpactMetricsOptions metrics_options(const RunSpec& spec, const SupportParams& s
     return mo;
 }
 
-std::int64_t step_count(const RunSpec& spec) {
-    return static_cast<std::int64_t>(spec.integration.duration_s / spec.integration.dt_s);
-}
-
 RunResult run_fe(const RunSpec& spec, std::chrono::steady_clock::time_point start) {
     const SchemeTraits& t = traits(spec.integration.scheme);
     const FeTube sys(*spec.fe, t.inertia, spec.skips, t.wall_rate);
@@ -38,10 +34,10 @@ RunResult run_fe(const RunSpec& spec, std::chrono::steady_clock::time_point star
     out.modes = sys.mode_data();
     for (const LooseSupport& s : spec.fe->supports) {
         metrics.emplace_back(metrics_options(spec, s.params));
-        if (spec.keep_history) out.support_histories.emplace_back(spec.history_every, step_count(spec) + 1);
+        if (spec.keep_history) out.support_histories.emplace_back(spec.history_every, planned_steps(spec.integration));
     }
     if (spec.keep_history)
-        for (int node : spec.fe->history_nodes) out.node_histories.emplace_back(sys, node, spec.history_every, step_count(spec) + 1);
+        for (int node : spec.fe->history_nodes) out.node_histories.emplace_back(sys, node, spec.history_every, planned_steps(spec.integration));
     auto observe = [&](const auto& sm) {
         for (NodeHistory& h : out.node_histories) h.record(sm.t, sm.x.head(sys.modes()));
         for (int i = 0; i < sys.support_count(); ++i) {
@@ -64,7 +60,7 @@ template <class System, class NodeOf>
 RunResult run_lumped(const System& sys, const typename System::State& x0, const RunSpec& spec, NodeOf node) {
     ImpactMetricsObserver metrics(metrics_options(spec, spec.support));
     RunResult out;
-    if (spec.keep_history) out.history.emplace(spec.history_every, step_count(spec) + 1);
+    if (spec.keep_history) out.history.emplace(spec.history_every, planned_steps(spec.integration));
     auto observe = [&](const auto& sample) {
         metrics(sample);
         if (out.history) {

@@ -40,6 +40,11 @@ struct FrequencyResponse {
 
 FrequencyResponse frequency_response(const RunSpec& base, const FrequencyResponseOptions& o);
 
+// The most steps these options can take: every frequency of the first pass and of the
+// refinements (at most kMaxRefinedPerLevel each) run to max_cycles at the lowest frequency's
+// steps per cycle (a lower bound for an adaptive scheme's steps there).
+double planned_steps(const RunSpec& base, const FrequencyResponseOptions& o);
+
 // eq. (22) on a measured curve: resonance by a parabola through the highest point and its
 // neighbours, half-power points by linear interpolation. Exposed for tests.
 void half_power_damping(FrequencyResponse& fr);

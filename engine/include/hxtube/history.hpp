@@ -1,5 +1,6 @@
-// Observer: a decimated time history of one support, column by column, in memory. Capacity is
-// reserved up front so the step loop does not allocate.
+// Observer: a decimated time history of one support, column by column, in memory. Capacity for
+// the planned rows is reserved up front, up to kReservedRows (a hostile duration must not
+// allocate before it runs); beyond that the columns grow as they fill.
 #pragma once
 
 #include <algorithm>
@@ -19,6 +20,12 @@ struct HistoryColumn {
     std::string_view name, unit;
 };
 
+// Rows to reserve for `planned_steps` (planned_steps()) recorded every `every` steps.
+inline std::size_t reserved_rows(double planned_steps, std::int64_t every) {
+    constexpr double kReservedRows = 1 << 16;
+    return static_cast<std::size_t>(std::clamp(planned_steps / static_cast<double>(every) + 2.0, 0.0, kReservedRows));
+}
+
 class History {
 public:
     static constexpr std::array<HistoryColumn, 16> columns{{
@@ -35,8 +42,8 @@ public:
         throw std::invalid_argument("no history column of that name");
     }
 
-    History(std::int64_t every, std::int64_t expected_samples) : every_(every < 1 ? 1 : every) {
-        for (auto& c : data_) c.reserve(static_cast<std::size_t>(expected_samples / every_ + 2));
+    History(std::int64_t every, double planned_steps) : every_(every < 1 ? 1 : every) {
+        for (auto& c : data_) c.reserve(reserved_rows(planned_steps, every_));
     }
 
     // One support: the node's position and velocity relative to the hole centre.

@@ -99,8 +99,15 @@ public:
     explicit FixedStepIntegrator(double dt) : dt_(dt) { HXTUBE_INVARIANT(dt > 0, "a fixed step must be positive"); }
     template <class Observer>
     IntegrateResult advance_to(const System& sys, Trajectory<System>& tr, double t1, Observer&& observe) {
-        const auto n = static_cast<std::int64_t>(std::llround((t1 - tr.t) / dt_));
-        const IntegrateResult r = advance(sys, stepper_, tr, n, dt_, observe);
+        const double steps = std::round((t1 - tr.t) / dt_);
+        // More steps than an int64 counts is never a run to report as done.
+        if (!(steps < 9.2e18)) {
+            IntegrateResult r;
+            r.status = StepStatus::step_limit;
+            r.t_end = tr.t;
+            return r;
+        }
+        const IntegrateResult r = advance(sys, stepper_, tr, static_cast<std::int64_t>(steps), dt_, observe);
         evaluations_ += r.evaluations;
         return r;
     }

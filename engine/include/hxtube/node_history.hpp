@@ -1,5 +1,5 @@
 // Observer: decimated displacement histories of chosen nodes of a finite-element tube, from the
-// modal coordinates (u = Phi_node q). Capacity is reserved up front.
+// modal coordinates (u = Phi_node q). Capacity is reserved as for History.
 #pragma once
 
 #include <array>
@@ -16,9 +16,9 @@ public:
     static constexpr std::array<HistoryColumn, 7> columns{{
         {"t", "s"}, {"x", "m"}, {"y", "m"}, {"z", "m"}, {"rx", "rad"}, {"ry", "rad"}, {"rz", "rad"}}};
 
-    NodeHistory(const FeTube& tube, int node, std::int64_t every, std::int64_t expected_samples)
+    NodeHistory(const FeTube& tube, int node, std::int64_t every, double planned_steps)
         : node_(node), rows_(tube.node_rows(node)), every_(every < 1 ? 1 : every) {
-        for (auto& c : data_) c.reserve(static_cast<std::size_t>(expected_samples / every_ + 2));
+        for (auto& c : data_) c.reserve(reserved_rows(planned_steps, every_));
     }
 
     template <class Modal>

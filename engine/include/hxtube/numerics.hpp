@@ -46,5 +46,8 @@ inline constexpr std::int64_t kStartEvaluations = 2;
 inline constexpr double kStepsPerCycleSlack = 1e-9;
 // Frequencies this close (Hz) are the same grid point.
 inline constexpr double kSameFrequency_Hz = 1e-12;
+// Frequencies a refinement level of the stepped sine can add: the intervals next to the peak
+// (two when it sits on a grid point) and one or two at each half-power crossing.
+inline constexpr int kMaxRefinedPerLevel = 6;
 
 }  // namespace hxtube::numerics

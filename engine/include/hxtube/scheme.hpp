@@ -52,4 +52,9 @@ IntegrationParams refined(const IntegrationParams& p);
 // The adaptive integrator's options from the run's settings.
 AdaptiveOptions adaptive_options(const IntegrationParams& p);
 
+// The steps these settings imply for one run: exact for fixed steps, a lower bound for an
+// adaptive scheme (dt_s is its largest step). A double: duration / dt of hostile settings
+// overflows any integer.
+double planned_steps(const IntegrationParams& p);
+
 }  // namespace hxtube
