@@ -5,9 +5,11 @@
 #include <iostream>
 #include <memory>
 #include <mpi.h>
+#include <optional>
 
 #include "commands.hpp"
 #include "config_reader.hpp"
+#include "output_lock.hpp"
 #include "results_file.hpp"
 #include "shipped_configs.hpp"
 #include "sweep_runner.hpp"
@@ -91,6 +93,10 @@ void register_sweep(CLI::App& app) {
             a->opt.out = out->count() > 0 ? a->out
                          : a->config.empty() ? std::string("fig7.h5")
                                              : std::filesystem::path(a->config).stem().string() + ".h5";
+            // Rank 0 writes; it holds the output for the sweep's life.
+            check_writable_output(a->opt.out, "--out");
+            std::optional<OutputLock> lock;
+            if (mpi.rank() == 0) lock.emplace(a->opt.out, "--out");
             if (check_output(a->opt, plan) == Output::complete) {
                 const std::string failed = read_root_attribute(a->opt.out, "points_failed");
                 if (mpi.rank() == 0)

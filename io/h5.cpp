@@ -1,5 +1,6 @@
 #include "h5.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -111,16 +112,23 @@ std::string read_attribute_text(hid_t obj, const std::string& name) {
     }
 }
 
+Handle checksummed(hsize_t rows, std::size_t row_bytes, bool compress) {
+    Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+    if (rows > 0) {
+        // Chunks of at most about 4 MiB (HDF5's limit is 4 GiB).
+        const hsize_t chunk = std::clamp<hsize_t>((4u << 20) / std::max<std::size_t>(row_bytes, 1), 1, rows);
+        check(H5Pset_chunk(dcpl.get(), 1, &chunk), "set chunk", "");
+        if (compress) check(H5Pset_deflate(dcpl.get(), 4), "set deflate", "");
+        check(H5Pset_fletcher32(dcpl.get()), "set fletcher32", "");
+    }
+    return dcpl;
+}
+
 void write_column(hid_t parent, const std::string& name, const std::vector<double>& data,
                   const std::string& unit) {
     const hsize_t n = data.size();
     Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
-    Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-    if (n > 0) {
-        const hsize_t chunk = std::min<hsize_t>(n, 65536);
-        H5Pset_chunk(dcpl.get(), 1, &chunk);
-        H5Pset_deflate(dcpl.get(), 4);
-    }
+    const Handle dcpl = checksummed(n, sizeof(double), true);
     Handle ds(check(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(),
                                H5P_DEFAULT), "create dataset " + name), H5Dclose);
     if (n > 0) check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write", name);

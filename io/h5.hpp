@@ -46,6 +46,11 @@ std::string read_string_attribute(hid_t obj, const std::string& name);
 // Any scalar attribute as text (integers and floats printed).
 std::string read_attribute_text(hid_t obj, const std::string& name);
 
+// Creation properties of a 1-D dataset of `rows` records of `row_bytes`: chunked with a
+// Fletcher-32 checksum per chunk, so that a damaged file fails to read instead of giving wrong
+// numbers (the metadata has its own checksums in the 1.8 format), optionally compressed.
+Handle checksummed(hsize_t rows, std::size_t row_bytes, bool compress = false);
+
 // A 1-D double dataset with a "unit" attribute.
 void write_column(hid_t parent, const std::string& name, const std::vector<double>& data,
                   const std::string& unit);

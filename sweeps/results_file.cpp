@@ -68,7 +68,8 @@ void write_table(hid_t parent, const std::string& name, const std::vector<Column
     }
     const hsize_t n = rows.size();
     h5::Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
-    h5::Handle ds(H5Dcreate2(parent, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+    h5::Handle ds(H5Dcreate2(parent, name.c_str(), type.get(), space.get(), H5P_DEFAULT, h5::checksummed(n, size).get(),
+                             H5P_DEFAULT), H5Dclose);
     if (!ds) throw std::runtime_error("HDF5: cannot create " + name);
     if (n > 0 && H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
         throw std::runtime_error("HDF5: cannot write " + name);
