@@ -1,6 +1,9 @@
 // hxtube: the command line. Exit codes: 0 ok, 1 run failed numerically, 2 bad input.
 #include <CLI/CLI.hpp>
 #include <csignal>
+#include <cstdlib>
+#include <sys/prctl.h>
+#include <unistd.h>
 #include <hdf5.h>
 #include <filesystem>
 #include <fmt/format.h>
@@ -18,6 +21,12 @@ int main(int argc, char** argv) {
     H5dont_atexit();
     // HDF5 failures are reported by hxtube's own messages, not HDF5's error stack.
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    // A rank started by mpirun dies with it: a killed mpirun must not leave ranks that hold
+    // the output's lock or keep computing (they would otherwise run on for about a second).
+    if (std::getenv("OMPI_COMM_WORLD_RANK")) {
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (getppid() == 1) return 1;  // mpirun died before the line above
+    }
     hxtube::record_command_line(argc, argv);
     CLI::App app{"hxtube: squeeze-film and contact forces on heat-exchanger tubes"};
     app.set_version_flag("--version", hxtube::version_text());

@@ -9,6 +9,14 @@
 
 namespace hxtube {
 
+ConfigError ConfigError::under(const std::string& prefix, const std::string& context) const {
+    const std::string at = "config error at " + path_ + ": ";
+    std::string detail = what();
+    if (detail.rfind(at, 0) == 0) detail = detail.substr(at.size());
+    const std::string path = path_ == "/" ? prefix : prefix + path_;
+    return ConfigError(path, fmt::format("config error at {}: {}{}", path, context, detail));
+}
+
 std::string Range::describe() const {
     const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
     if (has_lo && has_hi)

@@ -264,7 +264,8 @@ RunConfig parse_run_config(const nlohmann::json& doc) {
     // The adaptive scheme's keys exist only for it, so that the resolved config runs again as is.
     if (adaptive) {
         s.integration.rtol = integ.number("rtol", "1", s.integration.rtol, closed(1e-14, 1e-1));
-        s.integration.event_time_tol_s = integ.number("event_time_tol_s", "s", s.integration.event_time_tol_s, positive());
+        s.integration.event_time_tol_s = integ.number("event_time_tol_s", "s", s.integration.event_time_tol_s,
+                                                      closed(1e-15, s.integration.dt_s));
     } else {
         for (const char* key : {"rtol", "event_time_tol_s"})
             if (integ.has(key)) integ.fail(key, fmt::format("no \"{}\": it is for an adaptive scheme", key));

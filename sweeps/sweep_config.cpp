@@ -129,7 +129,7 @@ Base read_base(ConfigNode& root, const std::string& base_dir) {
         RunConfig rc = parse_run_config(base);
         return {base, std::move(rc.resolved), std::move(rc.units)};
     } catch (const ConfigError& e) {
-        throw ConfigError("/base" + e.path(), fmt::format("in the sweep's base: {}", e.what()));
+        throw e.under("/base", "in the sweep's base: ");
     }
 }
 

@@ -1,10 +1,18 @@
 // Shared fixtures for the tests: the paper's parameters and a few run helpers.
 #pragma once
 
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
+#include <fcntl.h>
 #include <filesystem>
+#include <spawn.h>
 #include <string>
 #include <sys/wait.h>
+#include <thread>
+#include <vector>
+
+extern char** environ;
 
 #include "config_reader.hpp"
 #include "hxtube/single_run.hpp"
@@ -26,6 +34,48 @@ inline int sh(const std::string& cmd) {
     setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
     setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
     return WEXITSTATUS(std::system(cmd.c_str()));
+}
+
+// How a process ended: its exit code, or the signal that killed it, or a hang we ended.
+struct Ended {
+    int code = -1;      // exit code when it exited
+    int signal = 0;     // the signal that killed it
+    bool hung = false;  // still running after the timeout (then killed)
+    bool exited() const { return signal == 0 && !hung; }
+};
+
+// Runs argv (no shell, so a crash is seen as the signal it is) with stdout and stderr to
+// `out` (or /dev/null), ending it after `timeout`.
+inline Ended spawn(std::vector<std::string> args, const std::string& out = "/dev/null",
+                   std::chrono::milliseconds timeout = std::chrono::seconds(60)) {
+    setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+    setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&fa, 1, 2);
+    pid_t pid = 0;
+    Ended e;
+    const int rc = posix_spawnp(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&fa);
+    if (rc != 0) return e;
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    int status = 0;
+    while (waitpid(pid, &status, WNOHANG) == 0) {
+        if (std::chrono::steady_clock::now() > until) {
+            kill(pid, SIGKILL);
+            waitpid(pid, &status, 0);
+            e.hung = true;
+            return e;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    if (WIFSIGNALED(status)) e.signal = WTERMSIG(status);
+    else e.code = WEXITSTATUS(status);
+    return e;
 }
 
 // The paper's Section 5 support and fluid, as FilmGeometry.

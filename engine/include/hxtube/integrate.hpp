@@ -135,6 +135,7 @@ SwitchLocation<System> locate_switch(const System& sys, const Trajectory<System>
     out.hi = h;
     while (out.hi - out.lo > tol) {
         const double mid = 0.5 * (out.lo + out.hi);
+        if (mid <= out.lo || mid >= out.hi) break;  // no double between: as close as time resolves
         const StepTrial<System> m = attempt(mid);
         if (acceptable(m) && sys.mode(m.ev) == sys.mode(tr.ev)) { out.lo = mid; out.before = m; }
         else out.hi = mid;

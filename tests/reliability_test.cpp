@@ -1,0 +1,383 @@
+// The reliability suite (issue 11, docs/STABILITY.md "Faults and hostile input"): inputs are
+// generated, not listed. Config mutants, damaged and foreign results files and journals,
+// hostile --where strings, a full disk and kill -9 at random moments, each asserting what a
+// user relies on: no signal, no hang, exit 2 naming the key for bad input with nothing written,
+// exit 1 for I/O failure with the last good file whole, and never a wrong table.
+// HXTUBE_RELIABILITY_N scales the mutant counts (1000 each by default).
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "h5.hpp"
+#include "results_file.hpp"
+#include "sweep_config.hpp"
+#include "test_support.hpp"
+
+using namespace hxtube;
+using nlohmann::json;
+namespace fs = std::filesystem;
+using test::Ended;
+using test::spawn;
+
+namespace {
+
+fs::path scratch(const std::string& name) { return test::scratch_in("hxtube_reliability_test", name); }
+std::string binary() { return HXTUBE_BINARY; }
+
+int mutant_count() {
+    const char* n = std::getenv("HXTUBE_RELIABILITY_N");
+    return n ? std::max(1, std::atoi(n)) : 1000;
+}
+
+// Every location in a document: objects, arrays and leaves, as JSON pointers.
+void locations(const json& j, const std::string& at, std::vector<std::string>& out) {
+    out.push_back(at);
+    if (j.is_object())
+        for (auto it = j.begin(); it != j.end(); ++it) locations(it.value(), at + "/" + it.key(), out);
+    else if (j.is_array())
+        for (std::size_t i = 0; i < j.size(); ++i) locations(j[i], at + "/" + std::to_string(i), out);
+}
+
+// One to three random edits of the kinds a typo, a bad tool or a hostile user makes.
+json mutate(json doc, std::mt19937_64& rng) {
+    static const std::vector<json> hostile{nullptr, true, "x", "", json::array(), json::object(), 0, -1, 0.5,
+                                           1e308, -1e308, 1e-320, 4294967316LL, -0.0, 1e6, 1e-9, "1e-3",
+                                           json::array({1, 2}), 9007199254740993LL};
+    const int edits = 1 + static_cast<int>(rng() % 3);
+    for (int e = 0; e < edits; ++e) {
+        std::vector<std::string> where;
+        locations(doc, "", where);
+        const std::string at = where[rng() % where.size()];
+        const json::json_pointer p(at);
+        json& v = doc[p];
+        switch (rng() % 6) {
+            case 0: v = hostile[rng() % hostile.size()]; break;
+            case 1:  // scale a number by orders of magnitude, or negate it
+                if (v.is_number()) v = v.get<double>() * std::array{-1.0, 1e3, 1e-3, 1e12, 0.0}[rng() % 5];
+                else v = hostile[rng() % hostile.size()];
+                break;
+            case 2:  // delete
+                if (!p.empty()) doc[p.parent_pointer()].is_object() ? (void)doc[p.parent_pointer()].erase(p.back())
+                                                                   : (void)(v = nullptr);
+                break;
+            case 3:  // a typo in a key
+                if (!p.empty() && doc[p.parent_pointer()].is_object() && p.back().size() > 1) {
+                    json moved = v;
+                    json& parent = doc[p.parent_pointer()];
+                    parent.erase(p.back());
+                    parent[p.back().substr(0, p.back().size() - 1)] = moved;
+                }
+                break;
+            case 4:  // an unknown key
+                if (v.is_object()) v["unknown_key"] = 1;
+                else v = json::array({v});
+                break;
+            default:  // a value moved from elsewhere in the document
+                v = doc[json::json_pointer(where[rng() % where.size()])];
+                break;
+        }
+    }
+    return doc;
+}
+
+// A ConfigError names a key: its message carries the path it reports.
+bool names_its_key(const ConfigError& e) { return !e.path().empty() && std::string(e.what()).find(e.path()) != std::string::npos; }
+
+std::string slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+json small_sweep() {
+    return json::parse(R"({
+      "base": {"initial": {"y_m": 0.17e-3, "vz_m_per_s": 0.34}, "integration": {"duration_s": 0.004}},
+      "axes": [{"path": "/support/K_N_per_m", "start": 1e6, "stop": 1e8, "num": 3, "scale": "log"},
+               {"path": "/support/friction/mu0", "values": [0.2, 0.4]}],
+      "analyses": {"transient": {}}})");
+}
+
+// CSV text without its wall_time_s column (the one cell that differs between two runs).
+std::string without_wall_time(const std::string& csv) {
+    std::string out;
+    std::istringstream in(csv);
+    int drop = -1;
+    for (std::string line; std::getline(in, line);) {
+        std::vector<std::string> cells(1);
+        bool quoted = false;
+        for (char c : line) {
+            if (c == '"') quoted = !quoted;
+            if (c == ',' && !quoted) cells.emplace_back();
+            else cells.back() += c;
+        }
+        if (drop < 0)
+            for (std::size_t i = 0; i < cells.size(); ++i)
+                if (cells[i] == "wall_time_s") drop = static_cast<int>(i);
+        for (std::size_t i = 0; i < cells.size(); ++i)
+            if (static_cast<int>(i) != drop) out += cells[i] + ",";
+        out += "\n";
+    }
+    return out;
+}
+
+// Every table of a results file as CSV, or the exit of the first query that did not exit 0.
+struct Dump {
+    Ended ended;
+    std::string text;
+};
+Dump dump(const std::string& file, const std::vector<std::string>& tables) {
+    Dump d;
+    const std::string out = scratch("dump.txt").string();
+    for (const std::string& t : tables) {
+        d.ended = spawn({binary(), "query", file, "--table", t, "--format", "csv"}, out, std::chrono::seconds(20));
+        if (!d.ended.exited() || d.ended.code != 0) return d;
+        d.text += without_wall_time(slurp(out));
+    }
+    return d;
+}
+
+}  // namespace
+
+TEST_CASE("run config mutants: each is valid or a ConfigError naming its key, and the valid ones run") {
+    std::mt19937_64 rng(11);
+    std::vector<json> bases;
+    for (const char* c : {"case1.json", "case2.json", "case3.json", "case1_6dof.json"})
+        bases.push_back(parse_run_config(read_json_file(test::source_path(std::string("configs/") + c))).resolved);
+    std::map<std::string, int> family;
+    const int n = mutant_count();
+    for (int i = 0; i < n; ++i) {
+        const json doc = mutate(bases[static_cast<std::size_t>(i) % bases.size()], rng);
+        try {
+            RunConfig rc = parse_run_config(doc);
+            // Valid: run a little of it (the steps the settings plan, bounded), no history.
+            rc.spec.keep_history = false;
+            rc.spec.integration.duration_s = std::min(rc.spec.integration.duration_s, 2e-3);
+            if (planned_steps(rc.spec.integration) > 2e5) { ++family["valid, over the test's work bound"]; continue; }
+            const RunResult r = run_single(rc.spec);
+            if (r.ok()) {
+                CHECK_MESSAGE(std::isfinite(r.metrics.max_normal_force_N), doc.dump());
+                ++family["valid, ran ok"];
+            } else {
+                ++family["valid, failed numerically with a reason"];
+            }
+        } catch (const ConfigError& e) {
+            CHECK_MESSAGE(names_its_key(e), e.path() << " | " << std::string(e.what()));
+            ++family["ConfigError naming the key"];
+        } catch (const std::exception& e) {
+            FAIL_CHECK("not a ConfigError: " << e.what() << " for " << doc.dump());
+        }
+    }
+    for (const auto& [k, v] : family) fmt::print("  {}: {}\n", k, v);
+    // Through the CLI, a sample: exit 0, 1 or 2, never a signal or a hang; 2 writes nothing.
+    for (int i = 0; i < 40; ++i) {
+        json doc = mutate(bases[0], rng);
+        if (doc.is_object() && doc.contains("integration") && doc["integration"].is_object())
+            doc["integration"]["duration_s"] = 1e-3;
+        const fs::path cfg = scratch("mutant.json"), out = scratch("mutant.h5");
+        std::ofstream(cfg) << doc.dump();
+        fs::remove(out);
+        const Ended e = spawn({binary(), "run", cfg.string(), "-o", out.string()}, "/dev/null", std::chrono::seconds(30));
+        REQUIRE_MESSAGE(e.exited(), doc.dump());
+        CHECK_MESSAGE((e.code == 0 || e.code == 1 || e.code == 2), doc.dump());
+        if (e.code == 2) CHECK_MESSAGE(!fs::exists(out), doc.dump());
+        if (e.code == 0) CHECK(H5Fis_hdf5(out.c_str()) > 0);
+    }
+}
+
+TEST_CASE("sweep config mutants: each is a valid plan or a ConfigError naming its key") {
+    std::mt19937_64 rng(12);
+    json fr = small_sweep();
+    fr["base"]["excitation"] = json::array({{{"amplitude_N", 0.3}, {"frequency_Hz", 80.0}}});
+    fr["base"]["initial"] = {{"y_m", 0.0}, {"vz_m_per_s", 0.0}};
+    fr["analyses"] = {{"frequency_response", {{"band_Hz", {75.0, 95.0}}}}, {"transient", {{"error_estimate", true}}}};
+    fr["tubes"] = json::parse(R"([{"name": "a", "set": {"/support/clearance_m": 2e-4}}, {"set": {"/fluid/viscosity_Pa_s": 1e-3}}])");
+    const std::vector<json> bases{small_sweep(), fr};
+    std::map<std::string, int> family;
+    const int n = mutant_count();
+    for (int i = 0; i < n; ++i) {
+        const json doc = mutate(bases[static_cast<std::size_t>(i) % bases.size()], rng);
+        try {
+            const SweepPlan plan = parse_sweep_config(doc, ".");
+            CHECK(plan.points.size() >= 1);
+            CHECK(plan.planned_steps <= kDefaultMaxPlannedSteps);
+            ++family["valid plan"];
+        } catch (const ConfigError& e) {
+            CHECK_MESSAGE(names_its_key(e), e.path() << " | " << std::string(e.what()));
+            ++family["ConfigError naming the key"];
+        } catch (const std::exception& e) {
+            FAIL_CHECK("not a ConfigError: " << e.what() << " for " << doc.dump());
+        }
+    }
+    for (const auto& [k, v] : family) fmt::print("  {}: {}\n", k, v);
+}
+
+TEST_CASE("damaged and foreign results files: query exits 2 or prints the true table, never a wrong one") {
+    const std::string cfg = scratch("rf.json").string(), good = scratch("rf.h5").string();
+    std::ofstream(cfg) << small_sweep().dump();
+    REQUIRE(spawn({binary(), "sweep", cfg, "--out", good, "--force", "-q"}).code == 0);
+    const std::vector<std::string> tables{"points", "impacts"};
+    const Dump truth = dump(good, tables);
+    REQUIRE(truth.ended.code == 0);
+    const std::string bytes = slurp(good);
+    std::mt19937_64 rng(13);
+    std::map<std::string, int> family;
+    const std::string bad = scratch("damaged.h5").string();
+    auto judge = [&](const std::string& kind) {
+        const Dump d = dump(bad, tables);
+        REQUIRE_MESSAGE(d.ended.exited(), kind << ": signal " << d.ended.signal << (d.ended.hung ? " (hung)" : ""));
+        if (d.ended.code == 0) {
+            CHECK_MESSAGE(d.text == truth.text, kind << ": a wrong table with exit 0");
+            ++family[kind + ": the true table"];
+        } else {
+            CHECK_MESSAGE(d.ended.code == 2, kind << ": exit " << d.ended.code);
+            ++family[kind + ": exit 2"];
+        }
+    };
+    for (int i = 0; i < 150; ++i) {  // one bit flipped anywhere
+        std::string b = bytes;
+        b[rng() % b.size()] ^= static_cast<char>(1 << (rng() % 8));
+        std::ofstream(bad, std::ios::binary) << b;
+        judge("bit flip");
+    }
+    for (int i = 0; i < 30; ++i) {  // cut short
+        std::ofstream(bad, std::ios::binary) << bytes.substr(0, rng() % bytes.size());
+        judge("truncated");
+    }
+    // Foreign: not HDF5, empty, a directory, and HDF5 files of other programs.
+    std::ofstream(bad, std::ios::binary) << "not an HDF5 file\n";
+    judge("foreign");
+    std::ofstream(bad, std::ios::binary).close();
+    judge("foreign");
+    const std::string dir = scratch("a_directory.h5").string();
+    fs::create_directories(dir);
+    REQUIRE(dump(dir, tables).ended.code == 2);
+    auto foreign = [&](auto&& write) {
+        {
+            h5::Handle f = h5::create_file(bad);
+            write(f.get());
+        }
+        judge("foreign");
+    };
+    foreign([](hid_t f) { h5::write_column(f, "points", {1.0, 2.0, 3.0}, "m"); });  // a plain array
+    foreign([](hid_t f) { h5::create_group(f, "points"); });                         // a group
+    foreign([](hid_t f) {                                                            // 2-D, integers
+        const hsize_t dims[2] = {3, 2};
+        h5::Handle space(H5Screate_simple(2, dims, nullptr), H5Sclose);
+        h5::Handle ds(H5Dcreate2(f, "points", H5T_STD_I32LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+    });
+    for (const auto& [k, v] : family) fmt::print("  {}: {}\n", k, v);
+}
+
+TEST_CASE("damaged journals, a full disk, kill -9 at random moments: the final table is always the true one") {
+    json j = small_sweep();
+    j["base"]["integration"]["duration_s"] = 0.03;  // points of some tens of ms
+    j["axes"][0]["num"] = 5;
+    const std::string cfg = scratch("jk.json").string(), ref = scratch("jk_ref.h5").string(), out = scratch("jk.h5").string();
+    std::ofstream(cfg) << j.dump();
+    REQUIRE(spawn({binary(), "sweep", cfg, "--out", ref, "--force", "-q"}).code == 0);
+    const Dump truth = dump(ref, {"points", "impacts"});
+    auto resume_gives_truth = [&](const std::string& kind) {
+        const Ended e = spawn({binary(), "sweep", cfg, "--out", out, "--resume", "-q"});
+        REQUIRE_MESSAGE(e.exited(), kind);
+        CHECK_MESSAGE(e.code == 0, kind);
+        CHECK_MESSAGE(dump(out, {"points", "impacts"}).text == truth.text, kind);
+        CHECK(!fs::exists(out + ".journal"));
+    };
+    auto clean = [&] {
+        for (const char* ext : {"", ".journal", ".partial", ".lock"}) fs::remove(out + ext);
+    };
+    std::mt19937_64 rng(14);
+    std::map<std::string, int> family;
+
+    // kill -9 after a random delay, the journal it left damaged in a random way, then resumed.
+    for (int trial = 0; trial < 20; ++trial) {
+        clean();
+        const int delay_ms = 20 + static_cast<int>(rng() % 400);
+        spawn({binary(), "sweep", cfg, "--out", out, "-q", "--threads", std::to_string(1 + trial % 2)}, "/dev/null",
+              std::chrono::milliseconds(delay_ms));
+        std::string text = fs::exists(out + ".journal") ? slurp(out + ".journal") : "";
+        if (text.empty()) { ++family["journal: finished before the kill, or nothing journaled"]; continue; }
+        switch (trial % 4) {
+            case 0: text[rng() % text.size()] ^= static_cast<char>(1 << (rng() % 8)); break;
+            case 1: text.resize(rng() % text.size()); break;
+            case 2: text += text.substr(text.find('\n') + 1); break;  // lines twice
+            default: text.insert(rng() % text.size(), "garbage\n"); break;
+        }
+        std::ofstream(out + ".journal", std::ios::binary) << text;
+        const Ended e = spawn({binary(), "sweep", cfg, "--out", out, "--resume", "-q"});
+        REQUIRE(e.exited());
+        ++family[e.code == 2 ? "journal damaged in its header: exit 2, then --force" : "journal damaged: resumed"];
+        if (e.code == 2) {
+            // A damaged header: the journal is another sweep's now; it says so and starts over on --force.
+            CHECK(spawn({binary(), "sweep", cfg, "--out", out, "--force", "-q"}).code == 0);
+            CHECK(dump(out, {"points", "impacts"}).text == truth.text);
+        } else {
+            CHECK(e.code == 0);
+            CHECK(dump(out, {"points", "impacts"}).text == truth.text);
+        }
+    }
+
+    // A full disk at a random size (ulimit -f, in 512-byte blocks): exit 1, the file on disk
+    // absent or whole, and --resume finishes it.
+    for (int trial = 0; trial < 6; ++trial) {
+        clean();
+        const int blocks = 4 + static_cast<int>(rng() % 60);
+        const Ended e = spawn({"sh", "-c", fmt::format("ulimit -f {}; exec {} sweep {} --out {} -q --snapshot-interval 0",
+                                                       blocks, binary(), cfg, out)});
+        REQUIRE(e.exited());
+        CHECK((e.code == 1 || e.code == 0));
+        ++family[e.code == 1 ? "disk full: exit 1" : "disk full: enough room"];
+        if (fs::exists(out)) CHECK(dump(out, {"points"}).ended.code == 0);
+        resume_gives_truth(fmt::format("disk full at {} blocks", blocks));
+    }
+
+    // kill -9 at a random moment, with one or two threads, or two ranks.
+    for (int trial = 0; trial < 9; ++trial) {
+        clean();
+        const auto delay = std::chrono::milliseconds(rng() % 600);
+        std::vector<std::string> args{binary(), "sweep", cfg, "--out", out, "-q", "--snapshot-interval", "0.02"};
+        if (trial % 3 == 2) {
+            args.insert(args.begin(), {"mpirun", "--oversubscribe", "-n", "2"});
+            args.insert(args.end(), {"--threads", "1"});
+        } else {
+            args.insert(args.end(), {"--threads", std::to_string(1 + trial % 3)});
+        }
+        const Ended e = spawn(args, "/dev/null", delay);
+        ++family[e.hung ? "kill -9 mid-sweep" : "kill -9 after the sweep ended"];
+        // Ranks orphaned by a killed mpirun die with it (PR_SET_PDEATHSIG); the lock is free at once.
+        for (int i = 0; i < 200 && fs::exists(out + ".lock"); ++i) {
+            if (spawn({"flock", "-n", out + ".lock", "true"}).code == 0) break;
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+        if (fs::exists(out)) CHECK(dump(out, {"points"}).ended.code == 0);
+        resume_gives_truth(fmt::format("kill -9 after {} ms{}", delay.count(), trial % 3 == 2 ? " under mpirun" : ""));
+    }
+    for (const auto& [k, v] : family) fmt::print("  {}: {}\n", k, v);
+}
+
+TEST_CASE("hostile --where strings: exit 0 or 2, never a signal or a hang") {
+    const std::string cfg = scratch("where.json").string(), file = scratch("where.h5").string();
+    std::ofstream(cfg) << small_sweep().dump();
+    REQUIRE(spawn({binary(), "sweep", cfg, "--out", file, "--force", "-q"}).code == 0);
+    static const std::vector<std::string> tokens{
+        "point_id", "K_N_per_m", "status", "failure", "max_normal_force_N", "\"ok\"", "\"", "'", "1", "0", "-1", "1e308",
+        "nan", "inf", "==", "!=", "=", "<", ">=", "&&", "||", "!", "and", "OR", "not", "+", "-", "*", "/", "^", "(", ")",
+        "?", ":", ",", "sin(", "sum(", "$", "\\", "%s", "\xff", " ", "_pi", "rnd()", ";", "1/0", "a=b", "gap (m)"};
+    std::mt19937_64 rng(15);
+    std::map<int, int> codes;
+    for (int i = 0; i < 300; ++i) {
+        std::string w;
+        const int len = i == 0 ? 5000 : 1 + static_cast<int>(rng() % 12);
+        for (int k = 0; k < len; ++k) w += tokens[rng() % tokens.size()] + (rng() % 2 ? " " : "");
+        const Ended e = spawn({binary(), "query", file, "--where", w}, "/dev/null", std::chrono::seconds(20));
+        REQUIRE_MESSAGE(e.exited(), w);
+        CHECK_MESSAGE((e.code == 0 || e.code == 2), w);
+        ++codes[e.code];
+    }
+    for (const auto& [k, v] : codes) fmt::print("  exit {}: {}\n", k, v);
+}
