@@ -1,5 +1,6 @@
 // hxtube: the command line. Exit codes: 0 ok, 1 run failed numerically, 2 bad input.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <csignal>
 #include <cstdlib>
 #include <sys/prctl.h>
@@ -36,6 +37,13 @@ int main(int argc, char** argv) {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         const int rc = app.exit(e);
+        if (argc > 1 && argv[1][0] != '-') {
+            std::vector<std::string> names;
+            for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) names.push_back(sub->get_name());
+            if (std::find(names.begin(), names.end(), argv[1]) == names.end())
+                if (const std::string near = hxtube::nearest_spelling(argv[1], names); !near.empty())
+                    std::cerr << fmt::format("did you mean \"hxtube {}\"?\n", near);
+        }
         return rc == 0 ? 0 : 2;
     }
     try {

@@ -1,5 +1,6 @@
 #include "config_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <filesystem>
@@ -173,12 +174,37 @@ std::vector<ConfigNode> ConfigNode::objects(const std::string& key) {
     return out;
 }
 
+std::string nearest_spelling(const std::string& word, const std::vector<std::string>& candidates) {
+    // Levenshtein distance, one row at a time.
+    auto distance = [](const std::string& a, const std::string& b) {
+        std::vector<std::size_t> row(b.size() + 1);
+        for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+        for (std::size_t i = 1; i <= a.size(); ++i) {
+            std::size_t diagonal = row[0];
+            row[0] = i;
+            for (std::size_t j = 1; j <= b.size(); ++j) {
+                const std::size_t up = row[j];
+                row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+                diagonal = up;
+            }
+        }
+        return row[b.size()];
+    };
+    std::string best;
+    std::size_t best_d = std::min<std::size_t>(2, word.size() / 3) + 1;
+    for (const std::string& c : candidates)
+        if (const std::size_t d = distance(word, c); d < best_d) { best = c; best_d = d; }
+    return best;
+}
+
 void ConfigNode::finish() const {
     if (!source_) return;
     for (auto it = source_->begin(); it != source_->end(); ++it) {
         if (!seen_.count(it.key())) {
             const std::string p = path_of(it.key());
-            throw ConfigError(p, fmt::format("config error at {}: unknown key", p));
+            const std::string near = nearest_spelling(it.key(), std::vector<std::string>(seen_.begin(), seen_.end()));
+            throw ConfigError(p, fmt::format("config error at {}: unknown key{}", p,
+                                             near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near)));
         }
     }
 }

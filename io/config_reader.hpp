@@ -92,6 +92,10 @@ private:
     std::shared_ptr<UnitMap> units_;
 };
 
+// The candidate nearest to `word` by edit distance if it is close enough to be a typo of it
+// (at most a third of its letters, and 2), else "".
+std::string nearest_spelling(const std::string& word, const std::vector<std::string>& candidates);
+
 // Throws ConfigError (naming `option`) unless `path` is a file name in a writable directory:
 // checked before any work, so that a run does not compute for nothing.
 void check_writable_output(const std::string& path, const std::string& option);

@@ -86,3 +86,22 @@ TEST_CASE("regression, fuzzer crash b9cbc4c6: a JSON number no double can hold i
     CHECK_THROWS_AS(parse_json_text("[\n 6569E5555555555\n]", "test"), ConfigError);
     CHECK_THROWS_AS(parse_run_config(parse_json_text(R"({"support": {"K_N_per_m": 1e999}})", "test")), ConfigError);
 }
+
+TEST_CASE("an unknown key or subcommand close to a known one is named: did you mean") {
+    CHECK(nearest_spelling("duraton_s", {"dt_s", "duration_s", "scheme"}) == "duration_s");
+    CHECK(nearest_spelling("clearence_m", {"clearance_m", "roughness_m"}) == "clearance_m");
+    CHECK(nearest_spelling("dopri", {"dt_s", "duration_s", "scheme"}).empty());  // too far: no guess
+    CHECK(nearest_spelling("ab", {"dt"}).empty());                                 // short words: exact only
+    try {
+        parse_run_config(nlohmann::json::parse(R"({"support": {"clearence_m": 2e-4}})"));
+        FAIL("no error");
+    } catch (const ConfigError& e) {
+        CHECK(e.path() == "/support/clearence_m");
+        CHECK(std::string(e.what()).find("did you mean \"clearance_m\"") != std::string::npos);
+    }
+    const std::string said = test::scratch_in("hxtube_config_test", "subcommand.txt").string();
+    CHECK(test::spawn({HXTUBE_BINARY, "swep"}, said).code == 2);
+    std::ifstream in(said);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    CHECK(text.find("did you mean \"hxtube sweep\"") != std::string::npos);
+}
