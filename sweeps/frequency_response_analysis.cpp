@@ -57,6 +57,7 @@ FrequencyResponseOptions read_options(ConfigNode& n, const json& base) {
     o.excitation_index = static_cast<int>(n.integer("excitation_index", 0, 0, 1000));
     o.block_cycles = static_cast<int>(n.integer("block_cycles", o.block_cycles, 1, 100000));
     o.steady_rtol = n.number("steady_rtol", "1", o.steady_rtol, {0.0, 1.0, true, true});
+    o.steady_blocks = static_cast<int>(n.integer("steady_blocks", o.steady_blocks, 1, 1000));
     o.min_cycles = static_cast<int>(n.integer("min_cycles", o.min_cycles, 1, 10'000'000));
     o.max_cycles = static_cast<int>(n.integer("max_cycles", o.max_cycles, o.min_cycles, 10'000'000));
     const json* ex = base.contains("excitation") ? &base["excitation"] : nullptr;

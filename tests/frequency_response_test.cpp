@@ -43,3 +43,72 @@ TEST_CASE("stepped sine of a linear oscillator: the half-power damping ratio is 
               doctest::Approx(0.1 / (2 * zeta * s.tube.stiffness_N_per_m * std::sqrt(1 - zeta * zeta))).epsilon(2e-3));
     }
 }
+
+TEST_CASE("steady state on a beating response: chance agreement of two blocks is not accepted") {
+    // Fig. 7's tube at 0.3 N, stepped from 84 to 85 Hz, below its resonance: the transient beats
+    // against the forcing at about 1 Hz, and two 5-cycle blocks can agree on the slow beat long
+    // before it has decayed.
+    RunSpec s;
+    s.excitation.harmonics = {Harmonic{1, 0.3, 84.0}};
+    s.integration.scheme = Scheme::rk4_added_mass;
+    s.integration.dt_s = 2e-6;
+    s.keep_history = false;
+    FrequencyResponseOptions o;
+    o.f_start_Hz = 84;
+    o.f_stop_Hz = 86;
+    o.num = 3;
+    o.refine_levels = 0;
+    auto at85 = [&](const FrequencyResponseOptions& opt) {
+        const FrequencyResponse fr = frequency_response(s, opt);
+        REQUIRE(fr.status == StepStatus::ok);
+        return fr.curve[1];
+    };
+    FrequencyResponseOptions tight = o;
+    tight.steady_rtol = 1e-6;
+    tight.min_cycles = 200;
+    tight.max_cycles = 5000;
+    const FrequencyPoint settled = at85(tight), by_default = at85(o);
+    FrequencyResponseOptions one_pair = o;
+    one_pair.steady_blocks = 1;  // the test of two blocks alone
+    const FrequencyPoint chance = at85(one_pair);
+    MESSAGE("settled " << settled.amplitude_m << " m after " << settled.cycles << " cycles; default "
+            << by_default.amplitude_m << " after " << by_default.cycles << "; one block pair " << chance.amplitude_m
+            << " after " << chance.cycles);
+    REQUIRE(settled.steady);
+    CHECK(by_default.steady);
+    CHECK(by_default.amplitude_m == doctest::Approx(settled.amplitude_m).epsilon(2e-3));
+    // The single pair is fooled here: this is the case the longer window is for.
+    CHECK(std::abs(chance.amplitude_m / settled.amplitude_m - 1) > 5e-3);
+}
+
+TEST_CASE("an orbit through the centre: the fixed-step and adaptive schemes converge to one amplitude") {
+    // A diametral motion along z through the hole's centre at 0.3 N: at each crossing the
+    // normal reverses, and the wall memory must not carry the far wall's deflection over.
+    RunSpec s;
+    s.excitation.harmonics = {Harmonic{1, 0.3, 84.0}};
+    s.keep_history = false;
+    FrequencyResponseOptions o;
+    o.f_start_Hz = 84;
+    o.f_stop_Hz = 86;
+    o.num = 3;
+    o.refine_levels = 0;
+    o.steady_rtol = 1e-6;
+    o.min_cycles = 100;
+    o.max_cycles = 3000;
+    auto amplitude = [&](Scheme scheme, double dt, double rtol) {
+        RunSpec r = s;
+        r.integration.scheme = scheme;
+        r.integration.dt_s = dt;
+        r.integration.rtol = rtol;
+        const FrequencyResponse fr = frequency_response(r, o);
+        REQUIRE(fr.status == StepStatus::ok);
+        return fr.curve[1].amplitude_m;
+    };
+    const double rk_1 = amplitude(Scheme::rk4_added_mass, 1e-6, 0), rk_2 = amplitude(Scheme::rk4_added_mass, 5e-7, 0);
+    const double rk_limit = 2 * rk_2 - rk_1;  // first order in dt (docs/PERFORMANCE.md)
+    const double dp = amplitude(Scheme::dopri5_events, 8e-6, 1e-9);
+    MESSAGE("RK4 1 us " << rk_1 << ", 0.5 us " << rk_2 << ", limit " << rk_limit << "; dopri5 " << dp);
+    // Measured: dopri5 3e-5 below RK4's limit; 1.7e-4 below while the far wall's deflection
+    // was carried over.
+    CHECK(dp == doctest::Approx(rk_limit).epsilon(5e-5));
+}

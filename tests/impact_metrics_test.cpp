@@ -3,6 +3,8 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "hxtube/impact_metrics.hpp"
 
@@ -90,4 +92,27 @@ TEST_CASE("impact metrics: no parabola across a zone change, where the paper's f
         obs.observe(1e-6 * i, i ? 1e-6 : 0.0, s);
     }
     CHECK(obs.result().max_tangential_force_N == 160.0);
+}
+
+TEST_CASE("sliding reversals: a change of direction within one stay near the wall, not between passages") {
+    ImpactMetricsOptions o;
+    o.clearance_m = 1e-4;
+    o.reversal_min_eccentricity = 0.9;
+    o.reversal_velocity_band_m_per_s = 1e-4;
+    auto count = [&](const std::vector<std::pair<double, double>>& e_vt) {
+        ImpactMetricsObserver obs(o);
+        for (std::size_t i = 0; i < e_vt.size(); ++i) {
+            SupportEval s;
+            s.e = e_vt[i].first * o.clearance_m;
+            s.vt = e_vt[i].second;
+            obs.observe(1e-5 * static_cast<double>(i), i ? 1e-5 : 0.0, s);
+        }
+        return obs.result().sliding_reversal_count;
+    };
+    // Near the wall sliding one way, away through the centre, near the opposite side sliding the
+    // other way (an orbit that never slides back at the wall): no reversal.
+    CHECK(count({{0.95, 0.1}, {0.97, 0.1}, {0.5, 0.1}, {0.0, -0.1}, {0.5, -0.1}, {0.96, -0.1}, {0.95, -0.1}}) == 0);
+    // One stay that slides back and forth: two reversals; a pause inside the stick band between
+    // them is not a reversal of its own.
+    CHECK(count({{0.95, 0.1}, {0.96, 1e-5}, {0.97, -0.1}, {0.96, 0.1}}) == 2);
 }

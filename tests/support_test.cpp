@@ -206,3 +206,33 @@ TEST_CASE("every support type: the config selects it, and its wall gap is a dist
     }
     CHECK(find_support_type("square") == nullptr);
 }
+
+TEST_CASE("a tube leaving the wall fast: no friction on a tensile force, and suction capped in contact too") {
+    // In contact (the tube 1 um into the asperities) and leaving at 20 m/s: Hunt-Crossley's
+    // K Xw (1 + 1.5 beta vn) is tensile, 1 + 1.5 * 0.3 * (-20) = -8 times K Xw.
+    SupportParams p;
+    p.friction.mu0 = 0.4;
+    const FluidParams fluid;
+    const Support dry(p, FluidParams{0.0, 0.0}, FilmParams{}, InertiaScheme::exact_added_mass);
+    TubeResponse r;
+    r.mobility = Eigen::Matrix2d::Identity() / 0.24;
+    const double e = p.clearance_m - p.hs() - p.hr() + 1e-6;
+    const SupportEval ev = dry.evaluate({0.0, e}, {0.5, -20.0}, r, SupportMemory{}, 1e-6);
+    REQUIRE(ev.zone != Zone::fluid);
+    CHECK(ev.Fn > 0);                               // tensile
+    CHECK(ev.Fn <= p.max_suction_N() * (1 + 1e-12));  // capped at the cavitation limit, eq. (15)
+    CHECK(ev.Ft == 0.0);                            // sliding at 0.5 m/s, but no compressive load
+    // The same contact pressed (entering): friction p mu |Fn| (p the roughness blend of
+    // eq. 12) opposes the slip.
+    const SupportEval in = dry.evaluate({0.0, e}, {0.5, 0.1}, r, SupportMemory{}, 1e-6);
+    REQUIRE(in.Fn < 0);
+    CHECK(in.blend > 0);
+    CHECK(in.Ft == doctest::Approx(in.blend * in.mu_k * std::abs(in.Fn)));
+    CHECK(in.Ft * in.vt < 0);
+    // With a film, the cap holds in every zone.
+    const Support wet(p, fluid, FilmParams{}, InertiaScheme::exact_added_mass);
+    for (double vn : {-20.0, -5.0, -1.0}) {
+        const SupportEval w = wet.evaluate({0.0, e}, {0.0, vn}, r, SupportMemory{}, 1e-6);
+        CHECK(w.Fn <= p.max_suction_N() * (1 + 1e-12));
+    }
+}

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <vector>
 
 #include "hxtube/numerics.hpp"
 
@@ -35,7 +36,7 @@ Settled settle(const RunSpec& base, const FrequencyResponseOptions& o, double f,
 
     Settled out;
     out.point.frequency_Hz = f;
-    double previous = -1;
+    std::vector<double> blocks;  // every block's amplitude at this frequency
     while (out.point.cycles < o.max_cycles) {
         double lo = INFINITY, hi = -INFINITY;
         auto observe = [&](const auto& s) {
@@ -49,12 +50,15 @@ Settled settle(const RunSpec& base, const FrequencyResponseOptions& o, double f,
         out.point.cycles += o.block_cycles;
         const double amplitude = 0.5 * (hi - lo);
         out.point.amplitude_m = amplitude;
-        if (previous >= 0 && out.point.cycles >= o.min_cycles &&
-            std::abs(amplitude - previous) <= o.steady_rtol * amplitude) {
-            out.point.steady = true;
-            break;
+        blocks.push_back(amplitude);
+        const auto window = static_cast<std::size_t>(o.steady_blocks) + 1;
+        if (out.point.cycles >= o.min_cycles && blocks.size() >= window) {
+            const auto [lo_it, hi_it] = std::minmax_element(blocks.end() - static_cast<std::ptrdiff_t>(window), blocks.end());
+            if (*hi_it - *lo_it <= o.steady_rtol * amplitude) {
+                out.point.steady = true;
+                break;
+            }
         }
-        previous = amplitude;
     }
     out.end = tr;
     out.evaluations = integrator.evaluations();

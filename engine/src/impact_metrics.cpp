@@ -71,8 +71,11 @@ void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
         impact_.reset();
         impact_.add(t, Fc, false);
     }
-    if (s.e >= o_.reversal_min_eccentricity * o_.clearance_m &&
-        std::abs(s.vt) > o_.reversal_velocity_band_m_per_s) {
+    // A reversal is a change of sliding direction within one stay near the wall: leaving the
+    // band forgets the direction, so that two passages sliding opposite ways count none.
+    if (s.e < o_.reversal_min_eccentricity * o_.clearance_m) {
+        last_sign_ = 0;
+    } else if (std::abs(s.vt) > o_.reversal_velocity_band_m_per_s) {
         const int sign = s.vt > 0 ? 1 : -1;
         if (last_sign_ != 0 && sign != last_sign_) ++m_.sliding_reversal_count;
         last_sign_ = sign;

@@ -94,8 +94,9 @@ Support::Friction Support::friction(const Eigen::Vector2d& n, const Eigen::Vecto
     const Eigen::Matrix<double, 2, 6> GtC = G.transpose() * C;
     const Eigen::Vector2d A = G.transpose() * a0 + GtC * N * Fn + GtC * T * phi0;
     const Eigen::Matrix2d B = GtC * G + (GtC * T) * phi;
+    // Friction carries the compressive load only (Fn < 0 pushes the tube off the wall).
     const FrictionForce fr =
-        stick_slip_friction(s_.friction, mu_k, std::abs(Fn), slip, holding_force(B, A) / blend);
+        stick_slip_friction(s_.friction, mu_k, std::max(0.0, -Fn), slip, holding_force(B, A) / blend);
     const Eigen::Vector2d w = blend * fr.F;
     return {phi0 + phi.dot(w) + w[0], w[1], G.bottomRows<4>() * w, fr.stick};
 }
@@ -228,7 +229,10 @@ void Support::zone_forces(SupportEval& out, const Kinematics& k, const FilmBalan
     const double gap = s_.contact_zone_gap == ContactZoneGap::film ? out.hx : Cr - k.e;
     out.zone = gap <= hs_ ? Zone::full_contact : Zone::transition;
     out.Xw = Xw_contact; out.Xw_dot = k.vn;
-    out.Fn = out.Fn_contact = hunt_crossley(K, beta, Xw_contact, k.vn);
+    // Hunt-Crossley turns tensile when the tube leaves faster than 1 / (1.5 beta); asperities
+    // cannot pull, and what holds the tube to the wall then is the film's suction, capped by
+    // cavitation (eq. 15) in this zone as in the film's.
+    out.Fn = out.Fn_contact = std::min(hunt_crossley(K, beta, Xw_contact, k.vn), max_suction_);
     out.blend = roughness_blend(gap, hs_, hr_);
     out.mu_k = mem.in_contact ? mem.mu_k : impact_angle_friction(s_.friction, k.vn, out.v_slip);
     // With the wall riding on the asperities the film thickness stays hr + hs and its squeeze
@@ -243,7 +247,7 @@ void Support::zone_forces(SupportEval& out, const Kinematics& k, const FilmBalan
 unsigned Support::mode_of(const SupportEval& out) const {
     const bool contact = out.zone != Zone::fluid;
     const bool band = contact && out.v_slip < s_.friction.stick_velocity_m_per_s;
-    const bool capped = !contact && out.Fn >= max_suction_;
+    const bool capped = out.Fn >= max_suction_;
     const bool compressive = contact && out.Fn_contact < 0;
     return (contact ? 1u : 0u) | (band ? 2u : 0u) | (capped ? 4u : 0u) | (compressive ? 8u : 0u);
 }
@@ -251,15 +255,24 @@ unsigned Support::mode_of(const SupportEval& out) const {
 SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v,
                               const TubeResponse& r, const SupportMemory& mem, double h) const {
     const Kinematics k = kinematics(x, v, r);
-    const FilmBalance fb = film_balance(k, r, mem, h);
+    // Through the centre the nearer wall changes sides; the new one starts undeformed
+    // (docs/MODEL.md, "wall memory at a centre crossing"): at the centre the film is a
+    // clearance thick on both sides and deflects neither wall measurably.
+    SupportMemory wall = mem;
+    if (mem.n.dot(k.n) < 0) {
+        wall.Xw_film = wall.Xw_film_dot = wall.Xw_film_before = wall.Xw_film_dot_before = 0.0;
+        wall.step_before = 0.0;
+    }
+    const FilmBalance fb = film_balance(k, r, wall, h);
     SupportEval out;
     out.newton_iterations = fb.solve.iterations;
     out.ok = fb.solve.converged;
     out.e = k.e; out.vn = k.vn; out.vt = k.vt;
+    out.n = k.n;
     out.v_slip = k.slip.norm();
     out.Xw_film = fb.solve.Xw; out.Xw_film_dot = fb.forces.Xw_dot;
-    out.memory_Xw_film = mem.Xw_film; out.memory_age = h;
-    out.memory_Xw_film_dot = mem.Xw_film_dot;
+    out.memory_Xw_film = wall.Xw_film; out.memory_age = h;
+    out.memory_Xw_film_dot = wall.Xw_film_dot;
     out.Xw_film_error = fb.local_error;
     out.hx = s_.clearance_m - k.e + fb.solve.Xw;
     zone_forces(out, k, fb, r, mem);
@@ -277,6 +290,7 @@ SupportMemory Support::commit(const SupportEval& ev, const Eigen::Vector2d& a) {
     m.Xw_film_dot_before = ev.memory_Xw_film_dot;
     m.in_contact = ev.zone != Zone::fluid;
     m.mu_k = ev.mu_k;
+    m.n = ev.n;
     m.a_lag = a;
     return m;
 }

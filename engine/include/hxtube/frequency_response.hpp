@@ -16,7 +16,11 @@ struct FrequencyResponseOptions {
     int refine_levels = 3;        // bisections of the intervals at the peak and half-power points
     int excitation_index = 0;     // the harmonic whose frequency is stepped
     int block_cycles = 5;         // amplitude measured over blocks of this many cycles
-    double steady_rtol = 1e-3;    // steady: successive block amplitudes agree to this
+    // Steady: the last steady_blocks + 1 block amplitudes all lie within steady_rtol of one
+    // another (max - min <= steady_rtol x amplitude). Several blocks, so that two blocks that
+    // agree by chance on the slow beat of a decaying transient do not pass, nor a slow trend.
+    double steady_rtol = 1e-3;
+    int steady_blocks = 3;
     int min_cycles = 10, max_cycles = 600;
 };
 

@@ -59,6 +59,9 @@ struct SupportMemory {
     double Xw_film_before = 0, Xw_film_dot_before = 0, step_before = 0;
     bool in_contact = false;
     double mu_k = 0;            // kinetic friction of the current contact, fixed at its onset
+    // The normal the deflection was found along (zero before the first step): a step that
+    // reverses it has crossed the centre, and the deflection remembered is the far wall's.
+    Eigen::Vector2d n = Eigen::Vector2d::Zero();
     Eigen::Vector2d a_lag = Eigen::Vector2d::Zero();  // accepted acceleration (lagged scheme)
 
     // The same acceleration with an undeformed wall and no contact (a start).
@@ -86,6 +89,7 @@ struct SupportEval {
     double Xw_film_error = 0;
     double hx = 0;              // film thickness of the eq. (9) balance, Cr - e + Xw_film, m
     double e = 0, vn = 0, vt = 0;  // radial displacement and velocities of the tube centre
+    Eigen::Vector2d n = Eigen::Vector2d::Zero();  // unit normal toward the nearer wall
     double blend = 0;           // p of eq. (12)
     double mu_k = 0;
     Zone zone = Zone::fluid;
