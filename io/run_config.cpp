@@ -243,6 +243,8 @@ RunConfig parse_run_config(const nlohmann::json& doc) {
     ConfigNode init = root.object("initial");
     s.initial << init.number("y_m", "m", 0.0, any_number()), init.number("z_m", "m", 0.0, any_number()),
         init.number("vy_m_per_s", "m/s", 0.0, any_number()), init.number("vz_m_per_s", "m/s", 0.0, any_number());
+    s.integration.initial_wall = init.choice("wall", "undeformed", {"undeformed", "quasi_static"}) == "quasi_static"
+                                     ? InitialWall::quasi_static : InitialWall::undeformed;
     const WallGap start = wall_gap(s.support.geometry, bar_normal(s.support), s.initial.head<2>());
     if (start.e >= s.support.clearance_m)  // named at the coordinate that reaches furthest toward the wall
         init.fail(std::abs(start.n[1] * s.initial[1]) > std::abs(start.n[0] * s.initial[0]) ? "z_m" : "y_m",

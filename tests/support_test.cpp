@@ -236,3 +236,29 @@ TEST_CASE("a tube leaving the wall fast: no friction on a tensile force, and suc
         CHECK(w.Fn <= p.max_suction_N() * (1 + 1e-12));
     }
 }
+
+TEST_CASE("the initial wall: undeformed 1 us before the start, or the balance at zero wall rates") {
+    RunSpec s = test::case1(1e-6);
+    s.initial[2] = 0.3;  // approaching the wall at 0.3 m/s from eps = 0.89
+    const Tube2Dof sys = make_tube_2dof(s);
+    const auto moving = start_trajectory(sys, s.initial, 0.0, InitialWall::undeformed);
+    const auto settled = start_trajectory(sys, s.initial, 0.0, InitialWall::quasi_static);
+    // Undeformed a microsecond ago, the wall is moving at t = 0; quasi-static, it is at rest in
+    // the film's balance, K Xw = -Fn(e - Xw, vn): deflected, with no rate.
+    CHECK(moving.ev.support.Xw_film_dot != 0.0);
+    CHECK(settled.ev.support.Xw_film_dot == 0.0);
+    const double K = s.support.K_N_per_m, Xw = settled.ev.support.Xw_film;
+    CHECK(Xw > 0);
+    CHECK(K * Xw == doctest::Approx(-settled.ev.support.Fn).epsilon(1e-6));
+    // Case 1 through the config: the roughness-entry force moves by 0.44 % (docs/MODEL.md).
+    const RunConfig a = parse_run_config(read_json_file(test::source_path("configs/case1.json")));
+    nlohmann::json doc = read_json_file(test::source_path("configs/case1.json"));
+    doc["initial"]["wall"] = "quasi_static";
+    const RunConfig b = parse_run_config(doc);
+    CHECK(b.spec.integration.initial_wall == InitialWall::quasi_static);
+    RunSpec sa = a.spec, sb = b.spec;
+    sa.keep_history = sb.keep_history = false;
+    const double fa = run_single(sa).metrics.normal_force_at_roughness_entry_N;
+    const double fb = run_single(sb).metrics.normal_force_at_roughness_entry_N;
+    CHECK(fb / fa - 1 == doctest::Approx(0.0044).epsilon(0.1));
+}

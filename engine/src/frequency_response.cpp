@@ -118,7 +118,7 @@ FrequencyResponse frequency_response(const RunSpec& base, const FrequencyRespons
         if (done.count(f)) return true;
         // Warm start from the nearest frequency below (the sweep goes upward), else the base start.
         auto it = done.lower_bound(f);
-        Trajectory<Tube2Dof> from = it == done.begin() ? start_trajectory(start_sys, base.initial, 0.0)
+        Trajectory<Tube2Dof> from = it == done.begin() ? start_trajectory(start_sys, base.initial, 0.0, base.integration.initial_wall)
                                                          : std::prev(it)->second.end;
         Settled s = settle(base, o, f, std::move(from));
         fr.steps += s.run.steps;

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "hxtube/dopri5.hpp"
+#include "hxtube/initial_wall.hpp"
 #include "hxtube/invariant.hpp"
 #include "hxtube/numerics.hpp"
 #include "hxtube/rk4.hpp"
@@ -56,16 +57,19 @@ void restart(const System& sys, Trajectory<System>& tr, double t, double h0) {
 // same initial-value problem, so that they converge to one answer (docs/MODEL.md).
 inline constexpr double kStartWallAge_s = 1e-6;
 
-// The initial state, the wall undeformed kStartWallAge_s before; evaluated twice so that the
-// lagged scheme starts from a consistent acceleration.
+// The initial state with the wall as `wall` says: undeformed kStartWallAge_s before, or the
+// balance at zero wall rates (an age of 0 holds the undeformed memory's zero rates).
+// Evaluated twice so that the lagged scheme starts from a consistent acceleration.
 template <class System>
-Trajectory<System> start_trajectory(const System& sys, const typename System::State& x0, double t0) {
+Trajectory<System> start_trajectory(const System& sys, const typename System::State& x0, double t0,
+                                    InitialWall wall = InitialWall::undeformed) {
+    const double age = wall == InitialWall::quasi_static ? 0.0 : kStartWallAge_s;
     Trajectory<System> tr;
     tr.x = x0;
     tr.mem = {};
-    restart(sys, tr, t0, kStartWallAge_s);
+    restart(sys, tr, t0, age);
     tr.mem = tr.mem.undeformed();  // keep only the acceleration just found
-    restart(sys, tr, t0, kStartWallAge_s);
+    restart(sys, tr, t0, age);
     return tr;
 }
 
@@ -275,8 +279,8 @@ private:
 // From x0 at t0 to t1 with any integrator; the observer sees the start and every accepted step.
 template <class System, class Integrator, class Observer>
 IntegrateResult integrate(const System& sys, Integrator& integrator, const typename System::State& x0, double t0,
-                          double t1, Observer&& observe) {
-    Trajectory<System> tr = start_trajectory(sys, x0, t0);
+                          double t1, Observer&& observe, InitialWall wall = InitialWall::undeformed) {
+    Trajectory<System> tr = start_trajectory(sys, x0, t0, wall);
     observe(Sample<typename System::State, typename System::Evaluation>{t0, 0.0, tr.x, tr.ev});
     IntegrateResult res = integrator.advance_to(sys, tr, t1, observe);
     res.evaluations += numerics::kStartEvaluations;

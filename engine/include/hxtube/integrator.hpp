@@ -43,7 +43,7 @@ template <class System, class Observer>
 IntegrateResult integrate_run(const System& sys, const typename System::State& x0, const IntegrationParams& p,
                               Observer&& observe) {
     Integrator<System> integrator = make_integrator(sys, p, p.dt_s);
-    return integrate(sys, integrator, x0, 0.0, p.duration_s, observe);
+    return integrate(sys, integrator, x0, 0.0, p.duration_s, observe, p.initial_wall);
 }
 
 }  // namespace hxtube

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "hxtube/initial_wall.hpp"
 #include "hxtube/step_control.hpp"
 #include "hxtube/support.hpp"
 
@@ -26,6 +27,7 @@ struct IntegrationParams {
     double duration_s = 0.03;
     double rtol = 1e-7;          // adaptive scheme: local error per step, relative
     double event_time_tol_s = 1e-9;
+    InitialWall initial_wall = InitialWall::undeformed;
 };
 
 struct SchemeTraits {
