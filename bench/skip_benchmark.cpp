@@ -7,6 +7,7 @@
 
 #include "hxtube/frequency_response.hpp"
 #include "hxtube/single_run.hpp"
+#include "kernel_benchmark.hpp"
 #include "shipped_configs.hpp"
 #include "stopwatch.hpp"
 
@@ -27,7 +28,8 @@ void time_both(SkipMeasurement& m, int repeats, const std::function<void()>& wit
 
 std::vector<SkipMeasurement> benchmark_skips(int repeats, bool quick) {
     std::vector<SkipMeasurement> out;
-    RunSpec base = shipped_run("case1.json");
+    // Fixed steps, so that both sides of a skip take the same steps and differ only by it.
+    RunSpec base = fixed_rk4(shipped_run("case1.json"));
     base.history_every = 1;
     if (quick) base.integration.duration_s = 0.005;
     {

@@ -10,6 +10,12 @@
 namespace hxtube {
 
 namespace {
+// Densities above any material's (osmium: 22,600 kg/m^3) are typos; far above, they make the
+// mass matrix infinite and fail in the eigensolver instead of at the key.
+constexpr double kMaxDensity = 1e5;
+}  // namespace
+
+namespace {
 
 // About 12 steps per contact period (w dt = 0.5). Case 1 at K = 16e6 N/m uses w dt = 0.008.
 constexpr double kMaxContactPhasePerStep = 0.5;
@@ -26,9 +32,9 @@ void read_section(ConfigNode sec, TubeSection& s) {
     s.wall_thickness_m = sec.number("wall_thickness_m", "m", s.wall_thickness_m, {0.0, 0.5 * s.outer_diameter_m, true, false});
     s.E_Pa = sec.number("E_Pa", "Pa", s.E_Pa, positive());
     s.poisson = sec.number("poisson", "1", s.poisson, {-1.0, 0.5, true, true});
-    s.density_kg_per_m3 = sec.number("density_kg_per_m3", "kg/m^3", s.density_kg_per_m3, positive());
-    s.internal_fluid_density_kg_per_m3 = sec.number("internal_fluid_density_kg_per_m3", "kg/m^3", s.internal_fluid_density_kg_per_m3, non_negative());
-    s.external_fluid_density_kg_per_m3 = sec.number("external_fluid_density_kg_per_m3", "kg/m^3", s.external_fluid_density_kg_per_m3, non_negative());
+    s.density_kg_per_m3 = sec.number("density_kg_per_m3", "kg/m^3", s.density_kg_per_m3, {0.0, kMaxDensity, true, false});
+    s.internal_fluid_density_kg_per_m3 = sec.number("internal_fluid_density_kg_per_m3", "kg/m^3", s.internal_fluid_density_kg_per_m3, closed(0.0, kMaxDensity));
+    s.external_fluid_density_kg_per_m3 = sec.number("external_fluid_density_kg_per_m3", "kg/m^3", s.external_fluid_density_kg_per_m3, closed(0.0, kMaxDensity));
     s.added_mass_coefficient = sec.number("added_mass_coefficient", "1", s.added_mass_coefficient, non_negative());
     sec.finish();
 }
@@ -153,7 +159,7 @@ void read_support(ConfigNode n, SupportParams& s) {
 }
 
 void read_fluid(ConfigNode n, FluidParams& f) {
-    f.density_kg_per_m3 = n.number("density_kg_per_m3", "kg/m^3", f.density_kg_per_m3, non_negative());
+    f.density_kg_per_m3 = n.number("density_kg_per_m3", "kg/m^3", f.density_kg_per_m3, closed(0.0, kMaxDensity));
     f.viscosity_Pa_s = n.number("viscosity_Pa_s", "Pa s", f.viscosity_Pa_s, non_negative());
     n.finish();
 }

@@ -174,7 +174,7 @@ std::vector<Tube> read_tubes(ConfigNode& root, const Base& base) {
         }
         tubes.push_back(std::move(tube));
     }
-    if (tubes.empty()) tubes.push_back({"", {}});
+    if (tubes.empty()) tubes.push_back(Tube{});
     return tubes;
 }
 

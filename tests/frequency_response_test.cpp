@@ -44,20 +44,36 @@ TEST_CASE("stepped sine of a linear oscillator: the half-power damping ratio is 
     }
 }
 
-TEST_CASE("steady state on a beating response: chance agreement of two blocks is not accepted") {
-    // Fig. 7's tube at 0.3 N, stepped from 84 to 85 Hz, below its resonance: the transient beats
-    // against the forcing at about 1 Hz, and two 5-cycle blocks can agree on the slow beat long
-    // before it has decayed.
+namespace {
+
+// Fig. 7's tube and support under a 0.3 N sine along z, from rest at the centre.
+RunSpec fig7_tube_at_0_3_N() {
     RunSpec s;
     s.excitation.harmonics = {Harmonic{1, 0.3, 84.0}};
-    s.integration.scheme = Scheme::rk4_added_mass;
-    s.integration.dt_s = 2e-6;
     s.keep_history = false;
+    return s;
+}
+
+// 84, 85 and 86 Hz, each warm-started from the one below, no refinement.
+FrequencyResponseOptions from_84_to_86_Hz() {
     FrequencyResponseOptions o;
     o.f_start_Hz = 84;
     o.f_stop_Hz = 86;
     o.num = 3;
     o.refine_levels = 0;
+    return o;
+}
+
+}  // namespace
+
+TEST_CASE("steady state on a beating response: chance agreement of two blocks is not accepted") {
+    // Fig. 7's tube at 0.3 N, stepped from 84 to 85 Hz, below its resonance: the transient beats
+    // against the forcing at about 1 Hz, and two 5-cycle blocks can agree on the slow beat long
+    // before it has decayed.
+    RunSpec s = fig7_tube_at_0_3_N();
+    s.integration.scheme = Scheme::rk4_added_mass;
+    s.integration.dt_s = 2e-6;
+    const FrequencyResponseOptions o = from_84_to_86_Hz();
     auto at85 = [&](const FrequencyResponseOptions& opt) {
         const FrequencyResponse fr = frequency_response(s, opt);
         REQUIRE(fr.status == StepStatus::ok);
@@ -84,14 +100,8 @@ TEST_CASE("steady state on a beating response: chance agreement of two blocks is
 TEST_CASE("an orbit through the centre: the fixed-step and adaptive schemes converge to one amplitude") {
     // A diametral motion along z through the hole's centre at 0.3 N: at each crossing the
     // normal reverses, and the wall memory must not carry the far wall's deflection over.
-    RunSpec s;
-    s.excitation.harmonics = {Harmonic{1, 0.3, 84.0}};
-    s.keep_history = false;
-    FrequencyResponseOptions o;
-    o.f_start_Hz = 84;
-    o.f_stop_Hz = 86;
-    o.num = 3;
-    o.refine_levels = 0;
+    const RunSpec s = fig7_tube_at_0_3_N();
+    FrequencyResponseOptions o = from_84_to_86_Hz();
     o.steady_rtol = 1e-6;
     o.min_cycles = 100;
     o.max_cycles = 3000;

@@ -141,6 +141,21 @@ Dump dump(const std::string& file, const std::vector<std::string>& tables) {
     return d;
 }
 
+// Parses a mutant into `family`'s counts: a ConfigError must name its key, any other
+// exception fails; `valid` runs on what parsed and returns its family.
+template <class Parse, class Valid>
+void classify(const json& doc, std::map<std::string, int>& family, Parse&& parse, Valid&& valid) {
+    try {
+        auto parsed = parse(doc);
+        ++family[valid(parsed)];
+    } catch (const ConfigError& e) {
+        CHECK_MESSAGE(names_its_key(e), e.path() << " | " << std::string(e.what()));
+        ++family["ConfigError naming the key"];
+    } catch (const std::exception& e) {
+        FAIL_CHECK("not a ConfigError: " << std::string(e.what()) << " for " << doc.dump());
+    }
+}
+
 }  // namespace
 
 TEST_CASE("run config mutants: each is valid or a ConfigError naming its key, and the valid ones run") {
@@ -152,25 +167,16 @@ TEST_CASE("run config mutants: each is valid or a ConfigError naming its key, an
     const int n = mutant_count();
     for (int i = 0; i < n; ++i) {
         const json doc = mutate(bases[static_cast<std::size_t>(i) % bases.size()], rng);
-        try {
-            RunConfig rc = parse_run_config(doc);
+        classify(doc, family, parse_run_config, [&](RunConfig& rc) -> std::string {
             // Valid: run a little of it (the steps the settings plan, bounded), no history.
             rc.spec.keep_history = false;
             rc.spec.integration.duration_s = std::min(rc.spec.integration.duration_s, 2e-3);
-            if (planned_steps(rc.spec.integration) > 2e5) { ++family["valid, over the test's work bound"]; continue; }
+            if (planned_steps(rc.spec.integration) > 2e5) return "valid, over the test's work bound";
             const RunResult r = run_single(rc.spec);
-            if (r.ok()) {
-                CHECK_MESSAGE(std::isfinite(r.metrics.max_normal_force_N), doc.dump());
-                ++family["valid, ran ok"];
-            } else {
-                ++family["valid, failed numerically with a reason"];
-            }
-        } catch (const ConfigError& e) {
-            CHECK_MESSAGE(names_its_key(e), e.path() << " | " << std::string(e.what()));
-            ++family["ConfigError naming the key"];
-        } catch (const std::exception& e) {
-            FAIL_CHECK("not a ConfigError: " << e.what() << " for " << doc.dump());
-        }
+            if (!r.ok()) return "valid, failed numerically with a reason";
+            CHECK_MESSAGE(std::isfinite(r.metrics.max_normal_force_N), doc.dump());
+            return "valid, ran ok";
+        });
     }
     for (const auto& [k, v] : family) fmt::print("  {}: {}\n", k, v);
     // Through the CLI, a sample: exit 0, 1 or 2, never a signal or a hang; 2 writes nothing.
@@ -201,17 +207,11 @@ TEST_CASE("sweep config mutants: each is a valid plan or a ConfigError naming it
     const int n = mutant_count();
     for (int i = 0; i < n; ++i) {
         const json doc = mutate(bases[static_cast<std::size_t>(i) % bases.size()], rng);
-        try {
-            const SweepPlan plan = parse_sweep_config(doc, ".");
+        classify(doc, family, [](const json& d) { return parse_sweep_config(d, "."); }, [](const SweepPlan& plan) {
             CHECK(plan.points.size() >= 1);
             CHECK(plan.planned_steps <= kDefaultMaxPlannedSteps);
-            ++family["valid plan"];
-        } catch (const ConfigError& e) {
-            CHECK_MESSAGE(names_its_key(e), e.path() << " | " << std::string(e.what()));
-            ++family["ConfigError naming the key"];
-        } catch (const std::exception& e) {
-            FAIL_CHECK("not a ConfigError: " << e.what() << " for " << doc.dump());
-        }
+            return std::string("valid plan");
+        });
     }
     for (const auto& [k, v] : family) fmt::print("  {}: {}\n", k, v);
 }

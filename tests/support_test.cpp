@@ -193,7 +193,7 @@ TEST_CASE("every support type: the config selects it, and its wall gap is a dist
         CHECK(spec.support.geometry == t.geometry);
         CHECK(spec.support.wet == t.wet);
         const Eigen::Vector2d normal = bar_normal(spec.support);
-        for (const Eigen::Vector2d x : {Eigen::Vector2d(1e-4, 0), Eigen::Vector2d(-3e-5, 7e-5), Eigen::Vector2d(2e-5, -9e-5)}) {
+        for (const Eigen::Vector2d& x : {Eigen::Vector2d(1e-4, 0), Eigen::Vector2d(-3e-5, 7e-5), Eigen::Vector2d(2e-5, -9e-5)}) {
             const WallGap g = wall_gap(t.geometry, normal, x);
             CHECK(g.n.norm() == doctest::Approx(1.0));
             CHECK(g.e >= 0);

@@ -20,7 +20,7 @@ struct FrequencyResponseOptions {
     // another (max - min <= steady_rtol x amplitude). Several blocks, so that two blocks that
     // agree by chance on the slow beat of a decaying transient do not pass, nor a slow trend.
     double steady_rtol = 1e-3;
-    int steady_blocks = 3;
+    int steady_blocks = 5;
     int min_cycles = 10, max_cycles = 600;
 };
 
