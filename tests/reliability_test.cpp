@@ -35,6 +35,10 @@ int mutant_count() {
     return n ? std::max(1, std::atoi(n)) : 1000;
 }
 
+// Cases that start a process each: a fifth of them under the sanitizers (tools/run_tests.sh
+// sets HXTUBE_SANITIZED), where every start costs several times more and finds no more.
+int process_cases(int n) { return std::getenv("HXTUBE_SANITIZED") ? std::max(2, n / 5) : n; }
+
 // Every location in a document: objects, arrays and leaves, as JSON pointers.
 void locations(const json& j, const std::string& at, std::vector<std::string>& out) {
     out.push_back(at);
@@ -180,7 +184,7 @@ TEST_CASE("run config mutants: each is valid or a ConfigError naming its key, an
     }
     for (const auto& [k, v] : family) fmt::print("  {}: {}\n", k, v);
     // Through the CLI, a sample: exit 0, 1 or 2, never a signal or a hang; 2 writes nothing.
-    for (int i = 0; i < 40; ++i) {
+    for (int i = 0; i < process_cases(40); ++i) {
         json doc = mutate(bases[0], rng);
         if (doc.is_object() && doc.contains("integration") && doc["integration"].is_object())
             doc["integration"]["duration_s"] = 1e-3;
@@ -238,13 +242,13 @@ TEST_CASE("damaged and foreign results files: query exits 2 or prints the true t
             ++family[kind + ": exit 2"];
         }
     };
-    for (int i = 0; i < 150; ++i) {  // one bit flipped anywhere
+    for (int i = 0; i < process_cases(150); ++i) {  // one bit flipped anywhere
         std::string b = bytes;
         b[rng() % b.size()] ^= static_cast<char>(1 << (rng() % 8));
         std::ofstream(bad, std::ios::binary) << b;
         judge("bit flip");
     }
-    for (int i = 0; i < 30; ++i) {  // cut short
+    for (int i = 0; i < process_cases(30); ++i) {  // cut short
         std::ofstream(bad, std::ios::binary) << bytes.substr(0, rng() % bytes.size());
         judge("truncated");
     }
@@ -295,7 +299,7 @@ TEST_CASE("damaged journals, a full disk, kill -9 at random moments: the final t
     std::map<std::string, int> family;
 
     // kill -9 after a random delay, the journal it left damaged in a random way, then resumed.
-    for (int trial = 0; trial < 20; ++trial) {
+    for (int trial = 0; trial < process_cases(20); ++trial) {
         clean();
         const int delay_ms = 20 + static_cast<int>(rng() % 400);
         spawn({binary(), "sweep", cfg, "--out", out, "-q", "--threads", std::to_string(1 + trial % 2)}, "/dev/null",
@@ -324,7 +328,7 @@ TEST_CASE("damaged journals, a full disk, kill -9 at random moments: the final t
 
     // A full disk at a random size (ulimit -f, in 512-byte blocks): exit 1, the file on disk
     // absent or whole, and --resume finishes it.
-    for (int trial = 0; trial < 6; ++trial) {
+    for (int trial = 0; trial < process_cases(6); ++trial) {
         clean();
         const int blocks = 4 + static_cast<int>(rng() % 60);
         const Ended e = spawn({"sh", "-c", fmt::format("ulimit -f {}; exec {} sweep {} --out {} -q --snapshot-interval 0",
@@ -337,7 +341,7 @@ TEST_CASE("damaged journals, a full disk, kill -9 at random moments: the final t
     }
 
     // kill -9 at a random moment, with one or two threads, or two ranks.
-    for (int trial = 0; trial < 9; ++trial) {
+    for (int trial = 0; trial < process_cases(9); ++trial) {
         clean();
         const auto delay = std::chrono::milliseconds(rng() % 600);
         std::vector<std::string> args{binary(), "sweep", cfg, "--out", out, "-q", "--snapshot-interval", "0.02"};
@@ -370,7 +374,7 @@ TEST_CASE("hostile --where strings: exit 0 or 2, never a signal or a hang") {
         "?", ":", ",", "sin(", "sum(", "$", "\\", "%s", "\xff", " ", "_pi", "rnd()", ";", "1/0", "a=b", "gap (m)"};
     std::mt19937_64 rng(15);
     std::map<int, int> codes;
-    for (int i = 0; i < 300; ++i) {
+    for (int i = 0; i < process_cases(300); ++i) {
         std::string w;
         const int len = i == 0 ? 5000 : 1 + static_cast<int>(rng() % 12);
         for (int k = 0; k < len; ++k) w += tokens[rng() % tokens.size()] + (rng() % 2 ? " " : "");
