@@ -116,3 +116,19 @@ TEST_CASE("sliding reversals: a change of direction within one stay near the wal
     // them is not a reversal of its own.
     CHECK(count({{0.95, 0.1}, {0.96, 1e-5}, {0.97, -0.1}, {0.96, 0.1}}) == 2);
 }
+
+TEST_CASE("sampled signal: no vertex through samples picoseconds apart, where noise makes a fake peak") {
+    // A rising force sampled 73 ps apart whose middle sample is 0.5 N high by noise: the
+    // parabola through the three would put a vertex above every sample.
+    SampledSignal s;
+    s.add(0.0, 1000.0, false);
+    s.add(73e-12, 1000.5, true);
+    s.add(146e-12, 1000.2, true);
+    CHECK(s.max() == 1000.5);
+    // The same shape a microsecond apart is a resolved smooth peak: refined above the samples.
+    SampledSignal r;
+    r.add(0.0, 1000.0, false);
+    r.add(1e-6, 1000.5, true);
+    r.add(2e-6, 1000.2, true);
+    CHECK(r.max() > 1000.5);
+}

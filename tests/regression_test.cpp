@@ -182,11 +182,6 @@ void check_recorded(const json& now, const json& then, const std::string& where)
     }
 }
 
-// Under the sanitizers (tools/run_tests.sh) the cases run once, bit for bit: the sanitizers look
-// for memory and UB errors, which one pass over every config exercises as well as three, and
-// each pass costs minutes there.
-bool sanitized_run() { return std::getenv("HXTUBE_SANITIZED") != nullptr; }
-
 std::string recorded_path(const Case& c) { return test::source_path("tests/data/regression/" + c.name + ".json"); }
 
 }  // namespace
@@ -221,7 +216,7 @@ const Compared kCompared[] = {{"max_normal_force_N", 0.01},        {"max_tangent
                               {"model_ratio_force_weighted", 0.06}};
 
 TEST_CASE("configs that now run on dopri5_events agree with the recorded fixed-step tables within tolerance") {
-    if (sanitized_run()) return;
+    if (test::sanitized()) return;  // one pass, bit for bit, there
     for (const Case& c : kCases) {
         // The stepped sine stays on fixed steps; tiny_points is a scheduler benchmark whose
         // 0.2 ms runs have nothing but a film force of millinewtons, where 1 us RK4 is 30x off.
@@ -251,7 +246,7 @@ TEST_CASE("configs that now run on dopri5_events agree with the recorded fixed-s
 }
 
 TEST_CASE("the resolved config stored in every output runs again as is and gives the identical result") {
-    if (sanitized_run()) return;
+    if (test::sanitized()) return;  // one pass, bit for bit, there
     for (const Case& c : kCases) {
         CAPTURE(c.name);
         const json first = run_case(c);

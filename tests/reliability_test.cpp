@@ -35,9 +35,8 @@ int mutant_count() {
     return n ? std::max(1, std::atoi(n)) : 1000;
 }
 
-// Cases that start a process each: a fifth of them under the sanitizers (tools/run_tests.sh
-// sets HXTUBE_SANITIZED), where every start costs several times more and finds no more.
-int process_cases(int n) { return std::getenv("HXTUBE_SANITIZED") ? std::max(2, n / 5) : n; }
+// Cases that start a process each: a fifth of them under the sanitizers (test::sanitized).
+int process_cases(int n) { return test::sanitized() ? std::max(2, n / 5) : n; }
 
 // Every location in a document: objects, arrays and leaves, as JSON pointers.
 void locations(const json& j, const std::string& at, std::vector<std::string>& out) {

@@ -36,6 +36,11 @@ inline int sh(const std::string& cmd) {
     return WEXITSTATUS(std::system(cmd.c_str()));
 }
 
+// Under the sanitizers (tools/run_tests.sh sets HXTUBE_SANITIZED) the tests that converge a
+// result over many runs make one pass or none: the sanitizers look for memory and UB errors,
+// which the first run exercises as well as the rest, and each run costs several times more.
+inline bool sanitized() { return std::getenv("HXTUBE_SANITIZED") != nullptr; }
+
 // How a process ended: its exit code, or the signal that killed it, or a hang we ended.
 struct Ended {
     int code = -1;      // exit code when it exited

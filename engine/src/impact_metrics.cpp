@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hxtube/numerics.hpp"
+
 namespace hxtube {
 
 void SampledSignal::add(double t, double f, bool same_law) {
@@ -17,7 +19,8 @@ void SampledSignal::add(double t, double f, bool same_law) {
             const double d1 = (f1 - f2) / (t1 - t2), d0 = (f - f1) / h;
             const double a = (d0 - d1) / (t - t2), b = d1 + a * (t1 - t2);
             step -= a * h * h * h / 6.0;  // the trapezoid's error on it, -h^3 p''/12
-            if (a < 0 && f1 >= f && f1 >= f2) {
+            const bool resolvable = h >= numerics::kMinPeakRefineStep_s && t1 - t2 >= numerics::kMinPeakRefineStep_s;
+            if (resolvable && a < 0 && f1 >= f && f1 >= f2) {
                 const double u = -b / (2 * a);  // the vertex, kept only inside the three samples
                 if (t1 + u >= t2 && t1 + u <= t) max_ = std::max(max_, f1 - b * b / (4 * a));
             }

@@ -44,6 +44,11 @@ inline constexpr std::int64_t kStartEvaluations = 2;
 // --- Stepped sine (frequency_response.cpp) ---
 // Steps per cycle round up unless the period is within this fraction of a whole number of dt.
 inline constexpr double kStepsPerCycleSlack = 1e-9;
+// A sampled peak is refined by the parabola through three samples only where both steps are at
+// least this long. Closer samples resolve a smooth peak already (the vertex would lift it by
+// |f''| h^2 / 8: under 1e-6 N for a 2 kN impact of 0.1 ms at 1 ns), and a vertex through them
+// measures the sampled force's own noise (wall rates differenced over picoseconds) instead.
+inline constexpr double kMinPeakRefineStep_s = 1e-9;
 // Frequencies this close (Hz) are the same grid point.
 inline constexpr double kSameFrequency_Hz = 1e-12;
 // Frequencies a refinement level of the stepped sine can add: the intervals next to the peak
