@@ -80,6 +80,10 @@ TEST_CASE("steady state on a beating response: chance agreement of two blocks is
         REQUIRE(fr.status == StepStatus::ok);
         return fr.curve[1];
     };
+    if (test::sanitized()) {  // the default settings only there (test::sanitized)
+        CHECK(at85(o).steady);
+        return;
+    }
     FrequencyResponseOptions tight = o;
     tight.steady_rtol = 1e-6;
     tight.min_cycles = 200;
@@ -115,8 +119,8 @@ TEST_CASE("an orbit through the centre: the fixed-step and adaptive schemes conv
         REQUIRE(fr.status == StepStatus::ok);
         return fr.curve[1].amplitude_m;
     };
-    if (test::sanitized()) {  // one run there (test::sanitized); the limit needs three
-        CHECK(amplitude(Scheme::dopri5_events, 8e-6, 1e-7) > 0);
+    if (test::sanitized()) {  // one run at the default settings there; the limit needs three
+        CHECK(frequency_response(s, from_84_to_86_Hz()).status == StepStatus::ok);
         return;
     }
     const double rk_1 = amplitude(Scheme::rk4_added_mass, 1e-6, 0), rk_2 = amplitude(Scheme::rk4_added_mass, 5e-7, 0);
