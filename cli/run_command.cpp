@@ -19,6 +19,14 @@ struct RunArgs {
     double max_steps = kDefaultMaxPlannedSteps;
 };
 
+// A run's planned steps against the cap and its history against memory; returns the steps.
+double check_run_work(const RunSpec& spec, double max_steps) {
+    const double steps = planned_steps(spec.integration);
+    check_planned_steps(steps, max_steps, "/integration/duration_s", "the run");
+    check_history_size(spec);
+    return steps;
+}
+
 void print_human(const nlohmann::json& s, const std::string& out) {
     auto num = [&](const char* k) { return s[k].is_null() ? std::string("n/a") : fmt::format("{:.4g}", s[k].get<double>()); };
     fmt::print("status                       {}\n", s["status"].get<std::string>());
@@ -60,8 +68,7 @@ void register_run(CLI::App& app) {
         for (const std::string& m : args->merges) merge_fragment(doc, m);
         apply_overrides(doc, args->sets);
         const RunConfig cfg = parse_run_config(doc);
-        check_planned_steps(planned_steps(cfg.spec.integration), args->max_steps, "/integration/duration_s", "the run");
-        check_history_size(cfg.spec);
+        check_run_work(cfg.spec, args->max_steps);
         const std::string out =
             out_option->count() == 0 ? std::filesystem::path(args->config).stem().string() + ".h5" : args->out;
         check_writable_output(out, "--out");
@@ -90,9 +97,7 @@ void register_validate(CLI::App& app) {
                                                doc.contains("axes") || doc.contains("tubes") || doc.contains("analyses"));
         if (!sweep) {
             const RunConfig cfg = parse_run_config(doc);
-            const double steps = planned_steps(cfg.spec.integration);
-            check_planned_steps(steps, a->max_steps, "/integration/duration_s", "the run");
-            check_history_size(cfg.spec);
+            const double steps = check_run_work(cfg.spec, a->max_steps);
             fmt::print("{}: valid run config, {:.3g} planned steps{}\n", a->config, steps,
                        traits(cfg.spec.integration.scheme).adaptive ? " (at least: adaptive)" : "");
             return 0;

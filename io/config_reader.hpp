@@ -75,9 +75,6 @@ public:
     void finish() const;
 
     const std::string& path() const { return path_; }
-    // The same error for a document embedded at `prefix` of another ("/base" of a sweep): the
-    // path and the message's "config error at PATH" both name the outer key.
-    ConfigError under(const std::string& prefix, const std::string& context) const;
     const std::shared_ptr<UnitMap>& units() const { return units_; }
     std::string path_of(const std::string& key) const { return path_ + "/" + key; }
     [[noreturn]] void fail(const std::string& key, const std::string& expected) const;
