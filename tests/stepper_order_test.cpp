@@ -23,7 +23,7 @@ struct ForcedOscillator {
     };
     struct Evaluation {
         State dxdt = State::Zero();
-        bool ok() const { return true; }
+        StepStatus status() const { return StepStatus::ok; }
     };
     Evaluation evaluate(double t, const State& x, const Memory&, double) const {
         return {State(x[1], std::cos(kForcing * t) - kW * kW * x[0])};
@@ -67,6 +67,20 @@ TEST_CASE("each stepper converges at its declared order") {
     const double dp = measured_order<Dopri5<ForcedOscillator>>();
     MESSAGE("measured orders: Dormand-Prince ", dp);
     CHECK(std::abs(dp - Dopri5<ForcedOscillator>::order) < 0.25);
+}
+
+TEST_CASE("RK4 measures dt times the system's rate from its stages (a linear oscillator: w dt)") {
+    // In the oscillator's own scales (1/w^2, 1/w) its Jacobian is w times a rotation, so the
+    // ratio of the stages' differences is w whatever the state; the forcing cancels (both
+    // stages at t + dt/2).
+    const ForcedOscillator sys;
+    for (const double dt : {1e-3, 0.05, 0.6}) {
+        ForcedOscillator::Memory mem;
+        const ForcedOscillator::State x(0.01, -0.3);
+        const auto ev = sys.evaluate(0.2, x, mem, 0.0);
+        const auto s = Rk4<ForcedOscillator>().attempt(sys, 0.2, x, ev, mem, dt);
+        CHECK(s.h_rate == doctest::Approx(kW * dt).epsilon(1e-9));
+    }
 }
 
 TEST_CASE("the adaptive integrator's error follows its tolerance") {

@@ -262,3 +262,37 @@ TEST_CASE("the initial wall: undeformed 1 us before the start, or the balance at
     const double fb = run_single(sb).metrics.normal_force_at_roughness_entry_N;
     CHECK(fb / fa - 1 == doctest::Approx(0.0044).epsilon(0.1));
 }
+
+TEST_CASE("a soft wall left behind: no balance once the film gap reaches 2 Cr, with that reason") {
+    // From the random grid of issue 12: a soft support (K 1.1e5 N/m) pushed 3.4 mm in by 742 N
+    // through a 0.27 mm clearance. Leaving, the tube outruns the wall, which Hunt-Crossley
+    // damping lets recover at about 1/(1.5 beta) = 0.6 m/s: the film gap grows to the diametral
+    // clearance, where eq. (9)'s shifted hole closes on the far side and no balance is left.
+    const nlohmann::json doc = {
+        {"support", {{"clearance_m", 0.274e-3}, {"K_N_per_m", 1.1e5}, {"beta_s_per_m", 1.1}}},
+        {"fluid", {{"viscosity_Pa_s", 0.0058}}},
+        {"excitation", {{{"direction", "z"}, {"amplitude_N", 742.0}, {"frequency_Hz", 66.3}}}},
+        {"integration", {{"duration_s", 0.02}}},
+        {"output", {{"history_every", 1}}}};
+    for (const Scheme scheme : {Scheme::rk4_added_mass, Scheme::dopri5_events}) {
+        CAPTURE(static_cast<int>(scheme));
+        RunSpec s = parse_run_config(doc).spec;
+        s.integration.scheme = scheme;
+        s.integration.dt_s = scheme == Scheme::dopri5_events ? 8e-6 : 1e-6;
+        const RunResult r = run_single(s);
+        REQUIRE(r.integration.status == StepStatus::wall_left_behind);
+        const History& h = *r.history;
+        const std::size_t last = h.size() - 1;
+        const double Cr = s.support.clearance_m, beta = s.support.beta_s_per_m;
+        const double y = h.column(History::index("y"))[last], z = h.column(History::index("z"))[last];
+        const double vy = h.column(History::index("vy"))[last], vz = h.column(History::index("vz"))[last];
+        const double vn = (y * vy + z * vz) / std::hypot(y, z);
+        CHECK(h.column(History::index("hx"))[last] == doctest::Approx(2 * Cr).epsilon(1e-3));
+        CHECK(h.column(History::index("Xw"))[last] > Cr);  // deflected far more than the clearance
+        CHECK(-vn > 1.0 / (1.5 * beta));                    // leaving faster than the wall recovers
+        // A wall that recovers fast enough follows the tube: the same run completes.
+        s.support.beta_s_per_m = 0.1;
+        s.keep_history = false;
+        CHECK(run_single(s).ok());
+    }
+}

@@ -243,9 +243,10 @@ TEST_CASE("kill -9 mid-sweep leaves a readable file; --resume computes only the 
 }
 
 TEST_CASE("a point that fails numerically is recorded with its reason and the sweep goes on") {
-    // A set from the randomised stress test whose wall balance has no root in the physical
-    // range on 1 us RK4 steps (a 52 um clearance, a film 800 times as viscous as water), beside
-    // a sound one. (The adaptive scheme gets through it by shortening its steps.)
+    // A set from the randomised stress test on which 1 us RK4 steps are unstable (a 52 um
+    // clearance, a film 800 times as viscous as water: its damping rate times dt is about 15):
+    // the state runs away until the wall balance has no root, and the reason names the step.
+    // Beside it a sound one. (The adaptive scheme gets through it by shortening its steps.)
     json j = json::parse(R"({"base": {"support": {"clearance_m": 5.23781e-05, "K_N_per_m": 204819, "beta_s_per_m": 1.136,
         "length_over_diameter": 1.864, "friction": {"mu0": 0.5231}}, "fluid": {"density_kg_per_m3": 16.0301},
         "initial": {"y_m": 3.7605793e-05, "z_m": -6.2846913e-06, "vy_m_per_s": -0.115141, "vz_m_per_s": 0.346706},
@@ -262,7 +263,7 @@ TEST_CASE("a point that fails numerically is recorded with its reason and the sw
     const int s = t.index("status"), why = t.index("failure");
     CHECK(t.strings[s][0] == "ok");
     CHECK(t.strings[s][1] == "failed");
-    CHECK(t.strings[why][1].find("Newton") != std::string::npos);
+    CHECK(t.strings[why][1].find("fixed step is unstable") != std::string::npos);
 }
 
 TEST_CASE("query: filters, selects, sorts; bad columns and expressions exit 2") {

@@ -44,7 +44,7 @@ TEST_CASE("wall balance eq. (9) converges for eps_e up to 0.9999 at any approach
                 const double e = eps * Cr;
                 const SupportEval ev = sup.evaluate({e, 0.0}, {vn, 0.2}, r, mem, h);
                 CAPTURE(eps); CAPTURE(vn); CAPTURE(h);
-                REQUIRE(ev.ok);
+                REQUIRE(ev.status == StepStatus::ok);
                 max_iterations = std::max(max_iterations, ev.newton_iterations);
                 // The physical range: the effective film stays open.
                 CHECK(std::abs(e - ev.Xw) < Cr);

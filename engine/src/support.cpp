@@ -266,7 +266,9 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
     const FilmBalance fb = film_balance(k, r, wall, h);
     SupportEval out;
     out.newton_iterations = fb.solve.iterations;
-    out.ok = fb.solve.converged;
+    out.status = fb.solve.converged ? StepStatus::ok
+                 : fb.solve.no_root     ? StepStatus::wall_left_behind
+                                        : StepStatus::wall_newton_failed;
     out.e = k.e; out.vn = k.vn; out.vt = k.vt;
     out.n = k.n;
     out.v_slip = k.slip.norm();

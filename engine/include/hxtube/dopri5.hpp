@@ -31,7 +31,6 @@ public:
         constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
                          e6 = 22.0 / 525, e7 = -1.0 / 40;
         StepTrial<System> out;
-        out.status = StepStatus::wall_newton_failed;
         const State& k1 = ev.dxdt;
         auto stage = [&](double c, const State& xs) {
             ++out.evaluations;
@@ -43,16 +42,17 @@ public:
         const Evaluation s5 = stage(8.0 / 9, x + h * (a51 * k1 + a52 * s2.dxdt + a53 * s3.dxdt + a54 * s4.dxdt));
         const Evaluation s6 =
             stage(1.0, x + h * (a61 * k1 + a62 * s2.dxdt + a63 * s3.dxdt + a64 * s4.dxdt + a65 * s5.dxdt));
-        if (!(s2.ok() && s3.ok() && s4.ok() && s5.ok() && s6.ok())) return out;
+        out.status = first_failure(s2, s3, s4, s5, s6);
+        if (!out.ok()) return out;
         out.x = x + h * (b1 * k1 + b3 * s3.dxdt + b4 * s4.dxdt + b5 * s5.dxdt + b6 * s6.dxdt);
         if (!out.x.allFinite()) {
             out.status = StepStatus::non_finite_state;
             return out;
         }
         out.ev = stage(1.0, out.x);
-        if (!out.ev.ok()) return out;
+        out.status = out.ev.status();
+        if (!out.ok()) return out;
         out.err = h * (e1 * k1 + e3 * s3.dxdt + e4 * s4.dxdt + e5 * s5.dxdt + e6 * s6.dxdt + e7 * out.ev.dxdt);
-        out.status = StepStatus::ok;
         return out;
     }
 };

@@ -56,10 +56,10 @@ public:
         std::array<SupportEval, kMaxSupports> support{};
         std::array<Eigen::Vector2d, kMaxSupports> node_x{}, node_v{};  // support nodes (y, z)
         int supports = 0;
-        bool ok() const {
+        StepStatus status() const {
             for (int i = 0; i < supports; ++i)
-                if (!support[static_cast<std::size_t>(i)].ok) return false;
-            return true;
+                if (support[static_cast<std::size_t>(i)].status != StepStatus::ok) return support[static_cast<std::size_t>(i)].status;
+            return StepStatus::ok;
         }
     };
 

@@ -79,10 +79,16 @@ IntegrateResult advance(const System& sys, const Stepper& stepper, Trajectory<Sy
                         std::int64_t n, double dt, Observer&& observe) {
     IntegrateResult res;
     const double t0 = tr.t;
+    double h_rate_before = 0;
     for (std::int64_t i = 0; i < n; ++i) {
         const StepTrial<System> s = stepper.attempt(sys, tr.t, tr.x, tr.ev, tr.mem, dt);
         res.status = s.status;
-        if (!s.ok()) break;
+        if (!s.ok()) {
+            // A state run away on steps beyond the stability limit fails for the step's sake.
+            if (std::max(h_rate_before, s.h_rate) > numerics::kRk4StabilityLimit) res.status = StepStatus::unstable_step;
+            break;
+        }
+        h_rate_before = s.h_rate;
         // Time from the step count, so long runs carry no accumulated rounding.
         tr.t = t0 + static_cast<double>(i + 1) * dt;
         tr.x = s.x;
@@ -194,6 +200,9 @@ public:
             observe(Sample<State, typename System::Evaluation>{tr.t, h, tr.x, tr.ev});
         };
         int rejections = 0;
+        // Why the step is as short as it is: failed trials shrank it (their reason ends the run
+        // if it becomes too short), or the error control did.
+        StepStatus shrunk_by = StepStatus::step_limit;
         const double end_tol = numerics::kEndTimeRelTol * std::max(1.0, std::abs(t1));
         const double max_steps = o_.max_steps_factor * ((t1 - tr.t) / o_.max_step_s + 1);
         while (t1 - tr.t > end_tol) {
@@ -207,7 +216,7 @@ public:
             const bool to_end = t1 - tr.t < h_free;
             const double h = to_end ? t1 - tr.t : h_free;
             if (!to_end && h < shortest_step(tr.t)) {
-                res.status = StepStatus::step_limit;
+                res.status = shrunk_by;
                 break;
             }
             const Trial s = try_step(h);
@@ -220,10 +229,12 @@ public:
                     break;
                 }
                 h_ = failed ? numerics::kFailedStepShrink * h : std::min(0.9 * h, controller_.next(h, err));
+                shrunk_by = failed ? failure_of(s) : StepStatus::step_limit;
                 controller_.rejected();
                 continue;
             }
             rejections = 0;
+            shrunk_by = StepStatus::step_limit;
             if (sys.mode(s.ev) != sys.mode(tr.ev) && h > o_.event_time_tol_s) {
                 const auto at = locate_switch(sys, tr, h, o_.event_time_tol_s, try_step, good);
                 ++n_.events;

@@ -38,6 +38,9 @@ inline constexpr double kShortestStepUlps = 64;
 // A step whose evaluation failed (no wall balance, non-finite state) is retried at a quarter:
 // the failure says nothing about the error, so the controller has no estimate to go by.
 inline constexpr double kFailedStepShrink = 0.25;
+// RK4's stability interval on the negative real axis ends at -2.785 (on the imaginary at
+// 2.83): a fixed step whose h times the stages' stiffest rate exceeds this grows errors.
+inline constexpr double kRk4StabilityLimit = 2.785;
 // start_trajectory evaluates the start twice.
 inline constexpr std::int64_t kStartEvaluations = 2;
 

@@ -6,6 +6,9 @@
 // of the next step (first-same-as-last), so a step costs four force evaluations.
 #pragma once
 
+#include <Eigen/Core>
+#include <cmath>
+
 #include "hxtube/step_trial.hpp"
 
 namespace hxtube {
@@ -31,9 +34,23 @@ public:
         out.ev = sys.evaluate(t + dt, out.x, mem, dt);
         out.err = State::Zero(x.size());
         out.evaluations = 4;
-        if (!(e2.ok() && e3.ok() && e4.ok() && out.ev.ok())) out.status = StepStatus::wall_newton_failed;
-        else if (!out.x.allFinite()) out.status = StepStatus::non_finite_state;
+        out.h_rate = stage_rate(ev.dxdt, e2.dxdt, e3.dxdt, h2, sys.typical_scale());
+        out.status = first_failure(e2, e3, e4, out.ev);
+        if (out.ok() && !out.x.allFinite()) out.status = StepStatus::non_finite_state;
         return out;
+    }
+
+    // h times |f(x3) - f(x2)| / |x3 - x2|, the second and third stages both at t + h/2 with
+    // x3 - x2 = h/2 (k2 - k1): the local rate of the forces along the step (the stiffness
+    // detection of Hairer & Wanner, IV.2), in the system's scales.
+    static double stage_rate(const State& k1, const State& k2, const State& k3, double h2, const State& scale) {
+        double df = 0, dx = 0;
+        for (Eigen::Index i = 0; i < scale.size(); ++i)
+            if (scale[i] > 0) {
+                df += std::pow((k3[i] - k2[i]) / scale[i], 2);
+                dx += std::pow(h2 * (k2[i] - k1[i]) / scale[i], 2);
+            }
+        return dx > 0 ? 2 * h2 * std::sqrt(df / dx) : 0.0;
     }
 };
 

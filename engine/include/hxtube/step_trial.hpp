@@ -12,9 +12,17 @@
 
 namespace hxtube {
 
-enum class StepStatus { ok, wall_newton_failed, non_finite_state, step_limit };
+enum class StepStatus { ok, wall_newton_failed, wall_left_behind, unstable_step, non_finite_state, step_limit };
 
 const char* describe(StepStatus s);
+
+// The first failure among the stages' evaluations, in stage order (ok if none failed).
+template <class... Evaluation>
+StepStatus first_failure(const Evaluation&... ev) {
+    StepStatus s = StepStatus::ok;
+    ((s = s == StepStatus::ok ? ev.status() : s), ...);
+    return s;
+}
 
 template <class System>
 struct StepTrial {
@@ -24,6 +32,9 @@ struct StepTrial {
     // The embedded local error estimate, componentwise (zero without an estimate).
     typename System::State err;
     int evaluations = 0;             // force evaluations this attempt made
+    // The step times the stiffest rate its stages saw (fixed-step schemes; 0 when unknown):
+    // beyond the scheme's stability limit a failure is the step's, not the physics'.
+    double h_rate = 0;
     bool ok() const { return status == StepStatus::ok; }
 };
 

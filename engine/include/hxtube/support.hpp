@@ -6,6 +6,7 @@
 
 #include "hxtube/parameters.hpp"
 #include "hxtube/squeeze_film.hpp"
+#include "hxtube/step_trial.hpp"
 #include "hxtube/wall_deflection.hpp"
 
 namespace hxtube {
@@ -96,7 +97,8 @@ struct SupportEval {
     unsigned mode = 0;          // the force law in force (Support::mode)
     bool stick = false;
     int newton_iterations = 0;
-    bool ok = true;             // false: the wall balance did not converge (shrink the step)
+    // Not ok: the wall balance failed (shrink the step), or has no root (wall_left_behind).
+    StepStatus status = StepStatus::ok;
 };
 
 class Support {

@@ -24,7 +24,7 @@ public:
     struct Evaluation {
         State dxdt;
         SupportEval support;
-        bool ok() const { return support.ok; }
+        StepStatus status() const { return support.status; }
     };
 
     Tube2Dof(const Tube2DofParams& p, Support support, Excitation excitation)

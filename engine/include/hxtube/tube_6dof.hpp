@@ -31,7 +31,7 @@ public:
     struct Evaluation {
         State dxdt;
         SupportEval support;
-        bool ok() const { return support.ok; }
+        StepStatus status() const { return support.status; }
     };
 
     Tube6Dof(const Tube6DofParams& p, Support support, Excitation excitation);

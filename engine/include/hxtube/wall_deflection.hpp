@@ -19,6 +19,7 @@ struct WallSolve {
     double Xw = 0;
     int iterations = 0;
     bool converged = false;
+    bool no_root = false;  // R < 0 up to the far end: no balance inside the range
 };
 
 struct WallSolverOptions {
@@ -57,7 +58,10 @@ WallSolve solve_wall_deflection(Residual&& R, double guess, double lo, double hi
     // the physical range, which must not pass as one. Converging onto the closing end (lo) is a
     // result: the film cannot keep the wall off, its thickness goes to zero and the asperities
     // take over.
-    if (out.converged && !(x < hi - numerics::kWallFarEndFraction * (hi - lo))) out.converged = false;
+    if (out.converged && !(x < hi - numerics::kWallFarEndFraction * (hi - lo))) {
+        out.converged = false;
+        out.no_root = true;
+    }
     return out;
 }
 
