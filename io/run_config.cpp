@@ -154,6 +154,9 @@ void read_support(ConfigNode n, SupportParams& s) {
     s.contact_zone_gap = n.choice("contact_zone_gap", "film", {"film", "geometric"}) == "film"
                              ? ContactZoneGap::film
                              : ContactZoneGap::geometric;
+    s.contact_exit = n.choice("contact_exit", "film_balance", {"film_balance", "unloaded"}) == "film_balance"
+                         ? ContactExit::film_balance
+                         : ContactExit::unloaded;
     read_friction(n.object("friction"), s.friction);
     n.finish();
 }

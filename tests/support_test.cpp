@@ -296,3 +296,56 @@ TEST_CASE("a soft wall left behind: no balance once the film gap reaches 2 Cr, w
         CHECK(run_single(s).ok());
     }
 }
+
+namespace {
+
+// A paper case under one contact-exit rule, its history on every step.
+RunResult with_exit(const std::string& config, const char* exit) {
+    nlohmann::json doc = read_json_file(test::source_path(config));
+    doc["support"]["contact_exit"] = exit;
+    doc["output"]["history_every"] = 1;
+    return run_single(parse_run_config(doc).spec);
+}
+
+// The times the zone turns from contact to fluid.
+std::vector<double> contact_ends(const History& h) {
+    const std::vector<double>&t = h.column(History::index("t")), &zone = h.column(History::index("zone"));
+    std::vector<double> ends;
+    for (std::size_t i = 1; i < t.size(); ++i)
+        if (zone[i - 1] != 0 && zone[i] == 0) ends.push_back(t[i]);
+    return ends;
+}
+
+long tensile_contact_samples(const History& h) {
+    const std::vector<double>&Fn = h.column(History::index("Fn")), &zone = h.column(History::index("zone"));
+    long n = 0;
+    for (std::size_t i = 0; i < Fn.size(); ++i) n += zone[i] != 0 && Fn[i] > 0;
+    return n;
+}
+
+}  // namespace
+
+TEST_CASE("the contact exit: the carried film balance, or the asperities unloading") {
+    // Case 2's light contact: the film balance carried through it holds the tube for 0.23 ms
+    // after the Hunt-Crossley force has turned tensile (capped at the suction limit); under
+    // `unloaded` the contact ends where the asperities stop pressing and the film takes over.
+    const RunResult fb = with_exit("configs/case2.json", "film_balance");
+    const RunResult un = with_exit("configs/case2.json", "unloaded");
+    REQUIRE(fb.ok());
+    REQUIRE(un.ok());
+    CHECK(tensile_contact_samples(*fb.history) > 0);
+    CHECK(tensile_contact_samples(*un.history) == 0);
+    // The same contacts (no chatter at the new exit), the light one ending 0.23 ms earlier.
+    const std::vector<double> a = contact_ends(*fb.history), b = contact_ends(*un.history);
+    REQUIRE(a.size() == 3);
+    REQUIRE(b.size() == a.size());
+    CHECK(a[0] - b[0] == doctest::Approx(0.23e-3).epsilon(0.05));
+    for (std::size_t i = 0; i < a.size(); ++i) CHECK(b[i] <= a[i]);
+    // Case 1's fast impacts leave before it matters: its metrics agree to 1e-6 (docs/MODEL.md).
+    const RunResult c1 = with_exit("configs/case1.json", "film_balance");
+    const RunResult c1u = with_exit("configs/case1.json", "unloaded");
+    CHECK(c1u.metrics.max_normal_force_N == doctest::Approx(c1.metrics.max_normal_force_N).epsilon(1e-6));
+    CHECK(c1u.metrics.wear_work_rate_W == doctest::Approx(c1.metrics.wear_work_rate_W).epsilon(1e-5));
+    CHECK(tensile_contact_samples(*c1.history) > 0);
+    CHECK(tensile_contact_samples(*c1u.history) == 0);
+}

@@ -216,10 +216,10 @@ double Support::wall_local_error(double Xw, const SupportMemory& mem, double h, 
 // the film balance's thickness hx falls to hr + hs; contact ends when the film again holds the
 // wall clear. At either crossing both deflections are equal, so K Xw is continuous.
 void Support::zone_forces(SupportEval& out, const Kinematics& k, const FilmBalance& fb, const TubeResponse& r,
-                          const SupportMemory& mem) const {
+                          const SupportMemory& mem, bool unloaded) const {
     const double Cr = s_.clearance_m, K = s_.K_N_per_m, beta = s_.beta_s_per_m;
-    const double Xw_contact = k.e - Cr + hr_ + hs_;  // eq. (14)
-    if (Xw_contact < fb.solve.Xw) {
+    const double Xw_contact = contact_deflection(k);
+    if (unloaded || Xw_contact < fb.solve.Xw) {
         out.zone = Zone::fluid;
         out.Xw = fb.solve.Xw; out.Xw_dot = fb.forces.Xw_dot;
         out.Fn = fb.forces.Fn; out.Ft = fb.forces.Ft;
@@ -263,6 +263,16 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
         wall.Xw_film = wall.Xw_film_dot = wall.Xw_film_before = wall.Xw_film_dot_before = 0.0;
         wall.step_before = 0.0;
     }
+    // Under the `unloaded` exit asperities that would not press carry no contact: the film
+    // holds the tube, and where a contact ends it takes over from the wall where the contact
+    // left it, moving with the tube (zero squeeze rate).
+    const bool unloaded = s_.contact_exit == ContactExit::unloaded &&
+                          hunt_crossley(s_.K_N_per_m, s_.beta_s_per_m, contact_deflection(k), k.vn) >= 0;
+    if (unloaded && mem.in_contact) {
+        wall.Xw_film = mem.Xw;
+        wall.Xw_film_dot = mem.Xw_dot;
+        wall.step_before = 0.0;
+    }
     const FilmBalance fb = film_balance(k, r, wall, h);
     SupportEval out;
     out.newton_iterations = fb.solve.iterations;
@@ -277,7 +287,7 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
     out.memory_Xw_film_dot = wall.Xw_film_dot;
     out.Xw_film_error = fb.local_error;
     out.hx = s_.clearance_m - k.e + fb.solve.Xw;
-    zone_forces(out, k, fb, r, mem);
+    zone_forces(out, k, fb, r, mem, unloaded);
     out.F = out.Fn * k.n + out.Ft * k.t;
     out.mode = mode_of(out);
     return out;
@@ -291,6 +301,8 @@ SupportMemory Support::commit(const SupportEval& ev, const Eigen::Vector2d& a) {
     m.step_before = ev.memory_age;
     m.Xw_film_dot_before = ev.memory_Xw_film_dot;
     m.in_contact = ev.zone != Zone::fluid;
+    m.Xw = ev.Xw;
+    m.Xw_dot = ev.Xw_dot;
     m.mu_k = ev.mu_k;
     m.n = ev.n;
     m.a_lag = a;

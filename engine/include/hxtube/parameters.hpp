@@ -25,6 +25,13 @@ enum class ContactTangentialFilm { continuous, paper_frozen };
 // lets go, so the whole friction force appears in one step.
 enum class ContactZoneGap { film, geometric };
 
+// When a contact ends (docs/MODEL.md, zones). "film_balance": when the film balance carried
+// through the contact holds the wall clear of the asperities again (the entry test read
+// backwards). "unloaded": when the asperities stop pressing (the Hunt-Crossley force is no
+// longer compressive), the film then starting from the wall where the contact left it, at zero
+// squeeze rate.
+enum class ContactExit { film_balance, unloaded };
+
 // The support's shape. A circular drilled hole confines the tube in every direction; a pair of
 // flat bars (anti-vibration bars) at +-Cr from the centred tube confines it along one normal
 // only. The paper computes no squeeze film for non-circular supports, so flat bars are dry.
@@ -55,6 +62,7 @@ struct SupportParams {
     FrictionParams friction;
     ContactTangentialFilm contact_tangential_film = ContactTangentialFilm::continuous;
     ContactZoneGap contact_zone_gap = ContactZoneGap::film;
+    ContactExit contact_exit = ContactExit::film_balance;
     SupportGeometry geometry = SupportGeometry::circular;
     bool wet = true;                    // false: no squeeze film (contact and friction only)
     double bar_normal_deg = 0.0;        // flat bars: their normal's angle from Y toward Z

@@ -59,6 +59,7 @@ struct SupportMemory {
     // the second-order wall rates.
     double Xw_film_before = 0, Xw_film_dot_before = 0, step_before = 0;
     bool in_contact = false;
+    double Xw = 0, Xw_dot = 0;  // the wall itself (the contact's, eq. 14, in contact)
     double mu_k = 0;            // kinetic friction of the current contact, fixed at its onset
     // The normal the deflection was found along (zero before the first step): a step that
     // reverses it has crossed the centre, and the deflection remembered is the far wall's.
@@ -147,9 +148,13 @@ private:
     FilmBalance film_balance(const Kinematics& k, const TubeResponse& r, const SupportMemory& mem, double h) const;
     static double wall_local_error(double Xw, const SupportMemory& mem, double h, bool bdf2);
     // The zone (fluid, transition, full contact) and its normal, tangential and friction forces.
+    // `unloaded`: the asperities would not press, so there is no contact whatever the film
+    // balance says (ContactExit::unloaded).
     void zone_forces(SupportEval& out, const Kinematics& k, const FilmBalance& fb, const TubeResponse& r,
-                     const SupportMemory& mem) const;
+                     const SupportMemory& mem, bool unloaded) const;
     unsigned mode_of(const SupportEval& out) const;
+    // eq. (14): the wall's deflection with the tube on the asperities.
+    double contact_deflection(const Kinematics& k) const { return k.e - s_.clearance_m + hr_ + hs_; }
     FilmForce film(double e, double vn, double vt) const;
     struct Friction { double Ft, Fa; Eigen::Vector4d F_extra; bool stick; };
     Friction friction(const Eigen::Vector2d& n, const Eigen::Vector2d& t, const Eigen::Vector2d& v,
