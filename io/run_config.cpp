@@ -13,6 +13,10 @@ namespace {
 // Densities above any material's (osmium: 22,600 kg/m^3) are typos; far above, they make the
 // mass matrix infinite and fail in the eigensolver instead of at the key.
 constexpr double kMaxDensity = 1e5;
+// A hydrodynamic mass coefficient is about 1 for an isolated tube and a few in a confined
+// bundle; 100 bounds it as far above as the density bound (a mutant with 1e308 made the mass
+// matrix infinite, exit 1 from the eigensolver).
+constexpr double kMaxAddedMassCoefficient = 100;
 }  // namespace
 
 namespace {
@@ -35,7 +39,7 @@ void read_section(ConfigNode sec, TubeSection& s) {
     s.density_kg_per_m3 = sec.number("density_kg_per_m3", "kg/m^3", s.density_kg_per_m3, {0.0, kMaxDensity, true, false});
     s.internal_fluid_density_kg_per_m3 = sec.number("internal_fluid_density_kg_per_m3", "kg/m^3", s.internal_fluid_density_kg_per_m3, closed(0.0, kMaxDensity));
     s.external_fluid_density_kg_per_m3 = sec.number("external_fluid_density_kg_per_m3", "kg/m^3", s.external_fluid_density_kg_per_m3, closed(0.0, kMaxDensity));
-    s.added_mass_coefficient = sec.number("added_mass_coefficient", "1", s.added_mass_coefficient, non_negative());
+    s.added_mass_coefficient = sec.number("added_mass_coefficient", "1", s.added_mass_coefficient, closed(0.0, kMaxAddedMassCoefficient));
     sec.finish();
 }
 
