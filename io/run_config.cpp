@@ -176,6 +176,9 @@ void read_film(ConfigNode n, FilmParams& f) {
                   ? FilmModel::short_length
                   : FilmModel::short_length_modified;
     f.inertia = n.boolean("inertia", f.inertia);
+    f.convective_inertia = n.choice("convective_inertia", "paper", {"paper", "lagrangian"}) == "paper"
+                               ? ConvectiveInertia::paper
+                               : ConvectiveInertia::lagrangian;
     ConfigNode fm = n.object("fmod");
     f.fmod.b = fm.number("b", "1", f.fmod.b, any_number());
     f.fmod.c = fm.number("c", "1", f.fmod.c, any_number());

@@ -138,3 +138,43 @@ TEST_CASE("F_mod of eq. (24)") {
     CHECK(fmod_factor(1.0, {}) == doctest::Approx(1.0 / 1.4337).epsilon(1e-14));
     CHECK(fmod_factor(2.0, {0.1, 0.2}) == doctest::Approx(1.0 / 2.0).epsilon(1e-14));
 }
+
+TEST_CASE("fluid inertia and energy: the Lagrangian terms conserve it, eq. (1)'s make it as the tube leaves") {
+    // An inviscid film along a prescribed orbit: the power of the inertia forces on the tube,
+    // P = F . v, against the rate of the fluid's kinetic energy T = (Mn v_n^2 + Mt v_t^2)/2.
+    // Lagrange's equations for T give P = -dT/dt exactly. Eq. (1)'s convective terms are 1.8
+    // times those, so that, with K0 = rho pi L^3 R / (6 Cr), P + dT/dt = -0.4 K0 e (1 + 2 gamma)
+    // v_n^3 / (Cr^2 gamma^3 (1 + gamma)^2) - 1.2 K0 e v_n v_t^2 / (Cr^2 gamma (1 + gamma)^2):
+    // energy made when the tube leaves the wall (v_n < 0), taken when it approaches.
+    const FilmGeometry g = test::paper_geometry(1.0);
+    const FluidParams f{1000.0, 0.0};
+    const double Cr = g.Cr, w = 2 * pi * 50, K0 = f.density_kg_per_m3 * pi * g.L * g.L * g.L * g.R / (6 * Cr);
+    struct Orbit { double e, vn, vt, an, at; };
+    auto orbit = [&](double t) {
+        const double e = Cr * (0.55 + 0.4 * std::sin(w * t)), ed = Cr * 0.4 * w * std::cos(w * t);
+        const double edd = -Cr * 0.4 * w * w * std::sin(w * t);
+        const double pd = 0.7 * w - 0.26 * w * std::sin(1.3 * w * t), pdd = -0.338 * w * w * std::cos(1.3 * w * t);
+        return Orbit{e, ed, e * pd, edd - e * pd * pd, e * pdd + 2 * ed * pd};
+    };
+    auto kinetic = [&](double t) {
+        const Orbit o = orbit(t);
+        const FilmForce F = short_film(g, f, o.e, o.vn, o.vt);
+        return 0.5 * (F.Mn * o.vn * o.vn + F.Mt * o.vt * o.vt);
+    };
+    for (double t = 0.0013; t < 0.02; t += 0.0017) {
+        CAPTURE(t);
+        const Orbit o = orbit(t);
+        const double dt = 1e-7, dTdt = (kinetic(t + dt) - kinetic(t - dt)) / (2 * dt);
+        const double scale = std::abs(dTdt) + 1e-3;
+        for (const ConvectiveInertia c : {ConvectiveInertia::lagrangian, ConvectiveInertia::paper}) {
+            const FilmForce F = short_film(g, f, o.e, o.vn, o.vt, true, c);
+            const double P = F.normal(o.an) * o.vn + F.tangential(o.at) * o.vt;
+            const double gam = std::sqrt(1 - o.e * o.e / (Cr * Cr)), opg = 1 + gam;
+            const double made = c == ConvectiveInertia::lagrangian
+                                    ? 0.0
+                                    : -0.4 * K0 * o.e * (1 + 2 * gam) * std::pow(o.vn, 3) / (Cr * Cr * std::pow(gam, 3) * opg * opg) -
+                                          1.2 * K0 * o.e * o.vn * o.vt * o.vt / (Cr * Cr * gam * opg * opg);
+            CHECK(P + dTdt == doctest::Approx(made).epsilon(1e-6).scale(scale));
+        }
+    }
+}

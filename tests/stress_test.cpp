@@ -61,21 +61,27 @@ Draw draw(std::mt19937_64& rng) {
 }
 
 struct StressStats {
-    long runs = 0, failed = 0, over_bound = 0;
+    long runs = 0, failed = 0, over_bound = 0, lagrangian_over_bound = 0;
     std::map<std::string, long> reasons;
-    double worst_without_inertia = 0, worst_with_inertia = 0;
+    double worst_without_inertia = 0, worst_with_inertia = 0, worst_lagrangian = 0;
 };
 
-// Each set twice: as drawn, and without the fluid's inertia (rho = 0).
-StressStats stress(long n, Scheme scheme) {
+// The three film inertias a set runs with.
+enum class Inertia { paper, lagrangian, none };
+
+// Each set three times: as drawn (eq. 1's inertia), with the energy-consistent convective
+// terms, and without the fluid's inertia (rho = 0). `lagrangian_bound`: assert the energy bound
+// with the consistent terms too (else count the runs over it).
+StressStats stress(long n, Scheme scheme, bool lagrangian_bound) {
     std::mt19937_64 rng(20261213);
     StressStats st;
     for (long i = 0; i < n; ++i) {
         const Draw d = draw(rng);
-        for (const bool inertia : {true, false}) {
+        for (const Inertia inertia : {Inertia::paper, Inertia::lagrangian, Inertia::none}) {
             RunSpec spec = d.spec;
             spec.integration.scheme = scheme;
-            if (!inertia) spec.fluid.density_kg_per_m3 = 0;
+            if (inertia == Inertia::lagrangian) spec.film.convective_inertia = ConvectiveInertia::lagrangian;
+            if (inertia == Inertia::none) spec.fluid.density_kg_per_m3 = 0;
             const RunResult r = run_single(spec);
             const ImpactMetrics& m = r.metrics;
             ++st.runs;
@@ -85,24 +91,30 @@ StressStats stress(long n, Scheme scheme) {
                 continue;
             }
             CAPTURE(i);
-            CAPTURE(inertia);
+            CAPTURE(static_cast<int>(inertia));
             REQUIRE(std::isfinite(m.max_normal_force_N));
             REQUIRE(std::isfinite(m.max_tangential_force_N));
             REQUIRE(std::isfinite(m.wear_work_rate_W));
             REQUIRE(std::isfinite(m.max_penetration_m));
             // Penetration: the solid spring cannot store more than twice the energy that came in.
             const double ratio = 0.5 * spec.support.K_N_per_m * m.max_penetration_m * m.max_penetration_m / d.energy_in;
-            if (inertia) {
+            if (inertia == Inertia::paper) {
                 st.worst_with_inertia = std::max(st.worst_with_inertia, ratio);
                 st.over_bound += ratio > 2.0;
+            } else if (inertia == Inertia::lagrangian) {
+                st.worst_lagrangian = std::max(st.worst_lagrangian, ratio);
+                st.lagrangian_over_bound += ratio > 2.0;
+                if (lagrangian_bound) CHECK(ratio <= 2.0);
             } else {
                 st.worst_without_inertia = std::max(st.worst_without_inertia, ratio);
                 CHECK(ratio <= 2.0);
             }
         }
     }
-    MESSAGE(n << " sets x 2, " << st.failed << " failed; stored/input energy at most " << st.worst_without_inertia
-              << " without fluid inertia, " << st.worst_with_inertia << " with it (" << st.over_bound << " over 2)");
+    MESSAGE(n << " sets x 3, " << st.failed << " failed; stored/input energy at most " << st.worst_without_inertia
+              << " without fluid inertia, " << st.worst_lagrangian << " with the lagrangian one ("
+              << st.lagrangian_over_bound << " over 2), " << st.worst_with_inertia << " with eq. (1)'s ("
+              << st.over_bound << " over 2)");
     for (const auto& [why, count] : st.reasons) MESSAGE("  " << count << " x " << why);
     return st;
 }
@@ -116,21 +128,24 @@ long sets(long fallback) {
 
 TEST_CASE("randomised stress: 10000 parameter sets over the physical ranges") {
     const long n = sets(10000);
-    const StressStats st = stress(n, Scheme::rk4_added_mass);
-    // Failures are recorded with their reason, and rare: under 2 % of the 2n runs.
-    CHECK(st.failed <= 2 * n / 50);
-    // Known defect (docs/STABILITY.md): with fluid inertia, very low viscosity and a very stiff
-    // contact, the backward-differenced wall acceleration feeds energy in and the peak does not
-    // converge with dt. This guards against it spreading.
+    const StressStats st = stress(n, Scheme::rk4_added_mass, false);
+    // Failures are recorded with their reason, and rare: under 2 % of the runs.
+    CHECK(st.failed <= st.runs / 50);
+    // Eq. (1)'s convective inertia makes energy where the tube leaves the wall fast, most with
+    // a dense, nearly inviscid film and a stiff contact (docs/MODEL.md): a few sets store more
+    // than twice the input. This guards against it spreading. With the Lagrangian terms the
+    // one such set is a 1 us RK4 step unstable on a film 1000 times as viscous as water
+    // (docs/STABILITY.md), which the adaptive scheme below holds to the bound.
     CHECK(st.over_bound <= n / 1000);
+    CHECK(st.lagrangian_over_bound <= std::max(1L, n / 5000));
 }
 
 TEST_CASE("randomised stress, adaptive scheme: the same sets with dopri5_events") {
     // The largest step is the fixed schemes' step; a tenth of the sets (the same draws first).
     const long n = sets(10000) / 10;
-    const StressStats st = stress(n, Scheme::dopri5_events);
-    CHECK(st.failed <= 2 * n / 50);
-    // The low-viscosity, dense-fluid, very stiff sets that store too much energy with the RK4
-    // schemes do so here too (3 of 2000 sets; docs/STABILITY.md).
+    const StressStats st = stress(n, Scheme::dopri5_events, true);
+    CHECK(st.failed <= st.runs / 50);
+    // Eq. (1)'s inertia stores too much energy in the same sets as with RK4 (2 of the 10000;
+    // docs/STABILITY.md); the Lagrangian terms hold the bound in every set (asserted above).
     CHECK(st.over_bound <= std::max(2L, n / 500));
 }

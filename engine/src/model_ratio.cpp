@@ -24,7 +24,7 @@ ModelRatio model_ratio(const RunSpec& spec, const ModelRatioOptions& o) {
         // Along z the normal is sign(z) ez.
         const double side = sm.x[1] >= 0 ? 1.0 : -1.0;
         const double ee = ev.e - ev.Xw, ve = ev.vn - ev.Xw_dot, an = side * sm.ev.dxdt[3];
-        all.push_back({sm.t, short_film(g, spec.fluid, ee, ve, 0.0, inertia).normal(an),
+        all.push_back({sm.t, short_film(g, spec.fluid, ee, ve, 0.0, inertia, spec.film.convective_inertia).normal(an),
                        finite_film_1d(g, spec.fluid, ee, ve, inertia).normal(an), sm.dt});
     };
     ModelRatio out;

@@ -13,7 +13,7 @@ constexpr double kSeriesBelow = 0.1;
 }  // namespace
 
 FilmForce short_film(const FilmGeometry& g, const FluidParams& f, double e, double vn, double vt,
-                     bool inertia) {
+                     bool inertia, ConvectiveInertia convective) {
     const double Cr = g.Cr, A = g.L * g.L * g.L * g.R;
     const double eps = e / Cr;
     const double gamma = std::sqrt((1.0 - eps) * (1.0 + eps));  // accurate near |eps| = 1
@@ -28,10 +28,16 @@ FilmForce short_film(const FilmGeometry& g, const FluidParams& f, double e, doub
     F.Mn = rho * pi * A / (6.0 * Cr * gamma * opg);
     F.Mt = rho * pi * A / (6.0 * Cr * opg);
     // Centripetal and convective (normal), Coriolis (tangential): the terms left after the
-    // 1/eps factors cancel exactly against the (v_n, v_t, a_n, a_t) kinematics.
-    F.Fn0 -= F.Mn * 0.9 * e * vt * vt / (Cr * Cr * opg) +
-             rho * 3.0 * pi * A * e * (1.0 + 2.0 * gamma) * vn * vn / (20.0 * Cr3 * opg * opg * g3);
-    F.Ft0 -= F.Mt * 1.8 * e * vn * vt / (Cr * Cr * gamma * opg);
+    // 1/eps factors cancel exactly against the (v_n, v_t, a_n, a_t) kinematics. Eq. (1) has
+    // the factors 0.9, 3/20 and 1.8; Lagrange's equations for T = (Mn v_n^2 + Mt v_t^2)/2 give
+    // the same three terms with 0.5, 1/12 and 1.0 (-Mn'/2 v_n^2, (Mt'/2 + (Mt - Mn)/e) v_t^2,
+    // -Mt' v_n v_t): eq. (1)'s are 1.8 times theirs.
+    const bool lagrange = convective == ConvectiveInertia::lagrangian;
+    const double centripetal = lagrange ? 0.5 : 0.9, coriolis = lagrange ? 1.0 : 1.8;
+    const double conv_num = lagrange ? 1.0 : 3.0, conv_den = lagrange ? 12.0 : 20.0;
+    F.Fn0 -= F.Mn * centripetal * e * vt * vt / (Cr * Cr * opg) +
+             rho * conv_num * pi * A * e * (1.0 + 2.0 * gamma) * vn * vn / (conv_den * Cr3 * opg * opg * g3);
+    F.Ft0 -= F.Mt * coriolis * e * vn * vt / (Cr * Cr * gamma * opg);
     return F;
 }
 

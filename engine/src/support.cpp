@@ -30,7 +30,7 @@ Support::Support(const SupportParams& s, const FluidParams& f, const FilmParams&
 }
 
 FilmForce Support::film(double e, double vn, double vt) const {
-    FilmForce F = short_film(geom_, fluid_, e, vn, vt, film_.inertia);
+    FilmForce F = short_film(geom_, fluid_, e, vn, vt, film_.inertia, film_.convective_inertia);
     F.Fn0 *= film_scale_; F.Ft0 *= film_scale_; F.Mn *= film_scale_; F.Mt *= film_scale_;
     return F;
 }

@@ -85,9 +85,17 @@ struct FluidParams {
     double viscosity_Pa_s = 1e-3;
 };
 
+// The velocity-squared (centripetal, convective, Coriolis) inertia terms of eq. (1). "paper":
+// as printed, 1.8 times those that the fluid's kinetic energy 1/2 v^T M_f(e) v gives by
+// Lagrange's equations, so the film makes energy when the tube leaves the wall (docs/MODEL.md,
+// "fluid inertia and energy"). "lagrangian": those terms, with which the film's inertia neither
+// makes nor takes energy.
+enum class ConvectiveInertia { paper, lagrangian };
+
 struct FilmParams {
     FilmModel model = FilmModel::short_length;
     bool inertia = true;  // false keeps only the viscous term (Fig. 6, dashed curve)
+    ConvectiveInertia convective_inertia = ConvectiveInertia::paper;
     FmodCoefficients fmod;
 };
 

@@ -26,7 +26,7 @@ struct FilmGeometry {
 // for every |e| < Cr, equal to eq. (18) at e = 0. e is signed (e < 0 means the effective centre
 // lies on the -n side), which continues the formula analytically through the hole centre.
 FilmForce short_film(const FilmGeometry& g, const FluidParams& f, double e, double vn, double vt,
-                     bool inertia = true);
+                     bool inertia = true, ConvectiveInertia convective = ConvectiveInertia::paper);
 
 // Side-leakage factor La = 1 - tanh(x)/x of eq. (23), by series where the direct form cancels.
 double side_leakage(double x);
