@@ -56,6 +56,7 @@ nlohmann::json run_summary(const RunResult& r) {
     if (!r.ok()) j["failure"] = describe(r.integration.status);
     j["t_end_s"] = r.integration.t_end;
     j["steps"] = r.integration.steps;
+    j["step_rate"] = r.integration.max_step_rate;
     j["wall_time_s"] = r.wall_time_s;
     if (!r.support_metrics.empty()) {
         j["supports"] = nlohmann::json::array();

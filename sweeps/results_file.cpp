@@ -122,6 +122,32 @@ std::string read_root_attribute(const std::string& file, const std::string& name
     return h5::read_attribute_text(f.get(), name);
 }
 
+namespace {
+
+// Every table is written whole. A chunk index damaged so that a chunk seems unwritten (its
+// entry lost, or moved to another offset) would read as the fill value, zeros, past the
+// checksums, which guard only what is stored: every chunk of the table must be in the index.
+bool fully_stored(hid_t ds, hsize_t rows, hid_t type) {
+    h5::Handle dcpl(H5Dget_create_plist(ds), H5Pclose);
+    if (H5Pget_layout(dcpl.get()) != H5D_CHUNKED) return H5Dget_storage_size(ds) >= rows * H5Tget_size(type);
+    hsize_t chunk = 0, stored = 0;
+    if (H5Pget_chunk(dcpl.get(), 1, &chunk) != 1 || chunk == 0) return false;
+    h5::Handle space(H5Dget_space(ds), H5Sclose);
+    if (H5Dget_num_chunks(ds, space.get(), &stored) < 0) return false;
+    std::vector<bool> covered((rows + chunk - 1) / chunk, false);
+    for (hsize_t i = 0; i < stored; ++i) {
+        hsize_t offset = 0;
+        haddr_t address = 0;
+        unsigned mask = 0;
+        if (H5Dget_chunk_info(ds, space.get(), i, &offset, &mask, &address, nullptr) < 0) return false;
+        if (offset % chunk != 0 || offset >= rows) return false;
+        covered[offset / chunk] = true;
+    }
+    return std::all_of(covered.begin(), covered.end(), [](bool c) { return c; });
+}
+
+}  // namespace
+
 Table read_table(const std::string& file, const std::string& dataset) {
     // A FIFO or device would block or never end; only regular HDF5 files are opened.
     if (!std::filesystem::is_regular_file(file) || H5Fis_hdf5(file.c_str()) <= 0)
@@ -136,6 +162,8 @@ Table read_table(const std::string& file, const std::string& dataset) {
     if (H5Sget_simple_extent_ndims(space.get()) != 1) throw std::runtime_error("/" + dataset + " is not a 1-D table");
     hsize_t n = 0;
     H5Sget_simple_extent_dims(space.get(), &n, nullptr);
+    if (n > 0 && !fully_stored(ds.get(), n, type.get()))
+        throw std::runtime_error(fmt::format("/{} in {} is damaged: part of its data is missing", dataset, file));
     json units = json::object(), descriptions = json::object();
     // Another program's table may have neither, or something else under those names.
     auto object_attribute = [&](const char* name) {

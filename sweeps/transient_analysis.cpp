@@ -29,6 +29,10 @@ public:
     std::vector<ColumnGroup> column_groups() const override {
         ColumnGroup main{"transient", "", columns_of(impact_metric_columns())};
         main.columns.push_back({"transient_steps", "int64", "1", "integration steps of the transient run"});
+        main.columns.push_back({"transient_step_rate", "float64", "1",
+                                "the fixed step times the stiffest rate its RK4 stages saw, the largest that three "
+                                "steps in a row reached (0 for dopri5_events, whose error control sets its steps): "
+                                "above RK4's stability limit 2.785 errors grew, and the result is suspect"});
         ColumnGroup err{"transient_error_estimate", "error_estimate", {}};
         for (const char* name : kEstimated) {
             const Column& c = impact_metric_column(name).column;
@@ -71,6 +75,7 @@ public:
         const RunResult r = run_single(p.spec);
         fill_row(out.row, impact_metric_columns(), r.metrics);
         out.row["transient_steps"] = r.integration.steps;
+        out.row["transient_step_rate"] = r.integration.max_step_rate;
         append_rows(out, "impacts", json::array({p.id}), impact_record_columns(), r.metrics.impacts);
         for (std::size_t i = 0; i < r.support_metrics.size(); ++i)
             append_rows(out, "supports", json::array({p.id, static_cast<std::int64_t>(i), p.spec.fe->supports[i].node}),

@@ -273,6 +273,19 @@ TEST_CASE("damaged and foreign results files: query exits 2 or prints the true t
         h5::Handle space(H5Screate_simple(2, dims, nullptr), H5Sclose);
         h5::Handle ds(H5Dcreate2(f, "points", H5T_STD_I32LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
     });
+    // A table whose chunk is not in the index (a damaged index, or never written): HDF5 reads
+    // the fill value, zeros, without an error; the checksums guard only stored chunks. A bit
+    // flip in an index entry's offset did this (found when a new column moved the layout).
+    foreign([](hid_t f) {
+        h5::Handle type(H5Tcreate(H5T_COMPOUND, 16), H5Tclose);
+        H5Tinsert(type.get(), "point_id", 0, H5T_STD_I64LE);
+        H5Tinsert(type.get(), "x", 8, H5T_IEEE_F64LE);
+        const hsize_t rows = 4, chunk = 4;
+        h5::Handle space(H5Screate_simple(1, &rows, nullptr), H5Sclose);
+        h5::Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+        H5Pset_chunk(dcpl.get(), 1, &chunk);
+        h5::Handle ds(H5Dcreate2(f, "points", type.get(), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), H5Dclose);
+    });
     for (const auto& [k, v] : family) fmt::print("  {}: {}\n", k, v);
 }
 

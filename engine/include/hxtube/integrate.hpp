@@ -3,6 +3,7 @@
 // continue later, possibly under another system (a stepped-sine sweep's next frequency).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -37,6 +38,10 @@ struct IntegrateResult {
     double t_end = 0;
     std::int64_t steps = 0;
     std::int64_t evaluations = 0;  // force evaluations
+    // The largest StepTrial::h_rate that three accepted fixed steps in a row reached (0 for the
+    // adaptive scheme, whose error control sets the step): above numerics::kRk4StabilityLimit
+    // errors grew.
+    double max_step_rate = 0;
 };
 
 
@@ -79,16 +84,24 @@ IntegrateResult advance(const System& sys, const Stepper& stepper, Trajectory<Sy
                         std::int64_t n, double dt, Observer&& observe) {
     IntegrateResult res;
     const double t0 = tr.t;
-    double h_rate_before = 0;
+    // The rates of the last two accepted steps (none yet: no bound). A rate is the run's when
+    // three steps in a row reach it: a switch of the force law inside one step makes that
+    // step's estimate grow like 1/dt, a stiff mode makes every step's large.
+    double rate_2 = INFINITY, rate_1 = INFINITY;
     for (std::int64_t i = 0; i < n; ++i) {
         const StepTrial<System> s = stepper.attempt(sys, tr.t, tr.x, tr.ev, tr.mem, dt);
         res.status = s.status;
+        const double sustained = std::min({rate_2, rate_1, s.h_rate});
         if (!s.ok()) {
-            // A state run away on steps beyond the stability limit fails for the step's sake.
-            if (std::max(h_rate_before, s.h_rate) > numerics::kRk4StabilityLimit) res.status = StepStatus::unstable_step;
+            // A state running away on steps beyond the stability limit fails for the step's
+            // sake (the last step before the failure or the failing one is enough: a run-away
+            // may take only a step or two).
+            if (std::max(i > 0 ? rate_1 : 0.0, s.h_rate) > numerics::kRk4StabilityLimit) res.status = StepStatus::unstable_step;
             break;
         }
-        h_rate_before = s.h_rate;
+        if (i >= 2) res.max_step_rate = std::max(res.max_step_rate, sustained);
+        rate_2 = rate_1;
+        rate_1 = s.h_rate;
         // Time from the step count, so long runs carry no accumulated rounding.
         tr.t = t0 + static_cast<double>(i + 1) * dt;
         tr.x = s.x;
