@@ -29,6 +29,7 @@ FeTube::FeTube(const FeTubeSpec& spec, InertiaScheme scheme, SupportSkips skips,
         else support_extra_.push_back(ExtraRows{E, E * E.transpose(), R * E.transpose()});
     }
     for (const NodalForce& f : spec.forces) force_rows_.push_back(node_rows(f.node).row(1 + f.harmonic.direction));
+    scale_ = modal_scale();
 }
 
 FeTube::Row6 FeTube::node_rows(int node) const {
@@ -92,7 +93,7 @@ double FeTube::wall_error(const Evaluation& ev) const {
     return e;
 }
 
-FeTube::State FeTube::typical_scale() const {
+FeTube::State FeTube::modal_scale() const {
     double clearance = 1e-3;
     if (!spec_.supports.empty()) {
         clearance = spec_.supports.front().params.clearance_m;

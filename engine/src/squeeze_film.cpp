@@ -34,6 +34,7 @@ FilmForce short_film(const FilmGeometry& g, const FluidParams& f, double e, doub
     // -Mt' v_n v_t): eq. (1)'s are 1.8 times theirs.
     const bool lagrange = convective == ConvectiveInertia::lagrangian;
     const double centripetal = lagrange ? 0.5 : 0.9, coriolis = lagrange ? 1.0 : 1.8;
+    // (3/20 as a ratio, as before, so that eq. (1)'s runs stay the same to the bit.)
     const double conv_num = lagrange ? 1.0 : 3.0, conv_den = lagrange ? 12.0 : 20.0;
     F.Fn0 -= F.Mn * centripetal * e * vt * vt / (Cr * Cr * opg) +
              rho * conv_num * pi * A * e * (1.0 + 2.0 * gamma) * vn * vn / (conv_den * Cr3 * opg * opg * g3);

@@ -76,7 +76,8 @@ public:
     // Magnitudes the adaptive scheme's error is relative to: per mode, the modal amplitude that
     // moves the tube's surface by the smallest clearance somewhere (1 mm without supports),
     // and that amplitude times the mode's frequency.
-    State typical_scale() const;
+    // Found once with the modes: RK4 reads it every step (its stage-rate estimate).
+    const State& typical_scale() const { return scale_; }
 
     int modes() const { return static_cast<int>(omega_.size()); }
     int support_count() const { return static_cast<int>(supports_.size()); }
@@ -91,6 +92,8 @@ public:
 private:
     using Row2 = Eigen::Matrix<double, 2, Eigen::Dynamic, 0, 2, kMaxModes>;
     using Row4 = Eigen::Matrix<double, 4, Eigen::Dynamic, 0, 4, kMaxModes>;
+    // Each mode's amplitude that moves the tube's surface by the smallest clearance, and its rate.
+    State modal_scale() const;
     // What friction at a support moves besides y and z: its node's (x, rx, ry, rz) rows, their
     // mobility and their coupling to (y, z); absent when all four are held.
     struct ExtraRows {
@@ -101,6 +104,7 @@ private:
     FeTubeSpec spec_;
     Modes modes_;
     Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxModes, 1> omega_, two_zeta_omega_;
+    State scale_;
     std::vector<Support> supports_;
     std::vector<Row2> support_rows_;   // (y, z) rows of the mode shapes at each support node
     std::vector<Eigen::Matrix2d> support_mobility_;
