@@ -171,7 +171,10 @@ TEST_CASE("random response: it stops when the target's interval is narrow enough
     const RandomResponse r = random_response(linear_tube(8), o);
     REQUIRE(r.converged);
     CHECK(r.worst_rel_ci95 <= 0.05);
-    CHECK(r.stats.rms_displacement_z_m.ci95 <= 0.05 * r.stats.rms_displacement_z_m.mean * 1.0000001);
+    // The stopping test is on the statistic reported (the RMS), not on its mean square, whose
+    // relative interval is twice as wide: the run stops no later than the RMS allows.
+    const Estimate& z = r.stats.rms_displacement_z_m;
+    CHECK(r.worst_rel_ci95 == doctest::Approx(z.ci95 / z.mean).epsilon(1e-12));
     CHECK(r.simulated_s < 200.0);
     CHECK(r.batches >= o.min_batches);
 }

@@ -72,11 +72,6 @@ struct RatioEstimate {
     double mean = 0, se = 0, lag1 = 0;  // of the ratio; lag-1 autocorrelation of its residuals
 };
 
-// The 95 % half-width of a ratio estimated from k batches (NaN from one).
-double half_width(const RatioEstimate& e, std::size_t k) {
-    return k > 1 ? student_t975(static_cast<double>(k) - 1) * e.se : NAN;
-}
-
 RatioEstimate estimate(const Ratio& r, const std::vector<Batch>& batches) {
     RatioEstimate e;
     const auto k = static_cast<double>(batches.size());
@@ -95,6 +90,16 @@ RatioEstimate estimate(const Ratio& r, const std::vector<Batch>& batches) {
     e.se = k > 1 ? std::sqrt(s2 / (k - 1) / k) / mean_b : NAN;
     e.lag1 = s2 > 0 ? c1 / s2 : 0.0;
     return e;
+}
+
+// A statistic as reported from k batches: the ratio, or its square root for an RMS, with the
+// 95 % half-width (NaN from one batch). The root's interval is by the delta method,
+// d sqrt(x) = dx / (2 sqrt x), so an RMS is known to half the relative width of its mean square.
+Estimate reported(const Ratio& q, const RatioEstimate& e, std::size_t k) {
+    const double half = k > 1 ? student_t975(static_cast<double>(k) - 1) * e.se : NAN;
+    if (!q.root) return {e.mean, half};
+    const double root = std::sqrt(e.mean);
+    return {root, root > 0 ? half / (2 * root) : 0.0};
 }
 
 // Accumulates the batches from the accepted steps (trapezoids between samples; the adaptive
@@ -173,9 +178,10 @@ double worst_rel_ci95(const std::vector<BatchObserver>& supports, std::size_t me
         for (const std::vector<Batch>& b : merged_batches) {
             const RatioEstimate e = estimate(q, b);
             correlated = correlated || e.lag1 > 2.0 / std::sqrt(static_cast<double>(b.size()));
-            if (!(e.mean != 0)) continue;
+            const Estimate r = reported(q, e, b.size());
+            if (!(r.mean != 0)) continue;
             seen = true;
-            const double rel = half_width(e, b.size()) / std::abs(e.mean);
+            const double rel = r.ci95 / std::abs(r.mean);
             worst = std::max(worst, std::isfinite(rel) ? rel : INFINITY);
         }
         w = std::max(w, seen ? worst : INFINITY);
@@ -187,15 +193,7 @@ RandomStatistics statistics(const std::vector<Batch>& base, std::size_t merge) {
     RandomStatistics out;
     const std::vector<Batch> b = merged(base, merge);
     for (const Ratio& q : ratios()) {
-        const RatioEstimate e = estimate(q, b);
-        double half = half_width(e, b.size());
-        double mean = e.mean;
-        if (q.root) {
-            // The square root's interval by the delta method, d sqrt(x) = dx / (2 sqrt x).
-            mean = std::sqrt(e.mean);
-            half = mean > 0 ? half / (2 * mean) : 0.0;
-        }
-        out.*q.out = {mean, half};
+        out.*q.out = reported(q, estimate(q, b), b.size());
     }
     return out;
 }
