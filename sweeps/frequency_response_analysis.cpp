@@ -1,6 +1,9 @@
-// The `frequency_response` analysis: a stepped-sine sweep per point (the paper's Fig. 6 and 7),
-// zeta by eq. (22), and the amplitude-frequency curve as a table.
+// The `frequency_response` analysis: a stepped-sine sweep or a continued branch of periodic
+// orbits per point (the paper's Fig. 6 and 7), zeta by eq. (22), and the amplitude-frequency
+// curve as a table.
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "analysis.hpp"
 #include "hxtube/frequency_response.hpp"
@@ -26,7 +29,19 @@ const std::vector<ColumnOf<FR>>& point_columns() {
         float_column<FR>("zeta", "1", "equivalent damping ratio, eq. (22); NaN when not measurable",
                          [](const FR& r) { return r.zeta; }),
         string_column<FR>("zeta_status", 48, "ok, or why zeta is NaN", [](const FR& r) { return r.zeta_status; }),
-        int_column<FR>("frequency_steps", "integration steps of the stepped-sine sweep", [](const FR& r) { return r.steps; }),
+        int_column<FR>("frequency_steps", "integration steps of the frequency response", [](const FR& r) { return r.steps; }),
+        float_column<FR>("zeta_downward", "1", "shooting: zeta on the branch a downward stepped sine follows (zeta: upward)",
+                         [](const FR& r) { return r.zeta_downward; }),
+        int_column<FR>("folds", "shooting: folds of the branch in the band", [](const FR& r) { return r.folds; }),
+        float_column<FR>("fold_upward_Hz", "Hz", "shooting: the fold where an upward stepped sine jumps; NaN: none",
+                         [](const FR& r) { return r.fold_upward_Hz; }),
+        float_column<FR>("fold_downward_Hz", "Hz", "shooting: the fold where a downward stepped sine jumps; NaN: none",
+                         [](const FR& r) { return r.fold_downward_Hz; }),
+        float_column<FR>("period_doubling_Hz", "Hz",
+                         "shooting: first frequency with a Floquet multiplier below -1 (period doubling); NaN: none",
+                         [](const FR& r) { return r.period_doubling_Hz; }),
+        int_column<FR>("frequency_fallbacks", "shooting: branch points time-marched where Newton failed",
+                       [](const FR& r) { return r.fallbacks; }),
     };
     return c;
 }
@@ -37,13 +52,24 @@ const std::vector<ColumnOf<FP>>& curve_columns() {
         float_column<FP>("amplitude_m", "m", "steady displacement amplitude along the excitation",
                          [](const FP& p) { return p.amplitude_m; }),
         int_column<FP>("cycles", "excitation cycles run at this frequency", [](const FP& p) { return p.cycles; }),
-        int_column<FP>("steady", "1 if the steady-state test passed", [](const FP& p) { return p.steady ? 1 : 0; }),
+        int_column<FP>("steady", "1 if the steady-state test passed or the periodic orbit converged",
+                       [](const FP& p) { return p.steady ? 1 : 0; }),
+        int_column<FP>("stable", "1 stable, 0 unstable (Floquet multipliers), -1 unknown (not settled)",
+                       [](const FP& p) { return p.stable; }),
+        float_column<FP>("max_multiplier", "1", "largest Floquet multiplier modulus (shooting; NaN for the stepped sine)",
+                         [](const FP& p) { return p.max_multiplier; }),
+        float_column<FP>("arclength", "1", "position along the continued branch, scaled units (shooting)",
+                         [](const FP& p) { return p.arclength; }),
+        string_column<FP>("method", 16, "stepped_sine, shooting, or time_marching (where Newton failed)",
+                          [](const FP& p) { return p.method; }),
     };
     return c;
 }
 
 FrequencyResponseOptions read_options(ConfigNode& n, const json& base) {
     FrequencyResponseOptions o;
+    o.method = n.choice("method", "stepped_sine", {"stepped_sine", "shooting"}) == "shooting" ? FrequencyMethod::shooting
+                                                                                               : FrequencyMethod::stepped_sine;
     const json* band = n.raw("band_Hz");
     if (band) {
         if (!band->is_array() || band->size() != 2 || !(*band)[0].is_number() || !(*band)[1].is_number() ||
@@ -60,19 +86,28 @@ FrequencyResponseOptions read_options(ConfigNode& n, const json& base) {
     o.steady_blocks = static_cast<int>(n.integer("steady_blocks", o.steady_blocks, 1, 1000));
     o.min_cycles = static_cast<int>(n.integer("min_cycles", o.min_cycles, 1, 10'000'000));
     o.max_cycles = static_cast<int>(n.integer("max_cycles", o.max_cycles, o.min_cycles, 10'000'000));
+    if (n.has("shooting")) {
+        if (o.method != FrequencyMethod::shooting) n.fail("shooting", "no shooting options unless method is \"shooting\"");
+        ConfigNode sh = n.object("shooting");
+        o.shooting.newton_tol = sh.number("newton_tol", "1", o.shooting.newton_tol, {1e-14, 1e-3, true, true});
+        o.shooting.max_newton = static_cast<int>(sh.integer("max_newton", o.shooting.max_newton, 1, 1000));
+        o.shooting.fd_step = sh.number("fd_step", "1", o.shooting.fd_step, {1e-10, 1e-2, true, true});
+        o.max_arclength_step = sh.number("max_arclength_step", "1", o.max_arclength_step, {1e-3, 100.0, true, true});
+        o.max_branch_points = static_cast<int>(sh.integer("max_branch_points", o.max_branch_points, 3, 100000));
+    }
     const json* ex = base.contains("excitation") ? &base["excitation"] : nullptr;
     if (!ex || static_cast<int>(ex->size()) <= o.excitation_index)
         n.fail("excitation_index", "the index of a harmonic in the base config's excitation list");
     return o;
 }
 
-class SteppedSine final : public Analysis {
+class FrequencyResponseAnalysis final : public Analysis {
 public:
-    explicit SteppedSine(const FrequencyResponseOptions& o) : o_(o) {}
+    explicit FrequencyResponseAnalysis(const FrequencyResponseOptions& o) : o_(o) {}
 
     std::string name() const override { return "frequency_response"; }
     std::string description() const override {
-        return "stepped-sine frequency response of the 2-DOF tube and zeta by the half-power points, eq. (22)";
+        return "frequency response of the 2-DOF tube (stepped sine, or periodic orbits by shooting and continuation) and zeta by the half-power points, eq. (22)";
     }
     std::vector<ColumnGroup> column_groups() const override { return {{"frequency_response", "", columns_of(point_columns())}}; }
     std::vector<TableSpec> table_specs() const override {
@@ -94,6 +129,7 @@ public:
         if (static_cast<int>(p.spec.excitation.harmonics.size()) <= o_.excitation_index)
             throw ConfigError("/analyses/frequency_response/excitation_index",
                               "config error at /analyses/frequency_response/excitation_index: a point has no such harmonic");
+        if (o_.method == FrequencyMethod::shooting) validate_shooting(p);
     }
 
     double planned_steps(const SweepPoint& p) const override { return ::hxtube::planned_steps(p.spec, o_); }
@@ -106,13 +142,34 @@ public:
     }
 
 private:
+    // Shooting needs a smooth period map (fixed steps: an adaptive step sequence would jump
+    // with the start) and a force periodic in the stepped harmonic's period.
+    void validate_shooting(const SweepPoint& p) const {
+        const std::string at = "/analyses/frequency_response/method";
+        auto fail = [&](const std::string& why) {
+            throw ConfigError(at, fmt::format("config error at {}: point {}: \"shooting\" {}", at, p.id, why));
+        };
+        if (traits(p.spec.integration.scheme).adaptive)
+            fail("needs a fixed-step scheme (integration.scheme rk4_*): Newton differences whole periods, and an "
+                 "adaptive step sequence is not smooth in the start");
+        const auto& h = p.spec.excitation.harmonics;
+        for (std::size_t i = 0; i < h.size(); ++i) {
+            if (static_cast<int>(i) == o_.excitation_index) {
+                if (h[i].start_s != 0 || std::isfinite(h[i].duration_s))
+                    fail("needs the stepped harmonic on from t = 0 for ever (no start_s or duration_s)");
+            } else if (h[i].amplitude_N != 0) {
+                fail(fmt::format("needs the stepped harmonic to be the only force (excitation {} is another)", i));
+            }
+        }
+    }
+
     FrequencyResponseOptions o_;
 };
 
 }  // namespace
 
 HXTUBE_REGISTER_ANALYSIS("frequency_response", 1, [](ConfigNode& n, const json& base) -> std::unique_ptr<Analysis> {
-    return std::make_unique<SteppedSine>(read_options(n, base));
+    return std::make_unique<FrequencyResponseAnalysis>(read_options(n, base));
 });
 
 }  // namespace hxtube

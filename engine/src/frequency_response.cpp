@@ -9,17 +9,8 @@
 
 namespace hxtube {
 
-namespace {
-
-struct Settled {
-    FrequencyPoint point;
-    Trajectory<Tube2Dof> end;
-    IntegrateResult run;
-    std::int64_t evaluations = 0;
-};
-
-// Runs one frequency from `tr` until the block amplitude settles.
-Settled settle(const RunSpec& base, const FrequencyResponseOptions& o, double f, Trajectory<Tube2Dof> tr) {
+SettledFrequency settle_frequency(const RunSpec& base, const FrequencyResponseOptions& o, double f,
+                                  Trajectory<Tube2Dof> tr) {
     RunSpec spec = base;
     Harmonic& drive = spec.excitation.harmonics.at(static_cast<std::size_t>(o.excitation_index));
     drive.frequency_Hz = f;
@@ -34,7 +25,7 @@ Settled settle(const RunSpec& base, const FrequencyResponseOptions& o, double f,
     // Each block to its end time: fixed steps of dt, or the adaptive scheme with dt_s its largest.
     Integrator<Tube2Dof> integrator = make_integrator(sys, spec.integration, dt);
 
-    Settled out;
+    SettledFrequency out;
     out.point.frequency_Hz = f;
     std::vector<double> blocks;  // every block's amplitude at this frequency
     while (out.point.cycles < o.max_cycles) {
@@ -56,6 +47,7 @@ Settled settle(const RunSpec& base, const FrequencyResponseOptions& o, double f,
             const auto [lo_it, hi_it] = std::minmax_element(blocks.end() - static_cast<std::ptrdiff_t>(window), blocks.end());
             if (*hi_it - *lo_it <= o.steady_rtol * amplitude) {
                 out.point.steady = true;
+                out.point.stable = 1;
                 break;
             }
         }
@@ -65,11 +57,26 @@ Settled settle(const RunSpec& base, const FrequencyResponseOptions& o, double f,
     return out;
 }
 
+namespace {
+
+// Steps per period at the band's lowest frequency, as a double: a hostile band would overflow an int.
+double steps_at_lowest(const RunSpec& base, const FrequencyResponseOptions& o) {
+    return std::max(1.0, std::ceil(1.0 / (o.f_start_Hz * base.integration.dt_s) - numerics::kStepsPerCycleSlack));
+}
+
 }  // namespace
 
+// The sweep's planned-steps cap has refused a count beyond an int before a branch is run.
+int steps_per_period(const RunSpec& base, const FrequencyResponseOptions& o) {
+    return static_cast<int>(std::min(steps_at_lowest(base, o), 2e9));
+}
+
 double planned_steps(const RunSpec& base, const FrequencyResponseOptions& o) {
+    const double per_cycle = steps_at_lowest(base, o);
+    // Shooting: each branch point's Newton iterations and its five differenced periods.
+    if (o.method == FrequencyMethod::shooting)
+        return static_cast<double>(o.max_branch_points) * (o.shooting.max_newton + 6) * per_cycle;
     const double frequencies = o.num + static_cast<double>(numerics::kMaxRefinedPerLevel) * o.refine_levels;
-    const double per_cycle = std::max(1.0, std::ceil(1.0 / (o.f_start_Hz * base.integration.dt_s)));
     return frequencies * o.max_cycles * per_cycle;
 }
 
@@ -111,8 +118,9 @@ void half_power_damping(FrequencyResponse& fr) {
 }
 
 FrequencyResponse frequency_response(const RunSpec& base, const FrequencyResponseOptions& o) {
+    if (o.method == FrequencyMethod::shooting) return shooting_response(base, o);
     FrequencyResponse fr;
-    std::map<double, Settled> done;  // by frequency
+    std::map<double, SettledFrequency> done;  // by frequency
     const Tube2Dof start_sys = make_tube_2dof(base);
     auto run_at = [&](double f) {
         if (done.count(f)) return true;
@@ -120,7 +128,7 @@ FrequencyResponse frequency_response(const RunSpec& base, const FrequencyRespons
         auto it = done.lower_bound(f);
         Trajectory<Tube2Dof> from = it == done.begin() ? start_trajectory(start_sys, base.initial, 0.0, base.integration.initial_wall)
                                                          : std::prev(it)->second.end;
-        Settled s = settle(base, o, f, std::move(from));
+        SettledFrequency s = settle_frequency(base, o, f, std::move(from));
         fr.steps += s.run.steps;
         fr.evaluations += s.evaluations;
         fr.status = s.run.status;

@@ -1,16 +1,25 @@
-// Stepped-sine frequency response of the 2-DOF tube (the paper's section 4.3.1, Fig. 6 and 7):
-// each frequency is run to a detected steady state, warm-started from the nearest frequency
-// below it, and the equivalent damping ratio comes from the half-power points, eq. (22).
+// Frequency response of the 2-DOF tube (the paper's section 4.3.1, Fig. 6 and 7) and the
+// equivalent damping ratio from the half-power points, eq. (22), by one of two methods:
+// - stepped sine: each frequency run to a detected steady state, warm-started from the nearest
+//   frequency below it, on a grid refined at the peak and half-power points;
+// - shooting: the periodic orbits by Newton on the period map (periodic_orbit.hpp), followed in
+//   frequency by pseudo-arclength continuation (so folds are passed), with their Floquet
+//   stability, the peak and half-power points located on the branch by root finding.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "hxtube/integrate.hpp"
+#include "hxtube/periodic_orbit.hpp"
 #include "hxtube/single_run.hpp"
 
 namespace hxtube {
 
+enum class FrequencyMethod { stepped_sine, shooting };
+
 struct FrequencyResponseOptions {
+    FrequencyMethod method = FrequencyMethod::stepped_sine;
     double f_start_Hz = 75.0, f_stop_Hz = 95.0;
     int num = 21;                 // evenly spaced frequencies of the first pass
     int refine_levels = 3;        // bisections of the intervals at the peak and half-power points
@@ -22,13 +31,24 @@ struct FrequencyResponseOptions {
     double steady_rtol = 1e-3;
     int steady_blocks = 5;
     int min_cycles = 10, max_cycles = 600;
+    // Shooting: Newton's settings, and the continuation's largest step in units where the
+    // band is num - 1 long (each state in its typical scale): the branch has at least num points.
+    ShootingOptions shooting;
+    double max_arclength_step = 1.0;
+    int max_branch_points = 400;
 };
 
 struct FrequencyPoint {
     double frequency_Hz = 0;
     double amplitude_m = 0;       // half the peak-to-peak displacement along the excitation
-    int cycles = 0;
-    bool steady = false;
+    int cycles = 0;               // excitation periods integrated for this point
+    bool steady = false;          // a detected steady state, or a converged periodic orbit
+    // 1 stable, 0 unstable (Floquet), -1 unknown (a time-marched point that did not settle).
+    // A settled stepped-sine point is an attractor, so stable.
+    int stable = -1;
+    double max_multiplier = NAN;  // largest Floquet multiplier modulus (shooting only)
+    double arclength = NAN;       // position along the continued branch (shooting only)
+    std::string method = "stepped_sine";  // "shooting", or "time_marching" where Newton failed
 };
 
 struct FrequencyResponse {
@@ -37,12 +57,35 @@ struct FrequencyResponse {
     double half_power_low_Hz = NAN, half_power_high_Hz = NAN, zeta = NAN;
     // "ok", or why zeta is not measurable (a half-power point outside the band, no steady state)
     std::string zeta_status = "ok";
+    // Shooting: where the branch folds, the frequencies at which an upward and a downward
+    // stepped sine would jump (NaN: no fold), zeta on the branch a downward sweep follows
+    // (zeta is the upward one's), the first frequency where a multiplier passes -1 (period
+    // doubling; the period-1 branch is followed on), and the points time-marched instead.
+    double fold_upward_Hz = NAN, fold_downward_Hz = NAN, zeta_downward = NAN, period_doubling_Hz = NAN;
+    int folds = 0, fallbacks = 0;
     StepStatus status = StepStatus::ok;
     std::int64_t steps = 0;
     std::int64_t evaluations = 0;  // force evaluations
 };
 
 FrequencyResponse frequency_response(const RunSpec& base, const FrequencyResponseOptions& o);
+
+// One frequency time-marched from `from` until the block amplitude settles.
+struct SettledFrequency {
+    FrequencyPoint point;
+    Trajectory<Tube2Dof> end;
+    IntegrateResult run;
+    std::int64_t evaluations = 0;
+};
+SettledFrequency settle_frequency(const RunSpec& base, const FrequencyResponseOptions& o, double f,
+                                  Trajectory<Tube2Dof> from);
+
+// The shooting method (frequency_continuation.cpp).
+FrequencyResponse shooting_response(const RunSpec& base, const FrequencyResponseOptions& o);
+
+// RK4 steps per period on a shooting branch: the configured step's count at the band's lowest
+// frequency, held along the branch.
+int steps_per_period(const RunSpec& base, const FrequencyResponseOptions& o);
 
 // The most steps these options can take: every frequency of the first pass and of the
 // refinements (at most kMaxRefinedPerLevel each) run to max_cycles at the lowest frequency's

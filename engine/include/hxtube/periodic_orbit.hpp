@@ -1,0 +1,96 @@
+// Periodic orbits of the 2-DOF tube under a harmonic force, by shooting: the period map
+// x(0) -> x(T) on fixed steps, its Jacobian (the monodromy matrix, whose eigenvalues are the
+// Floquet multipliers) from finite differences of whole periods, and Newton on x(T) = x(0).
+//
+// The map's state is the tube's (y, z, vy, vz) plus the support memory accepted one step
+// before the period starts (the wall deflection and rates the backward differences use): a
+// period starts by evaluating x0 against that memory over one step, as the step that ends the
+// previous period does, so that a converged orbit continues into itself. The memory is carried
+// from period to period rather than differentiated: the wall follows the film within a step or
+// two, so its own multipliers are near zero and the tube's four are the orbit's stability.
+#pragma once
+
+#include <Eigen/Core>
+#include <complex>
+#include <cstdint>
+
+#include "hxtube/single_run.hpp"
+
+namespace hxtube {
+
+// The map is smooth but for jumps of a few 1e-7 (typical-scale units) where a step of the
+// centre crossing, which resets the wall memory, moves to the next step: the Newton tolerance
+// lies above them, and the difference step far enough above them to keep the Jacobian's
+// error from them near 1e-3.
+struct ShootingOptions {
+    double newton_tol = 1e-6;  // on max |x(T) - x(0)| in units of the tube's typical scale
+    int max_newton = 12;
+    double fd_step = 1e-4;     // finite-difference step, in the same units
+};
+
+// A point of the map's domain: the tube's state at t = 0 and the memory accepted at t = -dt.
+struct OrbitStart {
+    Eigen::Vector4d x = Eigen::Vector4d::Zero();
+    SupportMemory mem;
+};
+
+struct PeriodResult {
+    Eigen::Vector4d x_end = Eigen::Vector4d::Zero();
+    SupportMemory mem_before_end;  // accepted at T - dt: the next period's OrbitStart::mem
+    double amplitude_m = 0;        // half the peak-to-peak displacement along the excitation
+    StepStatus status = StepStatus::ok;
+    std::int64_t steps = 0;
+};
+
+// One period of the tube at one frequency of the stepped harmonic, in `steps_per_period` RK4
+// steps (a count held fixed along a branch, so that the map is smooth in the frequency too).
+class PeriodMap {
+public:
+    PeriodMap(const RunSpec& base, int excitation_index, double frequency_Hz, int steps_per_period);
+
+    PeriodResult operator()(const OrbitStart& s) const;
+
+    double frequency_Hz() const { return f_; }
+    // Scaled state, u = x / scale: the units of the tolerances and of the continuation.
+    const Eigen::Vector4d& scale() const { return scale_; }
+
+private:
+    Tube2Dof sys_;
+    double f_, dt_;
+    int n_, dir_;
+    Eigen::Vector4d scale_;
+};
+
+// The monodromy matrix d x(T) / d x(0) in scaled units, by forward differences about `at`
+// (whose period is `nominal`): four periods.
+Eigen::Matrix4d monodromy(const PeriodMap& map, const OrbitStart& at, const PeriodResult& nominal,
+                          const ShootingOptions& o, std::int64_t& steps);
+
+struct PeriodicOrbit {
+    OrbitStart start;
+    PeriodResult period;                  // the period from `start`
+    Eigen::Matrix4d monodromy = Eigen::Matrix4d::Zero();
+    Eigen::Vector4cd multipliers = Eigen::Vector4cd::Zero();
+    double max_multiplier = 0;            // the largest modulus: above 1, unstable
+    bool converged = false;
+    int iterations = 0;
+    double residual = 0;                  // max |x(T) - x(0)| and memory mismatch, scaled units
+    std::int64_t steps = 0;
+};
+
+// How far two wall memories differ, in the scale's units (deflections in its first entry's,
+// rates in its third's). A periodic orbit has x(T) = x(0) and the memory it ends its period
+// with the one it started from: a start on another orbit's memory is a kick at t = 0.
+double memory_mismatch(const SupportMemory& a, const SupportMemory& b, const Eigen::Vector4d& scale);
+
+// Floquet multipliers and the largest modulus of the orbit's monodromy matrix.
+void floquet(PeriodicOrbit& orbit);
+
+// A multiplier modulus above 1 by more than the finite differences resolve is unstable.
+bool is_stable(double max_multiplier);
+
+// Newton on x(T) = x(0) at the map's frequency from `guess` (Broyden updates of the Jacobian
+// between fresh ones), then the monodromy and multipliers of the orbit found.
+PeriodicOrbit find_periodic_orbit(const PeriodMap& map, OrbitStart guess, const ShootingOptions& o);
+
+}  // namespace hxtube

@@ -1,0 +1,454 @@
+// The shooting method of the frequency response: the branch of periodic orbits over the band by
+// pseudo-arclength continuation (Keller; Allgower & Georg, ch. 2), in u = (x(0) / scale,
+// f / f_unit) with f_unit = band / (num - 1), so that the arclength weighs a grid step in
+// frequency like a typical-scale change of the orbit. Each point: a tangent predictor, then
+// Newton on [x(T) - x(0) = 0; tangent . (u - u_predicted) = 0] with the previous point's
+// Jacobian and Broyden updates; at the converged orbit, fresh finite differences give the
+// monodromy (Floquet multipliers) and the next tangent. The peak and the half-power points are
+// then located on the branch by root finding (parabolic steps for the peak, regula falsi for
+// the crossings), each new point corrected onto the branch at the arclength it asks for.
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "hxtube/frequency_response.hpp"
+
+namespace hxtube {
+
+namespace {
+
+using Vec5 = Eigen::Matrix<double, 5, 1>;
+using Mat45 = Eigen::Matrix<double, 4, 5>;
+using Mat5 = Eigen::Matrix<double, 5, 5>;
+
+// The tangent's turn per continuation step: aimed at, and the most accepted (radians). A
+// resonance peak a few grid steps wide is then sampled by about ten points.
+constexpr double kTargetTurn_rad = 0.05, kMaxTurn_rad = 0.15;
+// The peak's parabolic steps: the smallest span of their three points (grid steps), the most
+// a vertex may lie above the largest point (relative).
+constexpr double kPeakSpan = 0.02, kPeakLift = 0.01;
+
+struct BranchPoint {
+    double s = 0;       // arclength
+    int segment = 0;    // a time-marched restart begins a new segment: no interpolation across
+    Vec5 u = Vec5::Zero();
+    OrbitStart start;
+    FrequencyPoint point;
+    Mat45 J = Mat45::Zero();        // d G / d u, G = (x(T) - x(0)) / scale
+    Vec5 tangent = Vec5::Zero();
+    double min_real_multiplier = NAN;  // a real multiplier below -1: period doubling
+    int iterations = 0;                // Newton's, to find it
+};
+
+class Continuation {
+public:
+    Continuation(const RunSpec& base, const FrequencyResponseOptions& o)
+        : base_(base), o_(o), n_(steps_per_period(base, o)),
+          f_unit_((o.f_stop_Hz - o.f_start_Hz) / std::max(1, o.num - 1)),
+          scale_(PeriodMap(base, o.excitation_index, o.f_start_Hz, n_).scale()) {}
+
+    FrequencyResponse run();
+
+private:
+    PeriodMap map_at(double f) const { return PeriodMap(base_, o_.excitation_index, f, n_); }
+    double f_of(const Vec5& u) const { return u[4] * f_unit_; }
+    Eigen::Vector4d x_of(const Vec5& u) const { return (u.head<4>().array() * scale_.array()).matrix(); }
+    Vec5 u_of(const Eigen::Vector4d& x, double f) const {
+        Vec5 u;
+        u << (x.array() / scale_.array()).matrix(), f / f_unit_;
+        return u;
+    }
+
+    // The Jacobian, multipliers and tangent at a converged point (oriented along `previous`).
+    bool linearise(BranchPoint& p, const PeriodResult& nominal, const Vec5& previous);
+    // Corrects the prediction onto the branch within the hyperplane normal to `tau` through it.
+    std::optional<BranchPoint> correct(const Vec5& u_pred, const Vec5& tau, const Mat45& J0,
+                                       const SupportMemory& mem, double reach);
+    BranchPoint make_point(const Vec5& u, const OrbitStart& start, const PeriodResult& r, int iterations);
+    // A branch point by Newton at fixed frequency from a time-marched state (the start, and the
+    // fallback where the corrector fails); a time-marched point if Newton fails too.
+    BranchPoint restart_at(double f, Trajectory<Tube2Dof> from, double s, bool& on_branch);
+    // Inserts the branch point at arclength s between the points of one segment around it.
+    std::optional<std::size_t> insert_at(double s);
+
+    struct Measure {
+        double f_res = NAN, peak = NAN, low = NAN, high = NAN, zeta = NAN;
+        std::string status = "ok";
+    };
+    std::vector<std::size_t> upward_path() const;
+    std::vector<std::size_t> downward_path() const;
+    Measure measure(bool upward);
+    void locate_folds(FrequencyResponse& fr) const;
+
+    const RunSpec& base_;
+    const FrequencyResponseOptions& o_;
+    int n_;
+    double f_unit_;
+    Eigen::Vector4d scale_;
+    std::vector<BranchPoint> branch_;
+    std::int64_t steps_ = 0;
+    int fallbacks_ = 0;
+    StepStatus status_ = StepStatus::ok;
+};
+
+BranchPoint Continuation::make_point(const Vec5& u, const OrbitStart& start, const PeriodResult& r, int iterations) {
+    BranchPoint p;
+    p.u = u;
+    p.start = start;
+    p.point.frequency_Hz = f_of(u);
+    p.point.amplitude_m = r.amplitude_m;
+    p.point.steady = true;
+    p.point.method = "shooting";
+    p.iterations = iterations;
+    return p;
+}
+
+bool Continuation::linearise(BranchPoint& p, const PeriodResult& nominal, const Vec5& previous) {
+    const double f = f_of(p.u);
+    const PeriodMap map = map_at(f);
+    PeriodicOrbit orbit;
+    orbit.monodromy = monodromy(map, p.start, nominal, o_.shooting, steps_);
+    const double df = o_.shooting.fd_step;
+    const PeriodResult shifted = map_at(f + df * f_unit_)(p.start);
+    steps_ += shifted.steps;
+    if (!orbit.monodromy.allFinite() || shifted.status != StepStatus::ok) return false;
+    floquet(orbit);
+    p.J.leftCols<4>() = orbit.monodromy - Eigen::Matrix4d::Identity();
+    p.J.col(4) = ((shifted.x_end - nominal.x_end).array() / scale_.array()).matrix() / df;
+    p.point.max_multiplier = orbit.max_multiplier;
+    p.point.stable = is_stable(orbit.max_multiplier) ? 1 : 0;
+    for (const auto& m : orbit.multipliers)
+        if (std::abs(m.imag()) < 1e-9 * std::max(1.0, std::abs(m)))
+            p.min_real_multiplier = std::isnan(p.min_real_multiplier) ? m.real() : std::min(p.min_real_multiplier, m.real());
+    // The tangent: the null vector of J, fixed in length and sign by previous . tangent = 1.
+    Mat5 A;
+    A.topRows<4>() = p.J;
+    A.row(4) = previous.transpose();
+    Vec5 rhs = Vec5::Zero();
+    rhs[4] = 1;
+    const Vec5 t = A.fullPivLu().solve(rhs);
+    if (!t.allFinite() || t.norm() == 0) return false;
+    p.tangent = t.normalized();
+    return true;
+}
+
+std::optional<BranchPoint> Continuation::correct(const Vec5& u_pred, const Vec5& tau, const Mat45& J0,
+                                                 const SupportMemory& mem, double reach) {
+    const std::int64_t steps_before = steps_;
+    Vec5 u = u_pred;
+    Mat45 J = J0;
+    Eigen::Vector4d g_prev = Eigen::Vector4d::Zero();
+    Vec5 du_prev = Vec5::Zero();
+    OrbitStart start{x_of(u), mem};
+    for (int it = 0; it <= o_.shooting.max_newton; ++it) {
+        start.x = x_of(u);
+        const PeriodResult r = map_at(f_of(u))(start);
+        steps_ += r.steps;
+        if (r.status != StepStatus::ok) return std::nullopt;
+        const Eigen::Vector4d g = ((r.x_end - start.x).array() / scale_.array()).matrix();
+        const bool periodic = g.cwiseAbs().maxCoeff() <= o_.shooting.newton_tol;
+        if (periodic && memory_mismatch(start.mem, r.mem_before_end, scale_) <= o_.shooting.newton_tol) {
+            BranchPoint p = make_point(u, start, r, it);
+            if (!linearise(p, r, tau)) return std::nullopt;
+            p.point.cycles = static_cast<int>((steps_ - steps_before) / n_);
+            return p;
+        }
+        if (periodic) {
+            // Periodic in x but not yet in the memory: one more period on the memory it ended with.
+            start.mem = r.mem_before_end;
+            du_prev.setZero();
+            continue;
+        }
+        if (du_prev.squaredNorm() > 0) J += (g - g_prev - J * du_prev) * du_prev.transpose() / du_prev.squaredNorm();
+        Mat5 A;
+        A.topRows<4>() = J;
+        A.row(4) = tau.transpose();
+        Vec5 rhs;
+        rhs << -g, -tau.dot(u - u_pred);
+        const Vec5 du = A.partialPivLu().solve(rhs);
+        // A corrector that runs far from its prediction is heading for another branch.
+        if (!du.allFinite() || (u + du - u_pred).norm() > reach) return std::nullopt;
+        u += du;
+        start.mem = r.mem_before_end;
+        g_prev = g;
+        du_prev = du;
+    }
+    return std::nullopt;
+}
+
+BranchPoint Continuation::restart_at(double f, Trajectory<Tube2Dof> from, double s, bool& on_branch) {
+    const std::int64_t steps_before = steps_;
+    const PeriodMap map = map_at(f);
+    // Newton from `start`, then the point's linearisation, the branch followed upward.
+    auto shoot = [&](const OrbitStart& start) -> std::optional<BranchPoint> {
+        const PeriodicOrbit orbit = find_periodic_orbit(map, start, o_.shooting);
+        steps_ += orbit.steps;
+        if (!orbit.converged) return std::nullopt;
+        BranchPoint p = make_point(u_of(orbit.start.x, f), orbit.start, orbit.period, orbit.iterations);
+        p.s = s;
+        Vec5 up = Vec5::Zero();
+        up[4] = 1;
+        if (!linearise(p, orbit.period, up)) return std::nullopt;
+        p.point.cycles = static_cast<int>((steps_ - steps_before) / n_);
+        return p;
+    };
+    on_branch = true;
+    if (std::optional<BranchPoint> p = shoot(OrbitStart{from.x, from.mem})) return std::move(*p);
+    // Newton failed: time-march to the steady state and try again from there.
+    SettledFrequency settled = settle_frequency(base_, o_, f, std::move(from));
+    steps_ += settled.run.steps;
+    ++fallbacks_;
+    if (settled.run.status != StepStatus::ok) status_ = settled.run.status;
+    else if (std::optional<BranchPoint> p = shoot(OrbitStart{settled.end.x, settled.end.mem})) return std::move(*p);
+    on_branch = false;
+    BranchPoint p;
+    p.s = s;
+    p.u = u_of(settled.end.x, f);
+    p.start = OrbitStart{settled.end.x, settled.end.mem};
+    p.point = settled.point;
+    p.point.method = "time_marching";
+    return p;
+}
+
+std::optional<std::size_t> Continuation::insert_at(double s) {
+    const auto hi = std::upper_bound(branch_.begin(), branch_.end(), s,
+                                     [](double v, const BranchPoint& p) { return v < p.s; });
+    if (hi == branch_.begin() || hi == branch_.end()) return std::nullopt;
+    const BranchPoint& b = *hi;
+    const BranchPoint& a = *std::prev(hi);
+    if (a.segment != b.segment || a.point.method != "shooting" || b.point.method != "shooting" || !(b.s > a.s))
+        return std::nullopt;
+    const double w = (s - a.s) / (b.s - a.s);
+    const Vec5 u_pred = (1 - w) * a.u + w * b.u;
+    const Vec5 chord = (b.u - a.u).normalized();
+    std::optional<BranchPoint> p = correct(u_pred, chord, w < 0.5 ? a.J : b.J, w < 0.5 ? a.start.mem : b.start.mem,
+                                           (b.u - a.u).norm());
+    if (!p) return std::nullopt;
+    p->s = s;
+    p->segment = a.segment;
+    const auto at = static_cast<std::size_t>(hi - branch_.begin());
+    branch_.insert(branch_.begin() + static_cast<std::ptrdiff_t>(at), std::move(*p));
+    return at;
+}
+
+// The points an upward stepped sine would follow: those above every earlier frequency (past a
+// fold it jumps, and the branch is its again only beyond the fold's frequency).
+std::vector<std::size_t> Continuation::upward_path() const {
+    std::vector<std::size_t> out;
+    double f_max = -INFINITY;
+    for (std::size_t i = 0; i < branch_.size(); ++i)
+        if (branch_[i].point.frequency_Hz > f_max) {
+            f_max = branch_[i].point.frequency_Hz;
+            out.push_back(i);
+        }
+    return out;
+}
+
+std::vector<std::size_t> Continuation::downward_path() const {
+    std::vector<std::size_t> out;
+    double f_min = INFINITY;
+    for (std::size_t i = branch_.size(); i-- > 0;)
+        if (branch_[i].point.frequency_Hz < f_min) {
+            f_min = branch_[i].point.frequency_Hz;
+            out.push_back(i);
+        }
+    std::reverse(out.begin(), out.end());
+    return out;
+}
+
+// Vertex of the parabola through three points (x_i, y_i): its abscissa and value (NaN when the
+// points are not concave).
+std::pair<double, double> parabola_vertex(const double x[3], const double y[3]) {
+    const double d = (x[0] - x[1]) * (x[0] - x[2]) * (x[1] - x[2]);
+    const double a = (x[2] * (y[1] - y[0]) + x[1] * (y[0] - y[2]) + x[0] * (y[2] - y[1])) / d;
+    const double b = (x[2] * x[2] * (y[0] - y[1]) + x[1] * x[1] * (y[2] - y[0]) + x[0] * x[0] * (y[1] - y[2])) / d;
+    const double c = y[1] - a * x[1] * x[1] - b * x[1];
+    if (!(a < 0)) return {NAN, NAN};
+    const double xv = -b / (2 * a);
+    return {xv, c - b * b / (4 * a)};
+}
+
+// Linear interpolation of the frequency at arclength s between two branch points.
+double frequency_at(const BranchPoint& a, const BranchPoint& b, double s) {
+    const double w = (s - a.s) / (b.s - a.s);
+    return (1 - w) * a.point.frequency_Hz + w * b.point.frequency_Hz;
+}
+
+Continuation::Measure Continuation::measure(bool upward) {
+    Measure m;
+    auto path = [&] { return upward ? upward_path() : downward_path(); };
+    auto amp = [&](std::size_t i) { return branch_[i].point.amplitude_m; };
+    auto argmax = [&](const std::vector<std::size_t>& p) {
+        std::size_t k = 0;
+        for (std::size_t j = 1; j < p.size(); ++j)
+            if (amp(p[j]) > amp(p[k])) k = j;
+        return k;
+    };
+    std::vector<std::size_t> p = path();
+    if (p.size() < 3) { m.status = "too few frequencies"; return m; }
+    // The peak: parabolic steps in arclength through the largest point and its neighbours, each
+    // to a new point at the vertex, while the three span more than kPeakSpan grid steps: the
+    // amplitudes scatter by ~1e-4 relative (the map's jumps, periodic_orbit.hpp), which three
+    // closer points would turn into any vertex. A vertex above the largest point by more than
+    // kPeakLift is such an artefact, and the largest point is kept.
+    for (int it = 0; it < 4; ++it) {
+        const std::size_t k = argmax(p);
+        m.f_res = branch_[p[k]].point.frequency_Hz;
+        m.peak = amp(p[k]);
+        if (k == 0 || k + 1 == p.size() || p[k - 1] + 1 != p[k] || p[k + 1] != p[k] + 1) break;
+        const BranchPoint &a = branch_[p[k - 1]], &b = branch_[p[k]], &c = branch_[p[k + 1]];
+        const double s[3] = {a.s, b.s, c.s}, y[3] = {amp(p[k - 1]), amp(p[k]), amp(p[k + 1])};
+        const auto [sv, yv] = parabola_vertex(s, y);
+        if (!(sv > a.s && sv < c.s) || yv > (1 + kPeakLift) * m.peak) break;
+        m.peak = yv;
+        m.f_res = sv < b.s ? frequency_at(a, b, sv) : frequency_at(b, c, sv);
+        if (std::abs(c.point.frequency_Hz - a.point.frequency_Hz) < kPeakSpan * f_unit_ || !insert_at(sv)) break;
+        p = path();
+    }
+    const double level = m.peak / std::sqrt(2.0);
+    // The half-power crossing below (or above) the peak between path neighbours, located by
+    // regula falsi on new branch points.
+    auto crossing = [&](bool below) -> double {
+        for (int it = 0;; ++it) {
+            p = path();
+            const std::size_t k = argmax(p);
+            std::optional<std::size_t> j;
+            if (below) {
+                for (std::size_t i = k; i > 0; --i)
+                    if (amp(p[i - 1]) <= level) { j = i - 1; break; }
+            } else {
+                for (std::size_t i = k; i + 1 < p.size(); ++i)
+                    if (amp(p[i + 1]) <= level) { j = i; break; }
+            }
+            if (!j) return NAN;
+            const BranchPoint &a = branch_[p[*j]], &b = branch_[p[*j + 1]];
+            const double w = (level - a.point.amplitude_m) / (b.point.amplitude_m - a.point.amplitude_m);
+            const double s = a.s + w * (b.s - a.s);
+            const bool adjacent = p[*j] + 1 == p[*j + 1];
+            const double tol = 1e-5 * level;
+            if (!adjacent || it >= 6 || std::abs(a.point.amplitude_m - level) <= tol ||
+                std::abs(b.point.amplitude_m - level) <= tol)
+                return std::abs(a.point.amplitude_m - level) <= tol ? a.point.frequency_Hz
+                       : std::abs(b.point.amplitude_m - level) <= tol ? b.point.frequency_Hz
+                                                                       : frequency_at(a, b, s);
+            if (!insert_at(s)) return frequency_at(a, b, s);
+        }
+    };
+    m.low = crossing(true);
+    m.high = crossing(false);
+    if (std::isnan(m.low)) m.status = "half-power point below the band";
+    else if (std::isnan(m.high)) m.status = "half-power point above the band";
+    else m.zeta = (m.high - m.low) / (2.0 * m.f_res);
+    return m;
+}
+
+// Folds: the tangent's frequency component changes sign between neighbours of one segment;
+// the fold frequency is the vertex of the parabola through the extreme point and its neighbours.
+void Continuation::locate_folds(FrequencyResponse& fr) const {
+    for (std::size_t i = 1; i + 1 < branch_.size(); ++i) {
+        const BranchPoint &a = branch_[i - 1], &b = branch_[i], &c = branch_[i + 1];
+        if (a.segment != c.segment || b.point.method != "shooting") continue;
+        const double fa = a.point.frequency_Hz, fb = b.point.frequency_Hz, fc = c.point.frequency_Hz;
+        const bool maximum = fb > fa && fb >= fc, minimum = fb < fa && fb <= fc;
+        if (!maximum && !minimum) continue;
+        const double s[3] = {a.s, b.s, c.s};
+        const double y[3] = {maximum ? fa : -fa, maximum ? fb : -fb, maximum ? fc : -fc};
+        const auto [sv, fv] = parabola_vertex(s, y);
+        const double f_fold = std::isnan(fv) ? fb : (maximum ? fv : -fv);
+        ++fr.folds;
+        if (maximum && std::isnan(fr.fold_upward_Hz)) fr.fold_upward_Hz = f_fold;
+        if (minimum) fr.fold_downward_Hz = f_fold;
+    }
+}
+
+FrequencyResponse Continuation::run() {
+    FrequencyResponse fr;
+    // The first orbit: Newton from the configured start (a nearly linear response off
+    // resonance converges in a step or two), time-marched first if that fails.
+    const Tube2Dof start_sys = make_tube_2dof(base_);
+    bool on_branch = false;
+    branch_.push_back(restart_at(o_.f_start_Hz, start_trajectory(start_sys, base_.initial, 0.0, base_.integration.initial_wall),
+                                 0.0, on_branch));
+    double ds = 0.25 * o_.max_arclength_step;
+    const double ds_min = 1e-2 * o_.max_arclength_step;
+    int segment = 0;
+    // Until the branch leaves the band (upward, or downward by a band's width past a fold).
+    const double band = o_.f_stop_Hz - o_.f_start_Hz;
+    auto inside = [&](double f) { return f < o_.f_stop_Hz && f > o_.f_start_Hz - band; };
+    while (status_ == StepStatus::ok && inside(branch_.back().point.frequency_Hz) &&
+           static_cast<int>(branch_.size()) < o_.max_branch_points) {
+        const BranchPoint& last = branch_.back();
+        std::optional<BranchPoint> next;
+        double angle = 0;
+        if (on_branch)
+            while (ds >= ds_min) {
+                next = correct(last.u + ds * last.tangent, last.tangent, last.J, last.start.mem, 2 * ds);
+                // The step follows the curve: the secant turns by at most kMaxTurn a step.
+                if (next) angle = std::acos(std::clamp((next->u - last.u).normalized().dot(last.tangent), -1.0, 1.0));
+                if (next && (angle <= kMaxTurn_rad || ds < 2 * ds_min)) break;
+                next.reset();
+                ds *= 0.5;
+            }
+        if (next) {
+            next->s = last.s + (next->u - last.u).norm();
+            next->segment = segment;
+            // The secant predicts the next point: unlike the null vector of the differenced
+            // Jacobian it carries none of the differences' error.
+            next->tangent = (next->u - last.u).normalized();
+            // Toward kTargetTurn a step, by at most 1.5x; shorter when Newton needed many iterations.
+            ds *= std::clamp(kTargetTurn_rad / std::max(angle, 1e-12), 0.5, 1.5);
+            if (next->iterations >= 5) ds *= 0.7;
+            ds = std::clamp(ds, ds_min, o_.max_arclength_step);
+            branch_.push_back(std::move(*next));
+            continue;
+        }
+        // The corrector failed at the smallest step (or the last point was time-marched): a
+        // tenth of a grid step on, from the last state, time-marched if Newton fails there.
+        const double f = std::min(last.point.frequency_Hz + 0.1 * f_unit_, o_.f_stop_Hz);
+        Trajectory<Tube2Dof> from;
+        from.ev.dxdt.setZero();  // settle_frequency re-evaluates the start
+        from.x = last.start.x;
+        from.mem = last.start.mem;
+        ++segment;
+        BranchPoint p = restart_at(f, std::move(from), last.s + 1.0, on_branch);
+        p.segment = segment;
+        branch_.push_back(std::move(p));
+        ds = 0.25 * o_.max_arclength_step;
+    }
+    if (status_ == StepStatus::ok) {
+        const Measure up = measure(true);
+        const Measure down = measure(false);
+        fr.resonant_frequency_Hz = up.f_res;
+        fr.peak_amplitude_m = up.peak;
+        fr.half_power_low_Hz = up.low;
+        fr.half_power_high_Hz = up.high;
+        fr.zeta = up.zeta;
+        fr.zeta_status = up.status;
+        fr.zeta_downward = down.zeta;
+        locate_folds(fr);
+    }
+    for (const BranchPoint& b : branch_) {
+        FrequencyPoint q = b.point;
+        q.arclength = b.s;
+        fr.curve.push_back(q);
+        if (b.min_real_multiplier < -1.0 - 1e-4 && std::isnan(fr.period_doubling_Hz))
+            fr.period_doubling_Hz = q.frequency_Hz;
+    }
+    fr.fallbacks = fallbacks_;
+    fr.status = status_;
+    fr.steps = steps_;
+    fr.evaluations = 4 * steps_;  // RK4: four a step (first same as last)
+    if (fr.status == StepStatus::ok && fr.zeta_status == "ok" && fallbacks_ > 0 &&
+        std::any_of(fr.curve.begin(), fr.curve.end(), [](const FrequencyPoint& q) { return !q.steady; }))
+        fr.zeta_status = "no steady state at some frequency";
+    return fr;
+}
+
+}  // namespace
+
+FrequencyResponse shooting_response(const RunSpec& base, const FrequencyResponseOptions& o) {
+    return Continuation(base, o).run();
+}
+
+}  // namespace hxtube

@@ -1,0 +1,141 @@
+#include "hxtube/periodic_orbit.hpp"
+
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+
+#include "hxtube/integrate.hpp"
+
+namespace hxtube {
+
+namespace {
+
+RunSpec at_frequency(RunSpec spec, int excitation_index, double f) {
+    spec.excitation.harmonics.at(static_cast<std::size_t>(excitation_index)).frequency_Hz = f;
+    return spec;
+}
+
+}  // namespace
+
+PeriodMap::PeriodMap(const RunSpec& base, int excitation_index, double frequency_Hz, int steps_per_period)
+    : sys_(make_tube_2dof(at_frequency(base, excitation_index, frequency_Hz))),
+      f_(frequency_Hz),
+      dt_(1.0 / (frequency_Hz * steps_per_period)),
+      n_(steps_per_period),
+      dir_(base.excitation.harmonics.at(static_cast<std::size_t>(excitation_index)).direction),
+      scale_(sys_.typical_scale()) {}
+
+PeriodResult PeriodMap::operator()(const OrbitStart& s) const {
+    PeriodResult out;
+    Trajectory<Tube2Dof> tr;
+    tr.t = 0;
+    tr.x = s.x;
+    tr.ev = sys_.evaluate(0.0, s.x, s.mem, dt_);
+    tr.mem = sys_.commit(tr.ev);
+    double lo = s.x[dir_], hi = s.x[dir_];
+    auto observe = [&](const auto& smp) {
+        lo = std::min(lo, smp.x[dir_]);
+        hi = std::max(hi, smp.x[dir_]);
+    };
+    const Rk4<Tube2Dof> stepper;
+    out.status = tr.ev.status();
+    if (out.status == StepStatus::ok) {
+        const IntegrateResult a = advance(sys_, stepper, tr, n_ - 1, dt_, observe);
+        out.steps += a.steps;
+        out.status = a.status;
+    }
+    out.mem_before_end = tr.mem;
+    if (out.status == StepStatus::ok) {
+        const IntegrateResult b = advance(sys_, stepper, tr, 1, dt_, observe);
+        out.steps += b.steps;
+        out.status = b.status;
+    }
+    out.x_end = tr.x;
+    out.amplitude_m = 0.5 * (hi - lo);
+    return out;
+}
+
+Eigen::Matrix4d monodromy(const PeriodMap& map, const OrbitStart& at, const PeriodResult& nominal,
+                          const ShootingOptions& o, std::int64_t& steps) {
+    Eigen::Matrix4d M;
+    for (int j = 0; j < 4; ++j) {
+        OrbitStart p = at;
+        p.x[j] += o.fd_step * map.scale()[j];
+        const PeriodResult r = map(p);
+        steps += r.steps;
+        if (r.status != StepStatus::ok) return Eigen::Matrix4d::Constant(NAN);
+        M.col(j) = ((r.x_end - nominal.x_end).array() / map.scale().array()).matrix() / o.fd_step;
+    }
+    return M;
+}
+
+double memory_mismatch(const SupportMemory& a, const SupportMemory& b, const Eigen::Vector4d& scale) {
+    const double x = scale[0], v = scale[2];
+    return std::max({std::abs(a.Xw_film - b.Xw_film) / x, std::abs(a.Xw_film_before - b.Xw_film_before) / x,
+                     std::abs(a.Xw - b.Xw) / x, std::abs(a.Xw_film_dot - b.Xw_film_dot) / v,
+                     std::abs(a.Xw_film_dot_before - b.Xw_film_dot_before) / v, std::abs(a.Xw_dot - b.Xw_dot) / v});
+}
+
+void floquet(PeriodicOrbit& orbit) {
+    if (!orbit.monodromy.allFinite()) {
+        orbit.multipliers.setConstant(NAN);
+        orbit.max_multiplier = NAN;
+        return;
+    }
+    orbit.multipliers = Eigen::EigenSolver<Eigen::Matrix4d>(orbit.monodromy, false).eigenvalues();
+    orbit.max_multiplier = orbit.multipliers.cwiseAbs().maxCoeff();
+}
+
+// Forward differences of step d resolve a multiplier to about d (the map's curvature) plus the
+// map's jumps over d (about 5e-3 at the default step, periodic_orbit.hpp): 1e-2 is above both.
+bool is_stable(double max_multiplier) { return max_multiplier < 1.0 + 1e-2; }
+
+PeriodicOrbit find_periodic_orbit(const PeriodMap& map, OrbitStart guess, const ShootingOptions& o) {
+    PeriodicOrbit out;
+    out.start = std::move(guess);
+    const Eigen::Array4d scale = map.scale().array();
+    Eigen::Matrix4d J;  // d(x(T) - x(0)) / d x(0), scaled
+    bool have_J = false;
+    Eigen::Vector4d g_prev = Eigen::Vector4d::Zero(), du_prev = Eigen::Vector4d::Zero();
+    for (out.iterations = 0; out.iterations <= o.max_newton; ++out.iterations) {
+        out.period = map(out.start);
+        out.steps += out.period.steps;
+        if (out.period.status != StepStatus::ok) return out;
+        const Eigen::Vector4d g = ((out.period.x_end - out.start.x).array() / scale).matrix();
+        const double gmax = g.cwiseAbs().maxCoeff();
+        out.residual = std::max(gmax, memory_mismatch(out.start.mem, out.period.mem_before_end, map.scale()));
+        if (out.residual <= o.newton_tol) {
+            out.converged = true;
+            break;
+        }
+        if (out.iterations == o.max_newton) break;
+        if (gmax <= o.newton_tol) {
+            // Periodic in x but not yet in the memory: one more period on the memory it ended with.
+            out.start.mem = out.period.mem_before_end;
+            du_prev.setZero();
+            continue;
+        }
+        if (!have_J || out.iterations % 4 == 0 || du_prev.squaredNorm() == 0) {
+            // Fresh differences at the start and every fourth iteration; Broyden's update
+            // (the secant condition J du = dg) between them.
+            J = monodromy(map, out.start, out.period, o, out.steps) - Eigen::Matrix4d::Identity();
+            if (!J.allFinite()) return out;
+            have_J = true;
+        } else {
+            J += (g - g_prev - J * du_prev) * du_prev.transpose() / du_prev.squaredNorm();
+        }
+        const Eigen::Vector4d du = -J.partialPivLu().solve(g);
+        if (!du.allFinite()) return out;
+        out.start.x += (du.array() * scale).matrix();
+        out.start.mem = out.period.mem_before_end;
+        g_prev = g;
+        du_prev = du;
+    }
+    if (!out.converged) return out;
+    out.monodromy = monodromy(map, out.start, out.period, o, out.steps);
+    floquet(out);
+    return out;
+}
+
+}  // namespace hxtube

@@ -1,0 +1,129 @@
+// Periodic orbits by shooting and the continued frequency response, on the case with a closed
+// form (the tube clear of a dry support is a linear oscillator), and the shooting method's
+// config checks.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+#include "config_reader.hpp"
+#include "hxtube/frequency_response.hpp"
+#include "hxtube/periodic_orbit.hpp"
+#include "sweep_config.hpp"
+#include "test_support.hpp"
+
+using namespace hxtube;
+
+namespace {
+
+constexpr double kZeta = 0.02;
+
+// The paper's tube with 2 % structural damping in a dry hole its 0.1 N response (36 um) never
+// reaches, on fixed RK4 steps.
+RunSpec linear_tube() {
+    RunSpec s;
+    s.support.wet = false;
+    const double w = std::sqrt(s.tube.stiffness_N_per_m / s.tube.mass_kg);
+    s.tube.damping_N_s_per_m = 2 * kZeta * s.tube.mass_kg * w;
+    s.excitation.harmonics = {Harmonic{1, 0.1, 85.0}};
+    s.integration.scheme = Scheme::rk4_added_mass;
+    s.integration.dt_s = 1e-5;
+    s.keep_history = false;
+    return s;
+}
+
+double natural_frequency_rad(const RunSpec& s) { return std::sqrt(s.tube.stiffness_N_per_m / s.tube.mass_kg); }
+
+}  // namespace
+
+TEST_CASE("shooting, linear oscillator: the orbit is periodic to the tolerance, its multipliers exp((-zeta +- i sqrt(1 - zeta^2)) w_n T)") {
+    const RunSpec s = linear_tube();
+    const double f = 80.0;
+    const int n = 1250;  // 10 us steps
+    const PeriodMap map(s, 0, f, n);
+    ShootingOptions o;
+    const PeriodicOrbit orbit = find_periodic_orbit(map, OrbitStart{}, o);
+    REQUIRE(orbit.converged);
+    CHECK(orbit.residual <= o.newton_tol);
+    // One more period from the orbit's start returns to it.
+    const PeriodResult again = map(orbit.start);
+    const Eigen::Vector4d g = ((again.x_end - orbit.start.x).array() / map.scale().array()).matrix();
+    CHECK(g.cwiseAbs().maxCoeff() <= o.newton_tol);
+    // The amplitude is the forced response's, F / |k - m w^2 + i c w| (RK4 at w dt = 0.005).
+    const double w = 2 * std::numbers::pi * f, k = s.tube.stiffness_N_per_m, m = s.tube.mass_kg, c = s.tube.damping_N_s_per_m;
+    CHECK(orbit.period.amplitude_m == doctest::Approx(0.1 / std::abs(std::complex<double>(k - m * w * w, c * w))).epsilon(1e-4));
+    // y and z are one oscillator each: each multiplier of the pair twice.
+    const double wn = natural_frequency_rad(s), T = 1 / f;
+    const std::complex<double> expected = std::exp(std::complex<double>(-kZeta, std::sqrt(1 - kZeta * kZeta)) * wn * T);
+    int matched = 0;
+    for (const auto& mu : orbit.multipliers) {
+        CAPTURE(mu);
+        const double d = std::min(std::abs(mu - expected), std::abs(mu - std::conj(expected)));
+        CHECK(d < 1e-3);
+        matched += d < 1e-3;
+    }
+    CHECK(matched == 4);
+    CHECK(orbit.max_multiplier == doctest::Approx(std::exp(-kZeta * wn * T)).epsilon(1e-3));
+    CHECK(is_stable(orbit.max_multiplier));
+}
+
+TEST_CASE("shooting, linear oscillator: the continued branch gives the half-power damping ratio, every orbit stable") {
+    const RunSpec s = linear_tube();
+    FrequencyResponseOptions o;
+    o.method = FrequencyMethod::shooting;
+    o.f_start_Hz = 70;
+    o.f_stop_Hz = 100;
+    o.num = 16;
+    const FrequencyResponse fr = frequency_response(s, o);
+    REQUIRE(fr.status == StepStatus::ok);
+    REQUIRE(fr.zeta_status == "ok");
+    // Exact half-power points of |H|: w^2 = w_n^2 (1 - 2 zeta^2 -+ 2 zeta sqrt(1 - zeta^2)),
+    // the peak at w_n sqrt(1 - 2 zeta^2).
+    const double fn = natural_frequency_rad(s) / (2 * std::numbers::pi);
+    const double root = 2 * kZeta * std::sqrt(1 - kZeta * kZeta);
+    const double f1 = fn * std::sqrt(1 - 2 * kZeta * kZeta - root), f2 = fn * std::sqrt(1 - 2 * kZeta * kZeta + root);
+    const double fr_exact = fn * std::sqrt(1 - 2 * kZeta * kZeta);
+    CHECK(fr.resonant_frequency_Hz == doctest::Approx(fr_exact).epsilon(1e-3));
+    CHECK(fr.half_power_low_Hz == doctest::Approx(f1).epsilon(2e-4));
+    CHECK(fr.half_power_high_Hz == doctest::Approx(f2).epsilon(2e-4));
+    CHECK(fr.zeta == doctest::Approx((f2 - f1) / (2 * fr_exact)).epsilon(5e-3));
+    // A linear oscillator's branch has no fold, and its downward sweep is its upward one.
+    CHECK(fr.folds == 0);
+    CHECK(fr.zeta_downward == doctest::Approx(fr.zeta));
+    CHECK(fr.fallbacks == 0);
+    CHECK(std::isnan(fr.period_doubling_Hz));
+    // Ordered along the branch, rising in frequency, each orbit stable with |mu| = exp(-zeta w_n / f).
+    for (std::size_t i = 0; i < fr.curve.size(); ++i) {
+        const FrequencyPoint& p = fr.curve[i];
+        CAPTURE(p.frequency_Hz);
+        CHECK(p.method == "shooting");
+        CHECK(p.stable == 1);
+        CHECK(p.max_multiplier == doctest::Approx(std::exp(-kZeta * 2 * std::numbers::pi * fn / p.frequency_Hz)).epsilon(1e-3));
+        if (i > 0) CHECK(p.frequency_Hz > fr.curve[i - 1].frequency_Hz);
+    }
+    CHECK(fr.curve.front().frequency_Hz == o.f_start_Hz);
+    CHECK(fr.curve.back().frequency_Hz >= o.f_stop_Hz);
+}
+
+TEST_CASE("shooting: config errors name the offending key") {
+    nlohmann::json j;
+    j["base"] = {{"excitation", {{{"direction", "z"}, {"amplitude_N", 0.6}, {"frequency_Hz", 85.0}}}},
+                 {"integration", {{"scheme", "rk4_added_mass"}, {"dt_s", 16e-6}}}};
+    j["analyses"] = {{"frequency_response", {{"band_Hz", {80.0, 90.0}}, {"method", "shooting"}}}};
+    CHECK_NOTHROW(parse_sweep_config(j, "."));
+    nlohmann::json adaptive = j;
+    adaptive["base"]["integration"] = {{"scheme", "dopri5_events"}};
+    CHECK_THROWS_WITH_AS(parse_sweep_config(adaptive, "."), doctest::Contains("needs a fixed-step scheme"), ConfigError);
+    nlohmann::json two = j;
+    two["base"]["excitation"].push_back({{"direction", "y"}, {"amplitude_N", 0.1}, {"frequency_Hz", 60.0}});
+    CHECK_THROWS_WITH_AS(parse_sweep_config(two, "."), doctest::Contains("the only force"), ConfigError);
+    nlohmann::json stray = j;
+    stray["analyses"]["frequency_response"]["method"] = "stepped_sine";
+    stray["analyses"]["frequency_response"]["shooting"] = {{"newton_tol", 1e-8}};
+    CHECK_THROWS_WITH_AS(parse_sweep_config(stray, "."), doctest::Contains("/analyses/frequency_response/shooting"), ConfigError);
+    nlohmann::json bad = j;
+    bad["analyses"]["frequency_response"]["method"] = "harmonic_balance";
+    CHECK_THROWS_WITH_AS(parse_sweep_config(bad, "."), doctest::Contains("/analyses/frequency_response/method"), ConfigError);
+}
