@@ -79,15 +79,20 @@ FrequencyResponseOptions read_options(ConfigNode& n, const json& base) {
         o.f_stop_Hz = (*band)[1].get<double>();
     }
     o.num = static_cast<int>(n.integer("num", o.num, 3, 100000));
-    o.refine_levels = static_cast<int>(n.integer("refine_levels", o.refine_levels, 0, 20));
+    if (o.method == FrequencyMethod::shooting && n.has("refine_levels"))
+        n.fail("refine_levels", "no refine_levels with method \"shooting\" (its peak and half-power points are found by "
+                                "root finding on the branch)");
+    if (o.method == FrequencyMethod::stepped_sine)
+        o.refine_levels = static_cast<int>(n.integer("refine_levels", o.refine_levels, 0, 20));
     o.excitation_index = static_cast<int>(n.integer("excitation_index", 0, 0, 1000));
     o.block_cycles = static_cast<int>(n.integer("block_cycles", o.block_cycles, 1, 100000));
     o.steady_rtol = n.number("steady_rtol", "1", o.steady_rtol, {0.0, 1.0, true, true});
     o.steady_blocks = static_cast<int>(n.integer("steady_blocks", o.steady_blocks, 1, 1000));
     o.min_cycles = static_cast<int>(n.integer("min_cycles", o.min_cycles, 1, 10'000'000));
     o.max_cycles = static_cast<int>(n.integer("max_cycles", o.max_cycles, o.min_cycles, 10'000'000));
-    if (n.has("shooting")) {
-        if (o.method != FrequencyMethod::shooting) n.fail("shooting", "no shooting options unless method is \"shooting\"");
+    if (n.has("shooting") && o.method != FrequencyMethod::shooting)
+        n.fail("shooting", "no shooting options unless method is \"shooting\"");
+    if (o.method == FrequencyMethod::shooting) {
         ConfigNode sh = n.object("shooting");
         o.shooting.newton_tol = sh.number("newton_tol", "1", o.shooting.newton_tol, {1e-14, 1e-3, true, true});
         o.shooting.max_newton = static_cast<int>(sh.integer("max_newton", o.shooting.max_newton, 1, 1000));

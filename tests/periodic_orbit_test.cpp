@@ -123,6 +123,9 @@ TEST_CASE("shooting: config errors name the offending key") {
     stray["analyses"]["frequency_response"]["method"] = "stepped_sine";
     stray["analyses"]["frequency_response"]["shooting"] = {{"newton_tol", 1e-8}};
     CHECK_THROWS_WITH_AS(parse_sweep_config(stray, "."), doctest::Contains("/analyses/frequency_response/shooting"), ConfigError);
+    nlohmann::json refine = j;
+    refine["analyses"]["frequency_response"]["refine_levels"] = 3;
+    CHECK_THROWS_WITH_AS(parse_sweep_config(refine, "."), doctest::Contains("/analyses/frequency_response/refine_levels"), ConfigError);
     nlohmann::json bad = j;
     bad["analyses"]["frequency_response"]["method"] = "harmonic_balance";
     CHECK_THROWS_WITH_AS(parse_sweep_config(bad, "."), doctest::Contains("/analyses/frequency_response/method"), ConfigError);

@@ -129,7 +129,7 @@ json reduced(const Case& c, bool fixed_steps = true) {
     if (doc["analyses"].contains("frequency_response")) {
         json& fr = doc["analyses"]["frequency_response"];
         fr["num"] = 7;
-        fr["refine_levels"] = 1;
+        if (fr.value("method", "stepped_sine") == "stepped_sine") fr["refine_levels"] = 1;
         fr["max_cycles"] = 60;
     }
     if (doc["analyses"].contains("transient") && c.name == "multispan") doc["analyses"]["transient"]["error_estimate"] = true;

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Fig. 6-style frequency response curves from an `hxtube sweep` file with the
 frequency_response analysis: amplitude against excitation frequency, one curve per point,
-labelled by tube name (or point id), with the half-power damping ratio of eq. (22).
+labelled by tube name (or point id), with the half-power damping ratio of eq. (22). A curve
+from the shooting method is drawn along its branch, its unstable orbits (Floquet) dashed.
 
 usage: /usr/bin/python3 tools/plot_fig6.py RESULTS.h5 [-o OUT.png]
 """
@@ -26,12 +27,24 @@ def main():
         fr = f["frequency_response"][()]
         names = json.loads(f.attrs["tube_names"])
     fig, ax = plt.subplots(figsize=(7, 4.8))
-    for p, style in zip(pts, ["-", "--", "-.", ":"] * 10):
+    for i, p in enumerate(pts):
         rows = fr[fr["point_id"] == p["point_id"]]
         name = names[p["tube_index"]] or f"point {p['point_id']}"
         zeta = p["zeta"]
         label = f"{name}: $\\zeta$ = {zeta:.4f}, $f_n$ = {p['resonant_frequency_Hz']:.2f} Hz"
-        ax.plot(rows["frequency_Hz"], rows["amplitude_m"] * 1e3, style, marker=".", ms=3, label=label)
+        colour = f"C{i % 10}"
+        f_Hz, a_mm = rows["frequency_Hz"], rows["amplitude_m"] * 1e3
+        # Runs of equal stability, each joined to the next point so the curve stays whole.
+        unstable = rows["stable"] == 0 if "stable" in rows.dtype.names else np.zeros(len(rows), bool)
+        start = 0
+        for k in range(1, len(rows) + 1):
+            if k == len(rows) or unstable[k] != unstable[start]:
+                end = min(k + 1, len(rows))
+                ax.plot(f_Hz[start:end], a_mm[start:end], "--" if unstable[start] else "-", color=colour,
+                        marker=".", ms=3, label=label if start == 0 else None)
+                start = k
+    if any((fr["stable"] == 0) if "stable" in fr.dtype.names else []):
+        ax.plot([], [], "k--", label="unstable orbits (Floquet)")
     ax.set_xlabel("excitation frequency (Hz)")
     ax.set_ylabel("steady amplitude (mm)")
     ax.set_title("Frequency response (paper: $\\zeta$ = 0.037 with all terms)")

@@ -22,9 +22,11 @@ using Vec5 = Eigen::Matrix<double, 5, 1>;
 using Mat45 = Eigen::Matrix<double, 4, 5>;
 using Mat5 = Eigen::Matrix<double, 5, 5>;
 
-// The tangent's turn per continuation step: aimed at, and the most accepted (radians). A
-// resonance peak a few grid steps wide is then sampled by about ten points.
-constexpr double kTargetTurn_rad = 0.05, kMaxTurn_rad = 0.15;
+// The secant's turn per continuation step: aimed at, and the most accepted (radians).
+constexpr double kTargetTurn_rad = 0.15, kMaxTurn_rad = 0.4;
+// The relative change of the orbit's amplitude per step: aimed at, and the most accepted. A
+// resonance is then sampled at about 5 % of its peak, wherever its phase turns.
+constexpr double kTargetChange = 0.05, kMaxChange = 0.15;
 // The peak's parabolic steps: the smallest span of their three points (grid steps), the most
 // a vertex may lie above the largest point (relative).
 constexpr double kPeakSpan = 0.02, kPeakLift = 0.01;
@@ -69,8 +71,9 @@ private:
     // A branch point by Newton at fixed frequency from a time-marched state (the start, and the
     // fallback where the corrector fails); a time-marched point if Newton fails too.
     BranchPoint restart_at(double f, Trajectory<Tube2Dof> from, double s, bool& on_branch);
-    // Inserts the branch point at arclength s between the points of one segment around it.
-    std::optional<std::size_t> insert_at(double s);
+    // Inserts a branch point between neighbours i and i + 1 at the fraction w of the way in
+    // frequency; its index, or none where the corrector fails.
+    std::optional<std::size_t> insert_between(std::size_t i, double w);
 
     struct Measure {
         double f_res = NAN, peak = NAN, low = NAN, high = NAN, zeta = NAN;
@@ -211,25 +214,23 @@ BranchPoint Continuation::restart_at(double f, Trajectory<Tube2Dof> from, double
     return p;
 }
 
-std::optional<std::size_t> Continuation::insert_at(double s) {
-    const auto hi = std::upper_bound(branch_.begin(), branch_.end(), s,
-                                     [](double v, const BranchPoint& p) { return v < p.s; });
-    if (hi == branch_.begin() || hi == branch_.end()) return std::nullopt;
-    const BranchPoint& b = *hi;
-    const BranchPoint& a = *std::prev(hi);
-    if (a.segment != b.segment || a.point.method != "shooting" || b.point.method != "shooting" || !(b.s > a.s))
-        return std::nullopt;
-    const double w = (s - a.s) / (b.s - a.s);
+std::optional<std::size_t> Continuation::insert_between(std::size_t i, double w) {
+    const BranchPoint& a = branch_[i];
+    const BranchPoint& b = branch_[i + 1];
+    if (a.segment != b.segment || a.point.method != "shooting" || b.point.method != "shooting") return std::nullopt;
+    // At the interpolated frequency, as a stepped sine would be (the hyperplane f = const):
+    // between neighbours on a part of the branch that does not fold, the orbit there is one.
+    Vec5 at_f = Vec5::Zero();
+    at_f[4] = 1;
     const Vec5 u_pred = (1 - w) * a.u + w * b.u;
-    const Vec5 chord = (b.u - a.u).normalized();
-    std::optional<BranchPoint> p = correct(u_pred, chord, w < 0.5 ? a.J : b.J, w < 0.5 ? a.start.mem : b.start.mem,
+    std::optional<BranchPoint> p = correct(u_pred, at_f, w < 0.5 ? a.J : b.J, w < 0.5 ? a.start.mem : b.start.mem,
                                            (b.u - a.u).norm());
     if (!p) return std::nullopt;
-    p->s = s;
+    p->s = a.s + w * (b.s - a.s);
     p->segment = a.segment;
-    const auto at = static_cast<std::size_t>(hi - branch_.begin());
-    branch_.insert(branch_.begin() + static_cast<std::ptrdiff_t>(at), std::move(*p));
-    return at;
+    p->tangent = (b.u - a.u).normalized();
+    branch_.insert(branch_.begin() + static_cast<std::ptrdiff_t>(i + 1), std::move(*p));
+    return i + 1;
 }
 
 // The points an upward stepped sine would follow: those above every earlier frequency (past a
@@ -269,46 +270,45 @@ std::pair<double, double> parabola_vertex(const double x[3], const double y[3]) 
     return {xv, c - b * b / (4 * a)};
 }
 
-// Linear interpolation of the frequency at arclength s between two branch points.
-double frequency_at(const BranchPoint& a, const BranchPoint& b, double s) {
-    const double w = (s - a.s) / (b.s - a.s);
-    return (1 - w) * a.point.frequency_Hz + w * b.point.frequency_Hz;
-}
-
 Continuation::Measure Continuation::measure(bool upward) {
     Measure m;
     auto path = [&] { return upward ? upward_path() : downward_path(); };
     auto amp = [&](std::size_t i) { return branch_[i].point.amplitude_m; };
+    auto freq = [&](std::size_t i) { return branch_[i].point.frequency_Hz; };
     auto argmax = [&](const std::vector<std::size_t>& p) {
         std::size_t k = 0;
         for (std::size_t j = 1; j < p.size(); ++j)
             if (amp(p[j]) > amp(p[k])) k = j;
         return k;
     };
+    // Path neighbours j, j + 1 that are branch neighbours too (not the two ends of a fold's jump).
+    auto adjacent = [](const std::vector<std::size_t>& p, std::size_t j) { return p[j] + 1 == p[j + 1]; };
     std::vector<std::size_t> p = path();
     if (p.size() < 3) { m.status = "too few frequencies"; return m; }
-    // The peak: parabolic steps in arclength through the largest point and its neighbours, each
-    // to a new point at the vertex, while the three span more than kPeakSpan grid steps: the
+    // The peak: parabolic steps in frequency through the largest point and its neighbours, each
+    // to a new orbit at the vertex, while the three span more than kPeakSpan grid steps: the
     // amplitudes scatter by ~1e-4 relative (the map's jumps, periodic_orbit.hpp), which three
     // closer points would turn into any vertex. A vertex above the largest point by more than
     // kPeakLift is such an artefact, and the largest point is kept.
-    for (int it = 0; it < 4; ++it) {
+    for (int it = 0; it < 6; ++it) {
         const std::size_t k = argmax(p);
-        m.f_res = branch_[p[k]].point.frequency_Hz;
+        m.f_res = freq(p[k]);
         m.peak = amp(p[k]);
-        if (k == 0 || k + 1 == p.size() || p[k - 1] + 1 != p[k] || p[k + 1] != p[k] + 1) break;
-        const BranchPoint &a = branch_[p[k - 1]], &b = branch_[p[k]], &c = branch_[p[k + 1]];
-        const double s[3] = {a.s, b.s, c.s}, y[3] = {amp(p[k - 1]), amp(p[k]), amp(p[k + 1])};
-        const auto [sv, yv] = parabola_vertex(s, y);
-        if (!(sv > a.s && sv < c.s) || yv > (1 + kPeakLift) * m.peak) break;
+        if (k == 0 || k + 1 == p.size() || !adjacent(p, k - 1) || !adjacent(p, k)) break;
+        const double f[3] = {freq(p[k - 1]), freq(p[k]), freq(p[k + 1])};
+        const double y[3] = {amp(p[k - 1]), amp(p[k]), amp(p[k + 1])};
+        const auto [fv, yv] = parabola_vertex(f, y);
+        if (!(fv > f[0] && fv < f[2]) || yv > (1 + kPeakLift) * m.peak) break;
+        m.f_res = fv;
         m.peak = yv;
-        m.f_res = sv < b.s ? frequency_at(a, b, sv) : frequency_at(b, c, sv);
-        if (std::abs(c.point.frequency_Hz - a.point.frequency_Hz) < kPeakSpan * f_unit_ || !insert_at(sv)) break;
+        if (f[2] - f[0] < kPeakSpan * f_unit_ || std::abs(fv - f[1]) < 1e-3 * (f[2] - f[0])) break;
+        const std::size_t j = fv < f[1] ? k - 1 : k;
+        if (!insert_between(p[j], (fv - freq(p[j])) / (freq(p[j + 1]) - freq(p[j])))) break;
         p = path();
     }
     const double level = m.peak / std::sqrt(2.0);
     // The half-power crossing below (or above) the peak between path neighbours, located by
-    // regula falsi on new branch points.
+    // regula falsi in frequency on new orbits.
     auto crossing = [&](bool below) -> double {
         for (int it = 0;; ++it) {
             p = path();
@@ -322,17 +322,13 @@ Continuation::Measure Continuation::measure(bool upward) {
                     if (amp(p[i + 1]) <= level) { j = i; break; }
             }
             if (!j) return NAN;
-            const BranchPoint &a = branch_[p[*j]], &b = branch_[p[*j + 1]];
-            const double w = (level - a.point.amplitude_m) / (b.point.amplitude_m - a.point.amplitude_m);
-            const double s = a.s + w * (b.s - a.s);
-            const bool adjacent = p[*j] + 1 == p[*j + 1];
+            const double a = amp(p[*j]), b = amp(p[*j + 1]);
+            const double w = (level - a) / (b - a);
+            const double f = freq(p[*j]) + w * (freq(p[*j + 1]) - freq(p[*j]));
             const double tol = 1e-5 * level;
-            if (!adjacent || it >= 6 || std::abs(a.point.amplitude_m - level) <= tol ||
-                std::abs(b.point.amplitude_m - level) <= tol)
-                return std::abs(a.point.amplitude_m - level) <= tol ? a.point.frequency_Hz
-                       : std::abs(b.point.amplitude_m - level) <= tol ? b.point.frequency_Hz
-                                                                       : frequency_at(a, b, s);
-            if (!insert_at(s)) return frequency_at(a, b, s);
+            if (std::abs(a - level) <= tol) return freq(p[*j]);
+            if (std::abs(b - level) <= tol) return freq(p[*j + 1]);
+            if (!adjacent(p, *j) || it >= 6 || !insert_between(p[*j], w)) return f;
         }
     };
     m.low = crossing(true);
@@ -380,13 +376,17 @@ FrequencyResponse Continuation::run() {
            static_cast<int>(branch_.size()) < o_.max_branch_points) {
         const BranchPoint& last = branch_.back();
         std::optional<BranchPoint> next;
-        double angle = 0;
+        double angle = 0, change = 0;
         if (on_branch)
             while (ds >= ds_min) {
                 next = correct(last.u + ds * last.tangent, last.tangent, last.J, last.start.mem, 2 * ds);
                 // The step follows the curve: the secant turns by at most kMaxTurn a step.
-                if (next) angle = std::acos(std::clamp((next->u - last.u).normalized().dot(last.tangent), -1.0, 1.0));
-                if (next && (angle <= kMaxTurn_rad || ds < 2 * ds_min)) break;
+                if (next) {
+                    angle = std::acos(std::clamp((next->u - last.u).normalized().dot(last.tangent), -1.0, 1.0));
+                    const double a0 = last.point.amplitude_m, a1 = next->point.amplitude_m;
+                    change = std::abs(a1 - a0) / std::max(a0, a1);
+                }
+                if (next && ((angle <= kMaxTurn_rad && change <= kMaxChange) || ds < 2 * ds_min)) break;
                 next.reset();
                 ds *= 0.5;
             }
@@ -396,8 +396,9 @@ FrequencyResponse Continuation::run() {
             // The secant predicts the next point: unlike the null vector of the differenced
             // Jacobian it carries none of the differences' error.
             next->tangent = (next->u - last.u).normalized();
-            // Toward kTargetTurn a step, by at most 1.5x; shorter when Newton needed many iterations.
-            ds *= std::clamp(kTargetTurn_rad / std::max(angle, 1e-12), 0.5, 1.5);
+            // Toward kTargetTurn and kTargetChange a step, by at most 1.5x; shorter when Newton
+            // needed many iterations.
+            ds *= std::clamp(std::min(kTargetTurn_rad / std::max(angle, 1e-12), kTargetChange / std::max(change, 1e-12)), 0.5, 1.5);
             if (next->iterations >= 5) ds *= 0.7;
             ds = std::clamp(ds, ds_min, o_.max_arclength_step);
             branch_.push_back(std::move(*next));

@@ -56,18 +56,38 @@ PeriodResult PeriodMap::operator()(const OrbitStart& s) const {
     return out;
 }
 
-Eigen::Matrix4d monodromy(const PeriodMap& map, const OrbitStart& at, const PeriodResult& nominal,
-                          const ShootingOptions& o, std::int64_t& steps) {
+namespace {
+
+Eigen::Matrix4d differenced(const PeriodMap& map, const OrbitStart& at, const PeriodResult& nominal, double d,
+                            std::int64_t& steps) {
     Eigen::Matrix4d M;
     for (int j = 0; j < 4; ++j) {
         OrbitStart p = at;
-        p.x[j] += o.fd_step * map.scale()[j];
+        p.x[j] += d * map.scale()[j];
         const PeriodResult r = map(p);
         steps += r.steps;
         if (r.status != StepStatus::ok) return Eigen::Matrix4d::Constant(NAN);
-        M.col(j) = ((r.x_end - nominal.x_end).array() / map.scale().array()).matrix() / o.fd_step;
+        M.col(j) = ((r.x_end - nominal.x_end).array() / map.scale().array()).matrix() / d;
     }
     return M;
+}
+
+double largest_multiplier(const Eigen::Matrix4d& M) {
+    return M.allFinite() ? Eigen::EigenSolver<Eigen::Matrix4d>(M, false).eigenvalues().cwiseAbs().maxCoeff() : INFINITY;
+}
+
+}  // namespace
+
+// A column whose perturbed period straddles one of the map's jumps is off by jump / d: where
+// the differences say unstable, they are taken again at 10 d (a tenth of that error, ten times
+// the curvature's) and the less unstable kept. A true instability shows at both.
+Eigen::Matrix4d monodromy(const PeriodMap& map, const OrbitStart& at, const PeriodResult& nominal,
+                          const ShootingOptions& o, std::int64_t& steps) {
+    const Eigen::Matrix4d M = differenced(map, at, nominal, o.fd_step, steps);
+    const double mu = largest_multiplier(M);
+    if (is_stable(mu)) return M;
+    const Eigen::Matrix4d wide = differenced(map, at, nominal, 10 * o.fd_step, steps);
+    return largest_multiplier(wide) < mu ? wide : M;
 }
 
 double memory_mismatch(const SupportMemory& a, const SupportMemory& b, const Eigen::Vector4d& scale) {
