@@ -34,6 +34,9 @@ file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS engine/src/*.cpp)
 add_library(hxtube_engine STATIC ${ENGINE_SOURCES})
 target_include_directories(hxtube_engine PUBLIC engine/include)
 target_link_libraries(hxtube_engine PUBLIC Eigen3::Eigen)
+# Eigen, nlohmann-json and fmt are most of every translation unit's compile time: parsed once
+# per target, the targets around the kernel sharing one (the test suite builds three times).
+target_precompile_headers(hxtube_engine PRIVATE <Eigen/Dense>)
 
 # The shipped configs are compiled in (the built-in sweep, the benchmarks' paper cases), so there
 # is one source for each.
@@ -54,6 +57,7 @@ add_library(hxtube_io OBJECT ${IO_SOURCES})
 target_include_directories(hxtube_io PUBLIC io sweeps ${CMAKE_BINARY_DIR}/generated ${HDF5_INCLUDE_DIRS})
 target_link_libraries(hxtube_io PUBLIC hxtube_engine nlohmann_json::nlohmann_json fmt::fmt
                       ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX MPI::MPI_CXX PkgConfig::MUPARSER)
+target_precompile_headers(hxtube_io PRIVATE <Eigen/Dense> <nlohmann/json.hpp> <fmt/format.h>)
 # The commit the build was configured at, for the provenance of every output file.
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                 OUTPUT_VARIABLE HXTUBE_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
@@ -67,10 +71,12 @@ file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 add_library(hxtube_bench STATIC ${BENCH_SOURCES})
 target_include_directories(hxtube_bench PUBLIC bench)
 target_link_libraries(hxtube_bench PUBLIC hxtube_io)
+target_precompile_headers(hxtube_bench REUSE_FROM hxtube_io)
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(hxtube ${CLI_SOURCES})
 target_link_libraries(hxtube PRIVATE hxtube_io hxtube_bench CLI11::CLI11)
+target_precompile_headers(hxtube REUSE_FROM hxtube_io)
 
 enable_testing()
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
@@ -79,6 +85,7 @@ target_link_libraries(hxtube_tests PRIVATE hxtube_io doctest::doctest)
 target_compile_definitions(hxtube_tests PRIVATE HXTUBE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            HXTUBE_BINARY="$<TARGET_FILE:hxtube>")
 add_dependencies(hxtube_tests hxtube)
+target_precompile_headers(hxtube_tests REUSE_FROM hxtube_io)
 # One ctest entry per test file (doctest's --source-file filter): test-case names may contain
 # commas and semicolons, which a name filter would split.
 foreach(src ${TEST_SOURCES})
@@ -92,6 +99,7 @@ add_executable(hxtube_plugin_tests tests/main.cpp tests/plugins/extension_seams_
 target_include_directories(hxtube_plugin_tests PRIVATE tests)
 target_link_libraries(hxtube_plugin_tests PRIVATE hxtube_io doctest::doctest)
 target_compile_definitions(hxtube_plugin_tests PRIVATE HXTUBE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_precompile_headers(hxtube_plugin_tests REUSE_FROM hxtube_io)
 add_test(NAME extension_seams_test COMMAND hxtube_plugin_tests)
 
 # libFuzzer target for the config parsers (needs clang): docs/STABILITY.md.
@@ -102,4 +110,5 @@ if(HXTUBE_FUZZ)
   target_link_libraries(config_fuzzer PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
   target_compile_options(config_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(config_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_precompile_headers(config_fuzzer PRIVATE <Eigen/Dense> <nlohmann/json.hpp> <fmt/format.h>)
 endif()

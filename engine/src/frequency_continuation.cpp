@@ -1,12 +1,13 @@
 // The shooting method of the frequency response: the branch of periodic orbits over the band by
 // pseudo-arclength continuation (Keller; Allgower & Georg, ch. 2), in u = (x(0) / scale,
 // f / f_unit) with f_unit = band / (num - 1), so that the arclength weighs a grid step in
-// frequency like a typical-scale change of the orbit. Each point: a tangent predictor, then
-// Newton on [x(T) - x(0) = 0; tangent . (u - u_predicted) = 0] with the previous point's
-// Jacobian and Broyden updates; at the converged orbit, fresh finite differences give the
-// monodromy (Floquet multipliers) and the next tangent. The peak and the half-power points are
-// then located on the branch by root finding (parabolic steps for the peak, regula falsi for
-// the crossings), each new point corrected onto the branch at the arclength it asks for.
+// frequency like a typical-scale change of the orbit. Each point: a secant predictor (the
+// first from the Jacobian's null vector), then Newton on [x(T) - x(0) = 0; secant . (u -
+// u_predicted) = 0] with the previous point's Jacobian and Broyden updates; at the converged
+// orbit, fresh finite differences give the Jacobian and the monodromy (Floquet multipliers).
+// The peak and the half-power points are then located on the branch by root finding in
+// frequency (parabolic steps for the peak, regula falsi for the crossings), each new point an
+// orbit found at that frequency from its neighbours' interpolation.
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -68,8 +69,9 @@ private:
     std::optional<BranchPoint> correct(const Vec5& u_pred, const Vec5& tau, const Mat45& J0,
                                        const SupportMemory& mem, double reach);
     BranchPoint make_point(const Vec5& u, const OrbitStart& start, const PeriodResult& r, int iterations);
-    // A branch point by Newton at fixed frequency from a time-marched state (the start, and the
-    // fallback where the corrector fails); a time-marched point if Newton fails too.
+    // A branch point by Newton at fixed frequency from `from` (the configured start, or the last
+    // point's state where the corrector failed), time-marched first if Newton fails there; a
+    // time-marched point if it fails after that too.
     BranchPoint restart_at(double f, Trajectory<Tube2Dof> from, double s, bool& on_branch);
     // Inserts a branch point between neighbours i and i + 1 at the fraction w of the way in
     // frequency; its index, or none where the corrector fails.

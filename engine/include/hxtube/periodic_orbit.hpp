@@ -20,8 +20,8 @@ namespace hxtube {
 
 // The map is smooth but for jumps of a few 1e-7 (typical-scale units) where a step of the
 // centre crossing, which resets the wall memory, moves to the next step: the Newton tolerance
-// lies above them, and the difference step far enough above them to keep the Jacobian's
-// error from them near 1e-3.
+// lies above them, and the difference step far enough above them to keep a straddling
+// column's error near 5e-3 (monodromy() re-differences where that would say unstable).
 struct ShootingOptions {
     double newton_tol = 1e-6;  // on max |x(T) - x(0)| in units of the tube's typical scale
     int max_newton = 12;
@@ -62,7 +62,8 @@ private:
 };
 
 // The monodromy matrix d x(T) / d x(0) in scaled units, by forward differences about `at`
-// (whose period is `nominal`): four periods.
+// (whose period is `nominal`): four periods, four more at 10x the step where the first say
+// unstable.
 Eigen::Matrix4d monodromy(const PeriodMap& map, const OrbitStart& at, const PeriodResult& nominal,
                           const ShootingOptions& o, std::int64_t& steps);
 
