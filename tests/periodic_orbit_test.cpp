@@ -107,6 +107,21 @@ TEST_CASE("shooting, linear oscillator: the continued branch gives the half-powe
     CHECK(fr.curve.back().frequency_Hz >= o.f_stop_Hz);
 }
 
+TEST_CASE("shooting, no force: the orbit is the rest state and zeta is not measurable") {
+    RunSpec s = linear_tube();
+    s.excitation.harmonics[0].amplitude_N = 0;
+    FrequencyResponseOptions o;
+    o.method = FrequencyMethod::shooting;
+    o.f_start_Hz = 70;
+    o.f_stop_Hz = 100;
+    o.num = 7;
+    const FrequencyResponse fr = frequency_response(s, o);
+    REQUIRE(fr.status == StepStatus::ok);
+    CHECK(fr.peak_amplitude_m == 0.0);
+    CHECK(std::isnan(fr.zeta));
+    CHECK(fr.zeta_status == "no response (zero amplitude)");
+}
+
 TEST_CASE("shooting: config errors name the offending key") {
     nlohmann::json j;
     j["base"] = {{"excitation", {{{"direction", "z"}, {"amplitude_N", 0.6}, {"frequency_Hz", 85.0}}}},

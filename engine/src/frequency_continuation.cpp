@@ -308,6 +308,7 @@ Continuation::Measure Continuation::measure(bool upward) {
         if (!insert_between(p[j], (fv - freq(p[j])) / (freq(p[j + 1]) - freq(p[j])))) break;
         p = path();
     }
+    if (!(m.peak > 0)) { m.status = "no response (zero amplitude)"; return m; }
     const double level = m.peak / std::sqrt(2.0);
     // The half-power crossing below (or above) the peak between path neighbours, located by
     // regula falsi in frequency on new orbits.
