@@ -89,7 +89,9 @@ int steps_per_period(const RunSpec& base, const FrequencyResponseOptions& o);
 
 // The most steps these options can take: every frequency of the first pass and of the
 // refinements (at most kMaxRefinedPerLevel each) run to max_cycles at the lowest frequency's
-// steps per cycle (a lower bound for an adaptive scheme's steps there).
+// steps per cycle (a lower bound for an adaptive scheme's steps there). Shooting: every branch
+// point with max_newton iterations and six differenced periods, an estimate (a fallback
+// time-marches up to max_cycles more, the peak and half-power points add a few points).
 double planned_steps(const RunSpec& base, const FrequencyResponseOptions& o);
 
 // eq. (22) on a measured curve: resonance by a parabola through the highest point and its
