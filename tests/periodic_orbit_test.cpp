@@ -36,6 +36,16 @@ RunSpec linear_tube() {
 
 double natural_frequency_rad(const RunSpec& s) { return std::sqrt(s.tube.stiffness_N_per_m / s.tube.mass_kg); }
 
+// Shooting over 70-100 Hz with `num` grid frequencies.
+FrequencyResponseOptions shooting_band(int num) {
+    FrequencyResponseOptions o;
+    o.method = FrequencyMethod::shooting;
+    o.f_start_Hz = 70;
+    o.f_stop_Hz = 100;
+    o.num = num;
+    return o;
+}
+
 }  // namespace
 
 TEST_CASE("shooting, linear oscillator: the orbit is periodic to the tolerance, its multipliers exp((-zeta +- i sqrt(1 - zeta^2)) w_n T)") {
@@ -71,11 +81,7 @@ TEST_CASE("shooting, linear oscillator: the orbit is periodic to the tolerance, 
 
 TEST_CASE("shooting, linear oscillator: the continued branch gives the half-power damping ratio, every orbit stable") {
     const RunSpec s = linear_tube();
-    FrequencyResponseOptions o;
-    o.method = FrequencyMethod::shooting;
-    o.f_start_Hz = 70;
-    o.f_stop_Hz = 100;
-    o.num = 16;
+    const FrequencyResponseOptions o = shooting_band(16);
     const FrequencyResponse fr = frequency_response(s, o);
     REQUIRE(fr.status == StepStatus::ok);
     REQUIRE(fr.zeta_status == "ok");
@@ -110,12 +116,7 @@ TEST_CASE("shooting, linear oscillator: the continued branch gives the half-powe
 TEST_CASE("shooting, no force: the orbit is the rest state and zeta is not measurable") {
     RunSpec s = linear_tube();
     s.excitation.harmonics[0].amplitude_N = 0;
-    FrequencyResponseOptions o;
-    o.method = FrequencyMethod::shooting;
-    o.f_start_Hz = 70;
-    o.f_stop_Hz = 100;
-    o.num = 7;
-    const FrequencyResponse fr = frequency_response(s, o);
+    const FrequencyResponse fr = frequency_response(s, shooting_band(7));
     REQUIRE(fr.status == StepStatus::ok);
     CHECK(fr.peak_amplitude_m == 0.0);
     CHECK(std::isnan(fr.zeta));
