@@ -260,18 +260,6 @@ std::vector<std::size_t> Continuation::downward_path() const {
     return out;
 }
 
-// Vertex of the parabola through three points (x_i, y_i): its abscissa and value (NaN when the
-// points are not concave).
-std::pair<double, double> parabola_vertex(const double x[3], const double y[3]) {
-    const double d = (x[0] - x[1]) * (x[0] - x[2]) * (x[1] - x[2]);
-    const double a = (x[2] * (y[1] - y[0]) + x[1] * (y[0] - y[2]) + x[0] * (y[2] - y[1])) / d;
-    const double b = (x[2] * x[2] * (y[0] - y[1]) + x[1] * x[1] * (y[2] - y[0]) + x[0] * x[0] * (y[1] - y[2])) / d;
-    const double c = y[1] - a * x[1] * x[1] - b * x[1];
-    if (!(a < 0)) return {NAN, NAN};
-    const double xv = -b / (2 * a);
-    return {xv, c - b * b / (4 * a)};
-}
-
 Continuation::Measure Continuation::measure(bool upward) {
     Measure m;
     auto path = [&] { return upward ? upward_path() : downward_path(); };

@@ -67,6 +67,16 @@ double steps_at_lowest(const RunSpec& base, const FrequencyResponseOptions& o) {
 }  // namespace
 
 // The sweep's planned-steps cap has refused a count beyond an int before a branch is run.
+std::pair<double, double> parabola_vertex(const double x[3], const double y[3]) {
+    const double d = (x[0] - x[1]) * (x[0] - x[2]) * (x[1] - x[2]);
+    const double a = (x[2] * (y[1] - y[0]) + x[1] * (y[0] - y[2]) + x[0] * (y[2] - y[1])) / d;
+    const double b = (x[2] * x[2] * (y[0] - y[1]) + x[1] * x[1] * (y[2] - y[0]) + x[0] * x[0] * (y[1] - y[2])) / d;
+    if (!(a < 0)) return {NAN, NAN};
+    const double c = y[1] - a * x[1] * x[1] - b * x[1];
+    const double xv = -b / (2 * a);
+    return {xv, c - b * b / (4 * a)};
+}
+
 int steps_per_period(const RunSpec& base, const FrequencyResponseOptions& o) {
     return static_cast<int>(std::min(steps_at_lowest(base, o), 2e9));
 }
@@ -89,18 +99,12 @@ void half_power_damping(FrequencyResponse& fr) {
     fr.resonant_frequency_Hz = c[k].frequency_Hz;
     fr.peak_amplitude_m = c[k].amplitude_m;
     if (k > 0 && k + 1 < c.size()) {
-        // Vertex of the parabola through the three points around the maximum.
-        const double x0 = c[k - 1].frequency_Hz, x1 = c[k].frequency_Hz, x2 = c[k + 1].frequency_Hz;
-        const double y0 = c[k - 1].amplitude_m, y1 = c[k].amplitude_m, y2 = c[k + 1].amplitude_m;
-        const double d = (x0 - x1) * (x0 - x2) * (x1 - x2);
-        const double a = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / d;
-        const double b = (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / d;
-        if (a < 0) {
-            const double xv = -b / (2 * a);
-            if (xv > x0 && xv < x2) {
-                fr.resonant_frequency_Hz = xv;
-                fr.peak_amplitude_m = y1 + a * (xv - x1) * (xv - x1) + (2 * a * x1 + b) * (xv - x1);
-            }
+        const double x[3] = {c[k - 1].frequency_Hz, c[k].frequency_Hz, c[k + 1].frequency_Hz};
+        const double y[3] = {c[k - 1].amplitude_m, c[k].amplitude_m, c[k + 1].amplitude_m};
+        const auto [xv, yv] = parabola_vertex(x, y);
+        if (xv > x[0] && xv < x[2]) {
+            fr.resonant_frequency_Hz = xv;
+            fr.peak_amplitude_m = yv;
         }
     }
     const double level = fr.peak_amplitude_m / std::sqrt(2.0);

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hxtube/integrate.hpp"
@@ -93,6 +94,10 @@ int steps_per_period(const RunSpec& base, const FrequencyResponseOptions& o);
 // point with max_newton iterations and six differenced periods, an estimate (a fallback
 // time-marches up to max_cycles more, the peak and half-power points add a few points).
 double planned_steps(const RunSpec& base, const FrequencyResponseOptions& o);
+
+// Vertex of the parabola through three points (x_i, y_i): its abscissa and value (NaN when the
+// points are not concave). The stepped sine's resonance, and shooting's peak and folds.
+std::pair<double, double> parabola_vertex(const double x[3], const double y[3]);
 
 // eq. (22) on a measured curve: resonance by a parabola through the highest point and its
 // neighbours, half-power points by linear interpolation. Exposed for tests.
