@@ -21,7 +21,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
-find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(HDF5 REQUIRED COMPONENTS C HL)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -56,7 +56,7 @@ file(GLOB IO_SOURCES CONFIGURE_DEPENDS io/*.cpp sweeps/*.cpp)
 add_library(hxtube_io OBJECT ${IO_SOURCES})
 target_include_directories(hxtube_io PUBLIC io sweeps ${CMAKE_BINARY_DIR}/generated ${HDF5_INCLUDE_DIRS})
 target_link_libraries(hxtube_io PUBLIC hxtube_engine nlohmann_json::nlohmann_json fmt::fmt
-                      ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX MPI::MPI_CXX PkgConfig::MUPARSER)
+                      ${HDF5_C_LIBRARIES} ${HDF5_C_HL_LIBRARIES} OpenMP::OpenMP_CXX MPI::MPI_CXX PkgConfig::MUPARSER)
 target_precompile_headers(hxtube_io PRIVATE <Eigen/Dense> <nlohmann/json.hpp> <fmt/format.h>)
 # The commit the build was configured at, for the provenance of every output file.
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}

@@ -1,7 +1,10 @@
 #include "h5.hpp"
 
+#include <hdf5_hl.h>
+
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
@@ -59,6 +62,24 @@ void write_attribute(hid_t obj, const std::string& name, const std::string& valu
     check(H5Awrite(attr.get(), type.get(), value.empty() ? "" : value.data()), "write attribute", name);
 }
 
+void write_attribute(hid_t obj, const std::string& name, const std::vector<std::string>& values) {
+    // Fixed-length: variable-length strings live in the global heap, where one flipped bit
+    // crashes the HDF5 library on reading instead of failing a checksum.
+    std::size_t len = 1;
+    for (const std::string& v : values) len = std::max(len, v.size());
+    Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(type.get(), len);
+    H5Tset_strpad(type.get(), H5T_STR_NULLPAD);
+    H5Tset_cset(type.get(), H5T_CSET_UTF8);
+    const hsize_t n = values.size();
+    Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+    Handle attr(check(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                      "create attribute " + name), H5Aclose);
+    std::vector<char> buf(len * values.size(), '\0');
+    for (std::size_t i = 0; i < values.size(); ++i) std::memcpy(buf.data() + i * len, values[i].data(), values[i].size());
+    check(H5Awrite(attr.get(), type.get(), buf.data()), "write attribute", name);
+}
+
 template <class T>
 static void write_scalar_attribute(hid_t obj, const std::string& name, hid_t type, T value) {
     Handle space(H5Screate(H5S_SCALAR), H5Sclose);
@@ -89,6 +110,29 @@ std::string read_string_attribute(hid_t obj, const std::string& name) {
     std::string out(H5Tget_size(type.get()), '\0');
     check(H5Aread(attr.get(), type.get(), out.data()), "read attribute", name);
     while (!out.empty() && out.back() == '\0') out.pop_back();
+    return out;
+}
+
+std::vector<std::string> read_string_array_attribute(hid_t obj, const std::string& name) {
+    if (H5Aexists(obj, name.c_str()) <= 0) return {};
+    Handle attr(check(H5Aopen(obj, name.c_str(), H5P_DEFAULT), "open attribute " + name), H5Aclose);
+    Handle type(H5Aget_type(attr.get()), H5Tclose);
+    Handle space(H5Aget_space(attr.get()), H5Sclose);
+    if (H5Tget_class(type.get()) != H5T_STRING || H5Sget_simple_extent_ndims(space.get()) != 1) return {};
+    hsize_t n = 0;
+    H5Sget_simple_extent_dims(space.get(), &n, nullptr);
+    const std::size_t len = H5Tget_size(type.get());
+    // Variable-length strings are not hxtube's (see write_attribute); a size beyond any
+    // table's is a damaged header.
+    if (H5Tis_variable_str(type.get()) > 0 || n > (1u << 16) || len > (1u << 16)) return {};
+    std::vector<std::string> out;
+    std::vector<char> buf(len * n + 1, '\0');
+    check(H5Aread(attr.get(), type.get(), buf.data()), "read attribute", name);
+    for (hsize_t i = 0; i < n; ++i) {
+        std::string s(buf.data() + i * len, len);
+        s.resize(std::strlen(s.c_str()));
+        out.push_back(std::move(s));
+    }
     return out;
 }
 
@@ -125,14 +169,37 @@ Handle checksummed(hsize_t rows, std::size_t row_bytes, bool compress) {
 }
 
 void write_column(hid_t parent, const std::string& name, const std::vector<double>& data,
-                  const std::string& unit) {
+                  const std::string& units, const std::string& description) {
     const hsize_t n = data.size();
     Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
     const Handle dcpl = checksummed(n, sizeof(double), true);
     Handle ds(check(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(),
                                H5P_DEFAULT), "create dataset " + name), H5Dclose);
     if (n > 0) check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write", name);
-    write_attribute(ds.get(), "unit", unit);
+    write_attribute(ds.get(), "units", units);
+    write_attribute(ds.get(), "description", description);
+}
+
+void attach_scale(hid_t parent, const std::string& scale) {
+    auto length = [](hid_t ds) {
+        Handle space(H5Dget_space(ds), H5Sclose);
+        hsize_t n = 0;
+        return H5Sget_simple_extent_ndims(space.get()) == 1 && H5Sget_simple_extent_dims(space.get(), &n, nullptr) == 1
+                   ? n : hsize_t(-1);
+    };
+    Handle axis(check(H5Dopen2(parent, scale.c_str(), H5P_DEFAULT), "open dataset " + scale), H5Dclose);
+    check(H5DSset_scale(axis.get(), scale.c_str()), "make a dimension scale of", scale);
+    H5G_info_t info{};
+    check(H5Gget_info(parent, &info), "list", scale);
+    for (hsize_t i = 0; i < info.nlinks; ++i) {
+        char name[256] = {0};
+        if (H5Lget_name_by_idx(parent, ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof name, H5P_DEFAULT) < 0 ||
+            scale == name)
+            continue;
+        Handle ds(check(H5Dopen2(parent, name, H5P_DEFAULT), std::string("open dataset ") + name), H5Dclose);
+        if (length(ds.get()) == length(axis.get()))
+            check(H5DSattach_scale(ds.get(), axis.get(), 0), "attach the scale to", name);
+    }
 }
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), partial_(path_ + ".partial") {

@@ -42,7 +42,11 @@ bool exists(hid_t parent, const std::string& name);
 void write_attribute(hid_t obj, const std::string& name, const std::string& value);
 void write_attribute(hid_t obj, const std::string& name, double value);
 void write_attribute(hid_t obj, const std::string& name, std::int64_t value);
+// A 1-D attribute of fixed-length UTF-8 strings (h5py reads it as a numpy array of bytes).
+void write_attribute(hid_t obj, const std::string& name, const std::vector<std::string>& values);
 std::string read_string_attribute(hid_t obj, const std::string& name);
+// A 1-D attribute of fixed-length strings; empty when it is missing or not one.
+std::vector<std::string> read_string_array_attribute(hid_t obj, const std::string& name);
 // Any scalar attribute as text (integers and floats printed).
 std::string read_attribute_text(hid_t obj, const std::string& name);
 
@@ -51,9 +55,13 @@ std::string read_attribute_text(hid_t obj, const std::string& name);
 // numbers (the metadata has its own checksums in the 1.8 format), optionally compressed.
 Handle checksummed(hsize_t rows, std::size_t row_bytes, bool compress = false);
 
-// A 1-D double dataset with a "unit" attribute.
+// A 1-D double dataset with its `units` and `description` attributes.
 void write_column(hid_t parent, const std::string& name, const std::vector<double>& data,
-                  const std::string& unit);
+                  const std::string& units, const std::string& description);
+
+// Makes `scale` (a 1-D dataset of `parent`, e.g. the time) the dimension scale of every
+// other 1-D dataset of `parent` with its length: xarray and HDFView then show it as their axis.
+void attach_scale(hid_t parent, const std::string& scale);
 
 // Writes `path` through `path.partial` and renames on success: a reader never sees half a file.
 class AtomicFile {

@@ -20,7 +20,10 @@ std::string& command_line() {
 void record_command_line(int argc, char** argv) {
     std::string& c = command_line();
     c.clear();
-    for (int i = 0; i < argc; ++i) c += (i ? " " : "") + std::string(argv[i]);
+    for (int i = 0; i < argc; ++i) {
+        if (i) c += ' ';
+        c += argv[i];
+    }
 }
 
 std::string version_text() { return fmt::format("hxtube {} (commit {})", HXTUBE_VERSION, HXTUBE_GIT_COMMIT); }
@@ -46,6 +49,15 @@ nlohmann::json provenance() {
               {"nlohmann_json", fmt::format("{}.{}.{}", NLOHMANN_JSON_VERSION_MAJOR, NLOHMANN_JSON_VERSION_MINOR,
                                             NLOHMANN_JSON_VERSION_PATCH)},
               {"fmt", fmt::format("{}.{}.{}", FMT_VERSION / 10000, FMT_VERSION / 100 % 100, FMT_VERSION % 100)}}}};
+}
+
+const std::vector<ProvenanceField>& provenance_fields() {
+    static const std::vector<ProvenanceField> f{
+        {"git_commit", "git commit of the hxtube that wrote the file"},
+        {"command_line", "the command line that wrote the file"},
+        {"utc_time", "when the file was written, UTC (ISO 8601)"},
+        {"host", "the host that wrote the file"}};
+    return f;
 }
 
 }  // namespace hxtube

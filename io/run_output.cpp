@@ -18,13 +18,20 @@ nlohmann::json metrics_json(const ImpactMetrics& m) {
     return j;
 }
 
+// One dataset per column, the time `t` their dimension scale.
+template <std::size_t N, class Data>
+void write_history(hid_t group, const std::array<HistoryColumn, N>& columns, Data data) {
+    for (std::size_t i = 0; i < N; ++i)
+        h5::write_column(group, std::string(columns[i].name), data(i), std::string(columns[i].unit),
+                         std::string(columns[i].description));
+    h5::attach_scale(group, "t");
+}
+
 // A support's history and impacts under `parent`.
 void write_support(hid_t parent, const History* history, const ImpactMetrics& m) {
     if (history) {
         h5::Handle g = h5::create_group(parent, "history");
-        for (std::size_t i = 0; i < History::columns.size(); ++i)
-            h5::write_column(g.get(), std::string(History::columns[i].name), history->column(i),
-                             std::string(History::columns[i].unit));
+        write_history(g.get(), History::columns, [&](std::size_t i) -> const auto& { return history->column(i); });
     }
     // The sweep's /impacts columns (io/metric_columns.cpp), one dataset each.
     h5::Handle g = h5::create_group(parent, "impacts");
@@ -35,7 +42,7 @@ void write_support(hid_t parent, const History* history, const ImpactMetrics& m)
             const nlohmann::json cell = c.read(x);
             v.push_back(cell.is_number() ? cell.get<double>() : NAN);
         }
-        h5::write_column(g.get(), c.column.name, v, c.column.unit);
+        h5::write_column(g.get(), c.column.name, v, c.column.unit, c.column.description);
     }
 }
 
@@ -68,7 +75,9 @@ nlohmann::json run_summary(const RunResult& r) {
 void write_run_file(const std::string& path, const RunConfig& cfg, const RunResult& r) {
     h5::AtomicFile file(path);
     h5::write_attribute(file.id(), "hxtube_version", std::string(HXTUBE_VERSION));
-    h5::write_attribute(file.id(), "provenance", provenance().dump());
+    const nlohmann::json origin = provenance();
+    h5::write_attribute(file.id(), "provenance", origin.dump());
+    for (const ProvenanceField& f : provenance_fields()) h5::write_attribute(file.id(), f.key, origin[f.key].get<std::string>());
     h5::write_attribute(file.id(), "config_json", cfg.resolved.dump());
     h5::write_attribute(file.id(), "summary_json", run_summary(r).dump());
     if (r.support_metrics.empty()) {
@@ -86,9 +95,7 @@ void write_run_file(const std::string& path, const RunConfig& cfg, const RunResu
         h5::Handle all = h5::create_group(file.id(), "nodes");
         for (const NodeHistory& n : r.node_histories) {
             h5::Handle g = h5::create_group(all.get(), std::to_string(n.node()));
-            for (std::size_t i = 0; i < NodeHistory::columns.size(); ++i)
-                h5::write_column(g.get(), std::string(NodeHistory::columns[i].name), n.column(i),
-                                 std::string(NodeHistory::columns[i].unit));
+            write_history(g.get(), NodeHistory::columns, [&](std::size_t i) -> const auto& { return n.column(i); });
         }
     }
     if (r.modes) {
@@ -99,8 +106,9 @@ void write_run_file(const std::string& path, const RunConfig& cfg, const RunResu
             f.push_back(m.omega_rad_per_s[i] / (2 * std::numbers::pi));
             plane.push_back(m.plane[static_cast<std::size_t>(i)]);
         }
-        h5::write_column(g.get(), "frequency", f, "Hz");
-        h5::write_column(g.get(), "plane", plane, "ASCII code: y, z bending plane; x axial; t torsion");
+        h5::write_column(g.get(), "frequency", f, "Hz", "natural frequency of the mode, ascending");
+        h5::write_column(g.get(), "plane", plane, "1",
+                         "the mode's kind as an ASCII code: y or z bending plane, x axial, t torsion");
     }
     file.commit();
 }

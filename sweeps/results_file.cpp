@@ -73,10 +73,10 @@ void write_table(hid_t parent, const std::string& name, const std::vector<Column
     if (!ds) throw std::runtime_error("HDF5: cannot create " + name);
     if (n > 0 && H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
         throw std::runtime_error("HDF5: cannot write " + name);
-    json units = json::object(), descriptions = json::object();
-    for (const Column& c : cols) { units[c.name] = c.unit; descriptions[c.name] = c.description; }
-    h5::write_attribute(ds.get(), "units", units.dump());
-    h5::write_attribute(ds.get(), "descriptions", descriptions.dump());
+    std::vector<std::string> units, descriptions;
+    for (const Column& c : cols) { units.push_back(c.unit); descriptions.push_back(c.description); }
+    h5::write_attribute(ds.get(), "units", units);
+    h5::write_attribute(ds.get(), "descriptions", descriptions);
     h5::write_attribute(ds.get(), "description", description);
 }
 
@@ -164,23 +164,18 @@ Table read_table(const std::string& file, const std::string& dataset) {
     H5Sget_simple_extent_dims(space.get(), &n, nullptr);
     if (n > 0 && !fully_stored(ds.get(), n, type.get()))
         throw std::runtime_error(fmt::format("/{} in {} is damaged: part of its data is missing", dataset, file));
-    json units = json::object(), descriptions = json::object();
-    // Another program's table may have neither, or something else under those names.
-    auto object_attribute = [&](const char* name) {
-        if (H5Aexists(ds.get(), name) <= 0) return json::object();
-        json j = parse_json_or_discarded(h5::read_string_attribute(ds.get(), name));
-        return j.is_object() ? j : json::object();
+    // One entry per field, in field order; another program's table may have neither, or
+    // something else under those names (then the texts are empty).
+    const int members = H5Tget_nmembers(type.get());
+    auto per_field = [&](const char* name) {
+        std::vector<std::string> v = h5::read_string_array_attribute(ds.get(), name);
+        if (v.size() != static_cast<std::size_t>(members)) v.assign(static_cast<std::size_t>(members), "");
+        return v;
     };
-    units = object_attribute("units");
-    descriptions = object_attribute("descriptions");
-    auto text_of = [](const json& o, const std::string& key) {
-        const auto it = o.find(key);
-        return it != o.end() && it->is_string() ? it->get<std::string>() : std::string();
-    };
+    const std::vector<std::string> units = per_field("units"), descriptions = per_field("descriptions");
 
     Table t;
     t.rows = n;
-    const int members = H5Tget_nmembers(type.get());
     for (int m = 0; m < members; ++m) {
         char* raw = H5Tget_member_name(type.get(), static_cast<unsigned>(m));
         const std::string name = raw;
@@ -191,7 +186,7 @@ Table read_table(const std::string& file, const std::string& dataset) {
             throw std::runtime_error(fmt::format("/{} column {} is neither a number nor a string", dataset, name));
         Column c{name, cls == H5T_STRING ? fmt::format("string{}", H5Tget_size(mt.get()))
                                          : (cls == H5T_INTEGER ? "int64" : "float64"),
-                 text_of(units, name), text_of(descriptions, name)};
+                 units[static_cast<std::size_t>(m)], descriptions[static_cast<std::size_t>(m)]};
         // Read this one field through a one-member compound.
         if (cls == H5T_STRING) {
             const std::size_t len = H5Tget_size(mt.get());

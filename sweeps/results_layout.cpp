@@ -68,7 +68,8 @@ std::vector<TableSpec> plan_tables(const SweepPlan& plan) {
 const std::vector<RootAttribute>& root_attributes() {
     using P = SweepPlan;
     using S = SnapshotInfo;
-    static const std::vector<RootAttribute> a{
+    static const std::vector<RootAttribute> a = [] {
+        std::vector<RootAttribute> a{
         {"schema_version", "int64", "version of this layout", [](const P&, const S&) { return json(kResultsSchemaVersion); }},
         {"hxtube_version", "string", "version of the hxtube that wrote the file",
          [](const P&, const S&) { return json(HXTUBE_VERSION); }},
@@ -100,7 +101,11 @@ const std::vector<RootAttribute>& root_attributes() {
         {"points_failed", "int64", "points with status failed", [](const P&, const S& s) { return json(s.points_failed); }},
         {"complete", "int64", "1 once every point is in the file",
          [](const P&, const S& s) { return json(static_cast<std::int64_t>(s.complete ? 1 : 0)); }},
-    };
+        };
+        for (const ProvenanceField& f : provenance_fields())
+            a.push_back({f.key, "string", f.description, [key = f.key](const P&, const S&) { return provenance()[key]; }});
+        return a;
+    }();
     return a;
 }
 
@@ -110,7 +115,7 @@ json results_schema() {
     s["description"] =
         "Layout of the HDF5 file written by `hxtube sweep`, generated from the analyses' column declarations "
         "(`hxtube schema`). Every table is a 1-D compound dataset (pandas.DataFrame(h5py.File(f)[name][()]) loads "
-        "it); its attribute `units` is a JSON object column -> unit and `descriptions` one column -> text. Strings "
+        "it); its attributes `units` and `descriptions` are lists of strings, one per field in field order. Strings "
         "are fixed-length ASCII. NaN marks a value not defined for a point (e.g. zeta when a half-power point lies "
         "outside the band, every column of an analysis that failed); an undefined integer is -1.";
     json attrs = json::array();

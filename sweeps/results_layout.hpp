@@ -4,6 +4,8 @@
 // when the checked-in copy drifts).
 #pragma once
 
+#include <functional>
+
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -11,7 +13,7 @@
 
 namespace hxtube {
 
-inline constexpr std::int64_t kResultsSchemaVersion = 2;
+inline constexpr std::int64_t kResultsSchemaVersion = 3;
 inline constexpr const char* kPointsDescription = "one row per finished point, sorted by point_id";
 
 // The /points columns of a plan: leading, swept parameters, the analyses' active groups,
@@ -33,7 +35,7 @@ struct SnapshotInfo {
 
 struct RootAttribute {
     std::string name, dtype, description;
-    nlohmann::json (*value)(const SweepPlan&, const SnapshotInfo&);
+    std::function<nlohmann::json(const SweepPlan&, const SnapshotInfo&)> value;
 };
 const std::vector<RootAttribute>& root_attributes();
 

@@ -266,7 +266,7 @@ TEST_CASE("damaged and foreign results files: query exits 2 or prints the true t
         }
         judge("foreign");
     };
-    foreign([](hid_t f) { h5::write_column(f, "points", {1.0, 2.0, 3.0}, "m"); });  // a plain array
+    foreign([](hid_t f) { h5::write_column(f, "points", {1.0, 2.0, 3.0}, "m", "a plain array"); });  // a plain array
     foreign([](hid_t f) { h5::create_group(f, "points"); });                         // a group
     foreign([](hid_t f) {                                                            // 2-D, integers
         const hsize_t dims[2] = {3, 2};

@@ -17,7 +17,7 @@
 namespace hxtube {
 
 struct HistoryColumn {
-    std::string_view name, unit;
+    std::string_view name, unit, description;
 };
 
 // Rows to reserve for `planned_steps` (planned_steps()) recorded every `every` steps.
@@ -29,10 +29,22 @@ inline std::size_t reserved_rows(double planned_steps, std::int64_t every) {
 class History {
 public:
     static constexpr std::array<HistoryColumn, 16> columns{{
-        {"t", "s"}, {"y", "m"}, {"z", "m"}, {"vy", "m/s"}, {"vz", "m/s"}, {"Xw", "m"},
-        {"zone", "0 fluid, 1 transition, 2 full contact"}, {"stick", "1 sticking"},
-        {"Fn", "N"}, {"Ft", "N"}, {"Fy", "N"}, {"Fz", "N"}, {"vt", "m/s"}, {"hx", "m"},
-        {"Fa", "N"}, {"v_slip", "m/s"}}};
+        {"t", "s", "time"},
+        {"y", "m", "tube centre's displacement from the hole centre, y"},
+        {"z", "m", "tube centre's displacement from the hole centre, z"},
+        {"vy", "m/s", "tube centre's velocity, y"},
+        {"vz", "m/s", "tube centre's velocity, z"},
+        {"Xw", "m", "support wall deflection (the contact's in contact, else the film's, eq. 9)"},
+        {"zone", "1", "0 fluid, 1 transition, 2 full contact"},
+        {"stick", "1", "1 while friction sticks, else 0"},
+        {"Fn", "N", "normal force on the tube along the outward normal (> 0 is suction)"},
+        {"Ft", "N", "tangential force on the tube (film shear and friction)"},
+        {"Fy", "N", "support force on the tube, y"},
+        {"Fz", "N", "support force on the tube, z"},
+        {"vt", "m/s", "tangential velocity of the tube centre"},
+        {"hx", "m", "film thickness of the eq. (9) balance, Cr - e + Xw_film"},
+        {"Fa", "N", "axial friction force (tubes with an axial DOF)"},
+        {"v_slip", "m/s", "speed of the tube's surface over the support at the contact"}}};
 
     // A column's position by name; an unknown name is a compile error where the call is
     // constant-evaluated (a throw cannot be), and throws otherwise.

@@ -14,7 +14,13 @@ namespace hxtube {
 class NodeHistory {
 public:
     static constexpr std::array<HistoryColumn, 7> columns{{
-        {"t", "s"}, {"x", "m"}, {"y", "m"}, {"z", "m"}, {"rx", "rad"}, {"ry", "rad"}, {"rz", "rad"}}};
+        {"t", "s", "time"},
+        {"x", "m", "node displacement, axial"},
+        {"y", "m", "node displacement, y"},
+        {"z", "m", "node displacement, z"},
+        {"rx", "rad", "node rotation about x (torsion)"},
+        {"ry", "rad", "node rotation about y"},
+        {"rz", "rad", "node rotation about z"}}};
 
     NodeHistory(const FeTube& tube, int node, std::int64_t every, double planned_steps)
         : node_(node), rows_(tube.node_rows(node)), every_(every < 1 ? 1 : every) {
