@@ -8,6 +8,10 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
+# The Python module (python/) links the same objects as the command line. -fPIC for every
+# target alike (not POSITION_INDEPENDENT_CODE, which gives executables -fPIE): the executables
+# reuse hxtube_io's precompiled header, which needs the same setting.
+add_compile_options(-fPIC)
 
 # AddressSanitizer and UndefinedBehaviorSanitizer for the whole build (tools/run_tests.sh runs
 # the suite a second time with them).
@@ -40,10 +44,10 @@ target_precompile_headers(hxtube_engine PRIVATE <Eigen/Dense>)
 
 # The shipped configs are compiled in (the built-in sweep, the benchmarks' paper cases), so there
 # is one source for each.
-file(GLOB HXTUBE_CONFIG_FILES CONFIGURE_DEPENDS configs/*.json)
+file(GLOB HXTUBE_CONFIG_FILES CONFIGURE_DEPENDS configs/*.json configs/bench/*.json)
 set(HXTUBE_EMBEDDED_CONFIGS "")
 foreach(f ${HXTUBE_CONFIG_FILES})
-  get_filename_component(name ${f} NAME)
+  file(RELATIVE_PATH name ${CMAKE_SOURCE_DIR}/configs ${f})
   file(READ ${f} text)
   string(APPEND HXTUBE_EMBEDDED_CONFIGS "    {\"${name}\", R\"hxtube_embed(${text})hxtube_embed\"},\n")
 endforeach()
@@ -78,6 +82,28 @@ add_executable(hxtube ${CLI_SOURCES})
 target_link_libraries(hxtube PRIVATE hxtube_io hxtube_bench CLI11::CLI11)
 target_precompile_headers(hxtube REUSE_FROM hxtube_io)
 
+# The Python package (python/): its pure-Python modules and the pybind11 module _core, put
+# together in build/python (PYTHONPATH=build/python, or pip install ./build/python). Debian's
+# interpreter, whose h5py, pandas and xarray the package uses, unless told otherwise. Not
+# under the sanitizers, whose runtime the interpreter would have to preload.
+option(HXTUBE_PYTHON "Build the Python package (pybind11)" ON)
+if(HXTUBE_PYTHON AND NOT HXTUBE_SANITIZE)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 REQUIRED CONFIG)
+  pybind11_add_module(hxtube_python python/src/core_module.cpp)
+  set_target_properties(hxtube_python PROPERTIES OUTPUT_NAME _core
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/hxtube)
+  target_link_libraries(hxtube_python PRIVATE hxtube_io)
+  file(GLOB PYTHON_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_SOURCE_DIR}/python python/hxtube/*.py python/pyproject.toml)
+  foreach(f ${PYTHON_FILES})
+    configure_file(python/${f} ${CMAKE_BINARY_DIR}/python/${f} COPYONLY)
+  endforeach()
+endif()
+
 enable_testing()
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
 add_executable(hxtube_tests tests/main.cpp ${TEST_SOURCES})
@@ -102,10 +128,18 @@ target_compile_definitions(hxtube_plugin_tests PRIVATE HXTUBE_SOURCE_DIR="${CMAK
 target_precompile_headers(hxtube_plugin_tests REUSE_FROM hxtube_io)
 add_test(NAME extension_seams_test COMMAND hxtube_plugin_tests)
 
+# The Python package (pytest), and the Slurm script under a stand-in srun and scontrol.
+if(TARGET hxtube_python)
+  add_test(NAME python_test COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/python/tests)
+  set_tests_properties(python_test PROPERTIES ENVIRONMENT
+                       "PYTHONPATH=${CMAKE_BINARY_DIR}/python;HXTUBE_BINARY=$<TARGET_FILE:hxtube>")
+endif()
+add_test(NAME slurm_script_test COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm_script_test.sh $<TARGET_FILE:hxtube>)
+
 # libFuzzer target for the config parsers (needs clang): docs/STABILITY.md.
 option(HXTUBE_FUZZ "Build the libFuzzer config-parser target (clang only)" OFF)
 if(HXTUBE_FUZZ)
-  add_executable(config_fuzzer tests/fuzz/config_fuzzer.cpp io/config_reader.cpp io/run_config.cpp ${ENGINE_SOURCES})
+  add_executable(config_fuzzer tests/fuzz/config_fuzzer.cpp io/config_reader.cpp io/config_declarations.cpp io/run_config.cpp ${ENGINE_SOURCES})
   target_include_directories(config_fuzzer PRIVATE engine/include io)
   target_link_libraries(config_fuzzer PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
   target_compile_options(config_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)

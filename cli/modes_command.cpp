@@ -12,16 +12,25 @@
 namespace hxtube {
 
 void register_modes(CLI::App& app) {
-    struct Args { std::string config; bool json = false; };
+    struct Args {
+        std::string config, solver = "auto";
+        bool json = false;
+    };
     auto a = std::make_shared<Args>();
     CLI::App* sub = app.add_subcommand("modes", "Natural frequencies of a finite-element tube (tube.model = \"fe\")");
     sub->add_option("config", a->config, "run configuration with tube.model = \"fe\"")->required()->check(CLI::ExistingFile);
     sub->add_flag("--json", a->json, "print one JSON object");
+    sub->add_option("--solver", a->solver,
+                    "auto (sparse Lanczos for the lowest modes of a large model), dense, or sparse")
+        ->check(CLI::IsMember({"auto", "dense", "sparse"}));
     add_command(sub, [a] {
         const RunConfig cfg = parse_run_config(read_json_file(a->config));
         if (!cfg.spec.fe) throw ConfigError("/tube/model", "config error at /tube/model: modes needs \"fe\", got \"2dof\"");
         const AssembledBeam asm_ = assemble(cfg.spec.fe->beam);
-        const Modes m = natural_modes(cfg.spec.fe->beam, asm_, cfg.spec.fe->modes);
+        const EigenMethod method = a->solver == "dense"    ? EigenMethod::dense
+                                   : a->solver == "sparse" ? EigenMethod::sparse
+                                                           : EigenMethod::automatic;
+        const Modes m = natural_modes(cfg.spec.fe->beam, asm_, cfg.spec.fe->modes, method);
         nlohmann::json modes = nlohmann::json::array();
         for (int i = 0; i < m.omega_rad_per_s.size(); ++i)
             modes.push_back({{"mode", i + 1}, {"frequency_Hz", m.omega_rad_per_s[i] / (2 * std::numbers::pi)},

@@ -6,7 +6,7 @@
 
 #include "commands.hpp"
 #include "run_config.hpp"
-#include "run_output.hpp"
+#include "run_job.hpp"
 #include "sweep_config.hpp"
 
 namespace hxtube {
@@ -18,14 +18,6 @@ struct RunArgs {
     bool json = false;
     double max_steps = kDefaultMaxPlannedSteps;
 };
-
-// A run's planned steps against the cap and its history against memory; returns the steps.
-double check_run_work(const RunSpec& spec, double max_steps) {
-    const double steps = planned_steps(spec.integration);
-    check_planned_steps(steps, max_steps, "/integration/duration_s", "the run");
-    check_history_size(spec);
-    return steps;
-}
 
 void print_human(const nlohmann::json& s, const std::string& out) {
     auto num = [&](const char* k) { return s[k].is_null() ? std::string("n/a") : fmt::format("{:.4g}", s[k].get<double>()); };
@@ -67,17 +59,12 @@ void register_run(CLI::App& app) {
         nlohmann::json doc = read_json_file(args->config);
         for (const std::string& m : args->merges) merge_fragment(doc, m);
         apply_overrides(doc, args->sets);
-        const RunConfig cfg = parse_run_config(doc);
-        check_run_work(cfg.spec, args->max_steps);
         const std::string out =
             out_option->count() == 0 ? std::filesystem::path(args->config).stem().string() + ".h5" : args->out;
-        check_writable_output(out, "--out");
-        const RunResult r = run_single(cfg.spec);
-        write_run_file(out, cfg, r);
-        const nlohmann::json s = run_summary(r);
+        const nlohmann::json s = run_job(doc, out, args->max_steps);
         if (args->json) std::cout << s.dump() << '\n';
         else print_human(s, out);
-        return r.ok() ? 0 : 1;
+        return s["status"] == "ok" ? 0 : 1;
     });
 }
 

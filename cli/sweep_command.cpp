@@ -5,14 +5,11 @@
 #include <iostream>
 #include <memory>
 #include <mpi.h>
-#include <optional>
 
 #include "commands.hpp"
 #include "config_reader.hpp"
-#include "output_lock.hpp"
-#include "results_file.hpp"
 #include "shipped_configs.hpp"
-#include "sweep_runner.hpp"
+#include "sweep_job.hpp"
 
 namespace hxtube {
 
@@ -35,35 +32,6 @@ SweepPlan load_plan(const SweepArgs& a) {
     return parse_sweep_config(doc, dir.empty() ? "." : dir, a.max_steps);
 }
 
-// What the output holds decides whether the sweep may start, resume or has nothing to do; it
-// never writes onto another sweep's results unless forced.
-enum class Output { start, resume, complete };
-
-Output check_output(const SweepOptions& o, const SweepPlan& plan) {
-    check_writable_output(o.out, "--out");
-    const bool journal = std::filesystem::exists(o.out + ".journal"), file = std::filesystem::exists(o.out);
-    if (o.force) return Output::start;
-    if (!o.resume) {
-        if (journal)
-            throw ConfigError("--out", fmt::format("error: {} is an interrupted sweep; use --resume to finish it or --force "
-                                                   "to start over", o.out));
-        if (file) throw ConfigError("--out", fmt::format("error: {} exists; use --force to overwrite it", o.out));
-        return Output::start;
-    }
-    if (file) {
-        std::string fingerprint;
-        try {
-            fingerprint = read_root_attribute(o.out, "fingerprint");
-        } catch (const std::exception&) {
-            // not an hxtube results file, or one from before fingerprints
-        }
-        if (fingerprint != plan.config_hash)
-            throw ConfigError("--out", fmt::format("error: {} holds the results of another sweep (or is no results file); "
-                                                   "use another --out, or --force to overwrite it", o.out));
-        if (!journal && read_root_attribute(o.out, "complete") == "1") return Output::complete;
-    }
-    return Output::resume;
-}
 }  // namespace
 
 void register_sweep(CLI::App& app) {
@@ -93,18 +61,12 @@ void register_sweep(CLI::App& app) {
             a->opt.out = out->count() > 0 ? a->out
                          : a->config.empty() ? std::string("fig7.h5")
                                              : std::filesystem::path(a->config).stem().string() + ".h5";
-            // Rank 0 writes; it holds the output for the sweep's life.
-            check_writable_output(a->opt.out, "--out");
-            std::optional<OutputLock> lock;
-            if (mpi.rank() == 0) lock.emplace(a->opt.out, "--out");
-            if (check_output(a->opt, plan) == Output::complete) {
-                const std::string failed = read_root_attribute(a->opt.out, "points_failed");
-                if (mpi.rank() == 0)
-                    fmt::print("{}: complete already ({} points, {} failed); nothing to do\n", a->opt.out,
-                               read_root_attribute(a->opt.out, "points_done"), failed);
-                return failed == "0" ? 0 : 1;
+            const SweepJob job = run_sweep_job(plan, a->opt, mpi);
+            const SweepSummary& s = job.summary;
+            if (job.was_complete) {
+                if (s.is_root) fmt::print("{}: complete already ({} points, {} failed); nothing to do\n", a->opt.out, s.done, s.failed);
+                return s.failed == 0 ? 0 : 1;
             }
-            const SweepSummary s = run_sweep(plan, a->opt, mpi);
             if (s.is_root && !a->opt.quiet)
                 fmt::print("{}: {} points ({} computed now, {} failed) on {} rank(s) x {} thread(s) in {:.2f} s\n",
                            a->opt.out, s.done, s.computed, s.failed, s.ranks, s.threads_per_rank, s.wall_time_s);

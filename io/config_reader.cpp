@@ -1,5 +1,7 @@
 #include "config_reader.hpp"
 
+#include "config_declarations.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -34,6 +36,17 @@ bool Range::contains(double v) const {
     return true;
 }
 
+namespace {
+// The declaration of `key` of `node` for the schema (config_declarations.hpp).
+void declare(const ConfigNode& node, const std::string& key, const char* kind, KeyDeclaration d = {}) {
+    if (!recording_declarations()) return;
+    d.document = node.units().get();
+    d.path = node.path_of(key);
+    d.kind = kind;
+    record_declaration(std::move(d));
+}
+}  // namespace
+
 ConfigNode::ConfigNode(const nlohmann::json* source, nlohmann::json& resolved, std::string path,
                        std::shared_ptr<UnitMap> units)
     : source_(source), resolved_(&resolved), path_(std::move(path)),
@@ -62,6 +75,7 @@ const nlohmann::json* ConfigNode::lookup(const std::string& key) {
 bool ConfigNode::has(const std::string& key) const { return source_ && source_->contains(key); }
 
 const nlohmann::json* ConfigNode::raw(const std::string& key) {
+    declare(*this, key, "raw");
     const nlohmann::json* v = lookup(key);
     if (v) (*resolved_)[key] = *v;  // resolved as given; the caller checks it
     return v;
@@ -70,6 +84,11 @@ const nlohmann::json* ConfigNode::raw(const std::string& key) {
 void ConfigNode::declare_unit(const std::string& key, const char* unit) { (*units_)[path_of(key)] = unit; }
 
 double ConfigNode::number(const std::string& key, const char* unit, double fallback, const Range& r) {
+    KeyDeclaration d;
+    d.unit = unit;
+    if (r.contains(fallback)) d.fallback = fallback;
+    d.range = r;
+    declare(*this, key, "number", std::move(d));
     declare_unit(key, unit);
     const nlohmann::json* v = lookup(key);
     double x = fallback;
@@ -89,6 +108,11 @@ double ConfigNode::required_number(const std::string& key, const char* unit, con
 
 std::int64_t ConfigNode::integer(const std::string& key, std::int64_t fallback, std::int64_t lo,
                                  std::int64_t hi) {
+    KeyDeclaration d;
+    d.fallback = fallback;
+    d.lo = lo;
+    d.hi = hi;
+    declare(*this, key, "integer", std::move(d));
     const nlohmann::json* v = lookup(key);
     std::int64_t x = fallback;
     const std::string expected = fmt::format("an integer in [{}, {}]", lo, hi);
@@ -107,6 +131,9 @@ std::int64_t ConfigNode::integer(const std::string& key, std::int64_t fallback, 
 }
 
 bool ConfigNode::boolean(const std::string& key, bool fallback) {
+    KeyDeclaration d;
+    d.fallback = fallback;
+    declare(*this, key, "boolean", std::move(d));
     const nlohmann::json* v = lookup(key);
     bool x = fallback;
     if (v) {
@@ -124,6 +151,10 @@ std::string ConfigNode::choice(const std::string& key, const std::string& fallba
 
 std::string ConfigNode::choice(const std::string& key, const std::string& fallback,
                                const std::vector<std::string>& allowed) {
+    KeyDeclaration d;
+    d.fallback = fallback;
+    d.choices = allowed;
+    declare(*this, key, "choice", std::move(d));
     const nlohmann::json* v = lookup(key);
     std::string x = fallback;
     std::string expected = "one of";
@@ -140,6 +171,9 @@ std::string ConfigNode::choice(const std::string& key, const std::string& fallba
 }
 
 std::string ConfigNode::text(const std::string& key, const std::string& fallback) {
+    KeyDeclaration d;
+    d.fallback = fallback;
+    declare(*this, key, "text", std::move(d));
     const nlohmann::json* v = lookup(key);
     std::string x = fallback;
     if (v) {
@@ -151,12 +185,14 @@ std::string ConfigNode::text(const std::string& key, const std::string& fallback
 }
 
 ConfigNode ConfigNode::object(const std::string& key) {
+    declare(*this, key, "object");
     const nlohmann::json* v = lookup(key);
     if (v && !v->is_object()) fail(key, "an object");
     return ConfigNode(v, (*resolved_)[key], path_of(key), units_);
 }
 
 std::vector<ConfigNode> ConfigNode::objects(const std::string& key) {
+    declare(*this, key, "objects");
     const nlohmann::json* v = lookup(key);
     std::vector<ConfigNode> out;
     nlohmann::json& arr = (*resolved_)[key];

@@ -12,6 +12,12 @@ nlohmann::json shipped_config(const std::string& name) {
     return parse_json_text(text, "configs/" + name);
 }
 
+std::vector<std::string> shipped_config_names() {
+    std::vector<std::string> names;
+    for (const embedded::Config& c : embedded::configs) names.emplace_back(c.name);
+    return names;
+}
+
 RunSpec shipped_run(const std::string& name) {
     const nlohmann::json doc = shipped_config(name);
     return parse_run_config(doc.contains("base") ? doc["base"] : doc).spec;

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "run_config.hpp"
 
@@ -11,6 +12,9 @@ namespace hxtube {
 
 // configs/NAME as JSON (a std::logic_error if it is not shipped: a programming error).
 nlohmann::json shipped_config(const std::string& name);
+
+// The names of the shipped configs (configs/*.json and configs/bench/*.json), in path order.
+std::vector<std::string> shipped_config_names();
 
 // configs/NAME parsed as a run config; for a sweep config, its base.
 RunSpec shipped_run(const std::string& name);

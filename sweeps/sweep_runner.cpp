@@ -302,10 +302,10 @@ SweepSummary run_worker(const SweepPlan& plan, int threads) {
 
 }  // namespace
 
-MpiSession::MpiSession() {
+MpiSession::MpiSession(bool from_launcher) {
     // Started by a launcher? Open MPI, MPICH/Hydra and Slurm each set one of these.
     for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "SLURM_PROCID"})
-        active_ = active_ || std::getenv(v) != nullptr;
+        active_ = active_ || (from_launcher && std::getenv(v) != nullptr);
     if (!active_) return;
     int provided = 0;
     MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);

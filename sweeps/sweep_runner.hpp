@@ -29,7 +29,9 @@ struct SweepSummary {
 // without it. One instance per process, for the duration of the command.
 class MpiSession {
 public:
-    MpiSession();
+    // `from_launcher` false: this process runs alone even when a launcher started it (the
+    // Python bindings, whose interpreter may run under mpirun for reasons of its own).
+    explicit MpiSession(bool from_launcher = true);
     ~MpiSession();
     MpiSession(const MpiSession&) = delete;
     MpiSession& operator=(const MpiSession&) = delete;

@@ -3,6 +3,8 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
+#include <string>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -11,6 +13,7 @@
 
 #include "hxtube/fe_tube.hpp"
 #include "hxtube/integrate.hpp"
+#include "hxtube/numerics.hpp"
 #include "results_file.hpp"
 #include "run_config.hpp"
 #include "test_support.hpp"
@@ -121,7 +124,7 @@ TEST_CASE("modal superposition with all modes equals direct integration of the f
 
     // Direct: M u'' + K u = F on the kept DOF, RK4 with the same step.
     const Eigen::Index n = static_cast<Eigen::Index>(a.kept.size());
-    const Eigen::MatrixXd Minv = a.M.inverse();
+    const Eigen::MatrixXd Minv = Eigen::MatrixXd(a.M).inverse();
     Eigen::Index fdof = -1, odof = -1;
     for (Eigen::Index i = 0; i < n; ++i) {
         if (a.kept[static_cast<std::size_t>(i)] == 6 * 3 + 1) fdof = i;
@@ -260,4 +263,44 @@ TEST_CASE("node histories: a support node's recorded y and z are the support's, 
     nlohmann::json j = read_json_file(test::source_path("configs/case1.json"));
     j["output"]["node_histories"] = {1};
     CHECK_THROWS_AS(parse_run_config(j), ConfigError);
+}
+
+TEST_CASE("sparse shift-invert Lanczos gives the dense solver's lowest modes, each in one plane") {
+    const BeamModel m = tube(1.5, 160, true, true);
+    const AssembledBeam a = assemble(m);
+    REQUIRE(static_cast<int>(a.kept.size()) > numerics::kSparseModesAbove);
+    const int count = 20;
+    const Modes dense = natural_modes(m, a, count, EigenMethod::dense);
+    const Modes sparse = natural_modes(m, a, count, EigenMethod::sparse);
+    REQUIRE(sparse.omega_rad_per_s.size() == count);
+    Eigen::MatrixXd phi(a.kept.size(), count);
+    for (std::size_t i = 0; i < a.kept.size(); ++i) phi.row(static_cast<Eigen::Index>(i)) = sparse.shape.row(a.kept[i]);
+    // The dense solver's eigenvalues are accurate to about eps x the largest (~1e-7 of the
+    // lowest here); each sparse pair is checked by its backward error (near rounding: 1e-12).
+    for (int j = 0; j < count; ++j) {
+        const double w2 = sparse.omega_rad_per_s[j] * sparse.omega_rad_per_s[j];
+        const double scale = (a.K.norm() + w2 * a.M.norm()) * phi.col(j).norm();
+        CHECK((a.K * phi.col(j) - w2 * (a.M * phi.col(j))).norm() < 1e-12 * scale);
+        CHECK(sparse.omega_rad_per_s[j] == doctest::Approx(dense.omega_rad_per_s[j]).epsilon(1e-6));
+    }
+    const Eigen::MatrixXd I = phi.transpose() * a.M * phi, W = phi.transpose() * a.K * phi;
+    CHECK((I - Eigen::MatrixXd::Identity(count, count)).cwiseAbs().maxCoeff() < 1e-9);
+    const Eigen::VectorXd w2 = sparse.omega_rad_per_s.array().square();
+    CHECK((W - Eigen::MatrixXd(w2.asDiagonal())).cwiseAbs().maxCoeff() < 1e-8 * w2.maxCoeff());
+    // Lanczos mixes each bending pair; turned back, every mode lies in one plane as the dense
+    // solver's do: the same planes, and none of a pair's motion in the other plane.
+    std::string dense_planes(dense.plane.begin(), dense.plane.end()), sparse_planes(sparse.plane.begin(), sparse.plane.end());
+    std::sort(dense_planes.begin(), dense_planes.end());
+    std::sort(sparse_planes.begin(), sparse_planes.end());
+    CHECK(sparse_planes == dense_planes);
+    for (int j = 0; j < count; ++j) {
+        if (sparse.plane[static_cast<std::size_t>(j)] != 'y' && sparse.plane[static_cast<std::size_t>(j)] != 'z') continue;
+        const int other = sparse.plane[static_cast<std::size_t>(j)] == 'y' ? 2 : 1;  // w in the x-z plane, v in x-y
+        double off = 0;
+        for (int n = 0; n < m.nodes(); ++n) off = std::max(off, std::abs(sparse.shape(6 * n + other, j)));
+        CHECK(off < 1e-6 * sparse.shape.col(j).cwiseAbs().maxCoeff());
+    }
+    // The automatic choice takes the sparse solver here, and the dense one for every mode.
+    CHECK(natural_modes(m, a, count).omega_rad_per_s == sparse.omega_rad_per_s);
+    CHECK(natural_modes(m, a, 0).omega_rad_per_s.size() == static_cast<Eigen::Index>(a.kept.size()));
 }

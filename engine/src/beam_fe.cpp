@@ -1,10 +1,15 @@
 #include "hxtube/beam_fe.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Spectra/MatOp/SparseSymMatProd.h>
+#include <Spectra/MatOp/SymShiftInvert.h>
+#include <Spectra/SymGEigsShiftSolver.h>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+
+#include "hxtube/numerics.hpp"
 
 namespace hxtube {
 
@@ -61,7 +66,7 @@ AssembledBeam assemble(const BeamModel& m) {
     if (m.elements < 1) throw std::invalid_argument("a beam needs at least one element");
     const TubeSection& s = m.section;
     const int n = m.dofs();
-    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n), M = Eigen::MatrixXd::Zero(n, n);
+    std::vector<Eigen::Triplet<double>> K, M;  // summed where they repeat
     const double L = m.length_m / m.elements;
     const double E = s.E_Pa, G = s.G(), A = s.area(), I = s.I(), J = s.J();
     const double rhoA = s.mass_per_length();
@@ -74,8 +79,8 @@ AssembledBeam assemble(const BeamModel& m) {
         const int a = 6 * e, b = 6 * (e + 1);
         auto add2 = [&](int dof, double kk, double mm) {  // axial or torsion: [1 -1; -1 1], [2 1; 1 2]/6
             const int i = a + dof, j = b + dof;
-            K(i, i) += kk; K(j, j) += kk; K(i, j) -= kk; K(j, i) -= kk;
-            M(i, i) += 2 * mm; M(j, j) += 2 * mm; M(i, j) += mm; M(j, i) += mm;
+            K.insert(K.end(), {{i, i, kk}, {j, j, kk}, {i, j, -kk}, {j, i, -kk}});
+            M.insert(M.end(), {{i, i, 2 * mm}, {j, j, 2 * mm}, {i, j, mm}, {j, i, mm}});
         };
         add2(0, E * A / L, s.wall_mass_per_length() * L / 6);
         add2(3, G * J / L, s.density_kg_per_m3 * J * L / 6);
@@ -84,10 +89,10 @@ AssembledBeam assemble(const BeamModel& m) {
         const double sgn[4] = {1, -1, 1, -1};
         for (int i = 0; i < 4; ++i)
             for (int j = 0; j < 4; ++j) {
-                K(xy[i], xy[j]) += Kb(i, j);
-                M(xy[i], xy[j]) += Mb(i, j);
-                K(xz[i], xz[j]) += sgn[i] * sgn[j] * Kb(i, j);
-                M(xz[i], xz[j]) += sgn[i] * sgn[j] * Mb(i, j);
+                K.emplace_back(xy[i], xy[j], Kb(i, j));
+                M.emplace_back(xy[i], xy[j], Mb(i, j));
+                K.emplace_back(xz[i], xz[j], sgn[i] * sgn[j] * Kb(i, j));
+                M.emplace_back(xz[i], xz[j], sgn[i] * sgn[j] * Mb(i, j));
             }
     }
     std::vector<bool> held(static_cast<std::size_t>(n), false);
@@ -95,39 +100,109 @@ AssembledBeam assemble(const BeamModel& m) {
         if (c.node < 0 || c.node >= m.nodes() || c.dof < 0 || c.dof > 5) throw std::invalid_argument("constraint outside the beam");
         const int g = 6 * c.node + c.dof;
         if (c.held) held[static_cast<std::size_t>(g)] = true;
-        else K(g, g) += c.spring;
+        else K.emplace_back(g, g, c.spring);
     }
     AssembledBeam out;
+    std::vector<int> index(static_cast<std::size_t>(n), -1);  // global DOF -> kept index
     for (int g = 0; g < n; ++g)
-        if (!held[static_cast<std::size_t>(g)]) out.kept.push_back(g);
-    const int k = static_cast<int>(out.kept.size());
-    out.K.resize(k, k);
-    out.M.resize(k, k);
-    for (int i = 0; i < k; ++i)
-        for (int j = 0; j < k; ++j) {
-            out.K(i, j) = K(out.kept[static_cast<std::size_t>(i)], out.kept[static_cast<std::size_t>(j)]);
-            out.M(i, j) = M(out.kept[static_cast<std::size_t>(i)], out.kept[static_cast<std::size_t>(j)]);
+        if (!held[static_cast<std::size_t>(g)]) {
+            index[static_cast<std::size_t>(g)] = static_cast<int>(out.kept.size());
+            out.kept.push_back(g);
         }
+    const int k = static_cast<int>(out.kept.size());
+    auto reduced = [&](const std::vector<Eigen::Triplet<double>>& t) {
+        std::vector<Eigen::Triplet<double>> r;
+        for (const auto& x : t) {
+            const int i = index[static_cast<std::size_t>(x.row())], j = index[static_cast<std::size_t>(x.col())];
+            if (i >= 0 && j >= 0) r.emplace_back(i, j, x.value());
+        }
+        Eigen::SparseMatrix<double> m(k, k);
+        m.setFromTriplets(r.begin(), r.end());
+        return m;
+    };
+    out.K = reduced(K);
+    out.M = reduced(M);
     return out;
 }
 
-Modes natural_modes(const BeamModel& m, const AssembledBeam& a, int count) {
-    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(a.K, a.M, Eigen::ComputeEigenvectors | Eigen::Ax_lBx);
+namespace {
+
+struct EigenPairs {
+    Eigen::VectorXd values;   // ascending
+    Eigen::MatrixXd vectors;  // on the kept DOF
+};
+
+EigenPairs dense_modes(const AssembledBeam& a) {
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Eigen::MatrixXd(a.K), Eigen::MatrixXd(a.M),
+                                                                 Eigen::ComputeEigenvectors | Eigen::Ax_lBx);
     if (es.info() != Eigen::Success) throw std::runtime_error("the eigensolver did not converge (is the tube held?)");
+    return {es.eigenvalues(), es.eigenvectors()};
+}
+
+// Shift-invert Lanczos about a shift just below zero (numerics::kModesShift_rad2_per_s2).
+EigenPairs sparse_modes(const AssembledBeam& a, int count) {
+    using Op = Spectra::SymShiftInvert<double, Eigen::Sparse, Eigen::Sparse>;
+    using BOp = Spectra::SparseSymMatProd<double>;
+    const int k = static_cast<int>(a.K.rows());
+    Op op(a.K, a.M);
+    BOp bop(a.M);
+    const int ncv = std::min(k, std::max(2 * count + 1, count + 20));
+    Spectra::SymGEigsShiftSolver<Op, BOp, Spectra::GEigsMode::ShiftInvert> es(op, bop, count, ncv,
+                                                                             numerics::kModesShift_rad2_per_s2);
+    es.init();
+    es.compute(Spectra::SortRule::LargestMagn, numerics::kModesMaxRestarts, numerics::kModesTolerance,
+               Spectra::SortRule::SmallestAlge);
+    if (es.info() != Spectra::CompInfo::Successful)
+        throw std::runtime_error("the sparse eigensolver did not converge (is the tube held?)");
+    EigenPairs p{es.eigenvalues(), es.eigenvectors()};
+    for (int j = 0; j < count; ++j) p.vectors.col(j) /= std::sqrt(p.vectors.col(j).dot(a.M * p.vectors.col(j)));
+    return p;
+}
+
+// A bending mode has an equal twin in the other plane; a solver may return any orthonormal basis
+// of the pair (Lanczos, from its start vector, a mixed one). Within each cluster of equal
+// frequencies the basis is turned to diagonalise the x-y plane's share of the kinetic energy,
+// which makes every mode of a pair lie in one plane: the same physics, and a meaningful `plane`.
+void separate_planes(const AssembledBeam& a, EigenPairs& p, int count) {
+    Eigen::VectorXd in_xy = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(a.kept.size()));
+    for (std::size_t i = 0; i < a.kept.size(); ++i)
+        if (a.kept[i] % 6 == 1 || a.kept[i] % 6 == 5) in_xy[static_cast<Eigen::Index>(i)] = 1.0;
+    for (int j0 = 0; j0 < count;) {
+        int j1 = j0 + 1;
+        while (j1 < count && p.values[j1] - p.values[j0] <= numerics::kSameModeFrequency * std::abs(p.values[j0])) ++j1;
+        if (j1 - j0 > 1) {
+            const Eigen::MatrixXd V = p.vectors.middleCols(j0, j1 - j0);
+            const Eigen::MatrixXd E = (in_xy.asDiagonal() * V).transpose() * (a.M * (in_xy.asDiagonal() * V));
+            Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> turn(E);
+            p.vectors.middleCols(j0, j1 - j0) = V * turn.eigenvectors();
+        }
+        j0 = j1;
+    }
+}
+
+}  // namespace
+
+Modes natural_modes(const BeamModel& m, const AssembledBeam& a, int count, EigenMethod method) {
     const int k = static_cast<int>(a.kept.size());
+    if (method == EigenMethod::automatic)
+        method = count > 0 && k > numerics::kSparseModesAbove && count <= k / 4 ? EigenMethod::sparse : EigenMethod::dense;
+    if (method == EigenMethod::sparse && (count <= 0 || count >= k))
+        throw std::invalid_argument("the sparse eigensolver finds some of the modes, not all");
     const int nm = count <= 0 ? k : std::min(count, k);
+    EigenPairs es = method == EigenMethod::sparse ? sparse_modes(a, count) : dense_modes(a);
+    if (method == EigenMethod::sparse) separate_planes(a, es, nm);  // the dense solver's pairs are in-plane already
     Modes out;
     out.omega_rad_per_s.resize(nm);
     out.shape = Eigen::MatrixXd::Zero(m.dofs(), nm);
     for (int j = 0; j < nm; ++j) {
-        out.omega_rad_per_s[j] = std::sqrt(std::max(es.eigenvalues()[j], 0.0));
-        for (int i = 0; i < k; ++i) out.shape(a.kept[static_cast<std::size_t>(i)], j) = es.eigenvectors()(i, j);
+        out.omega_rad_per_s[j] = std::sqrt(std::max(es.values[j], 0.0));
+        for (int i = 0; i < k; ++i) out.shape(a.kept[static_cast<std::size_t>(i)], j) = es.vectors(i, j);
         // The plane: where the mode's kinetic energy sits.
         double e[4] = {0, 0, 0, 0};  // x, y-plane (v, rz), z-plane (w, ry), torsion
-        const Eigen::VectorXd Mphi = a.M * es.eigenvectors().col(j);
+        const Eigen::VectorXd Mphi = a.M * es.vectors.col(j);
         for (int i = 0; i < k; ++i) {
             const int dof = a.kept[static_cast<std::size_t>(i)] % 6;
-            const double w = std::abs(es.eigenvectors()(i, j) * Mphi[i]);
+            const double w = std::abs(es.vectors(i, j) * Mphi[i]);
             e[dof == 0 ? 0 : dof == 1 || dof == 5 ? 1 : dof == 2 || dof == 4 ? 2 : 3] += w;
         }
         const int best = static_cast<int>(std::max_element(e, e + 4) - e);

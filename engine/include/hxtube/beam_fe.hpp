@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 #include <string>
 #include <vector>
 
@@ -55,7 +56,7 @@ struct BeamModel {
 };
 
 struct AssembledBeam {
-    Eigen::MatrixXd K, M;   // on the kept DOF
+    Eigen::SparseMatrix<double> K, M;  // on the kept DOF (banded: 12 x 12 element blocks)
     std::vector<int> kept;  // kept index -> global DOF (6 node + dof)
 };
 
@@ -67,7 +68,14 @@ struct Modes {
     std::vector<char> plane;          // 'y', 'z' (bending plane), 'x' (axial), 't' (torsion)
 };
 
-// The lowest `count` modes (all if count <= 0) from Eigen's generalised symmetric solver.
-Modes natural_modes(const BeamModel& model, const AssembledBeam& a, int count);
+// How natural_modes solves K phi = omega^2 M phi: the dense generalised symmetric solver (Eigen;
+// every mode, O(n^3) time and O(n^2) memory), shift-invert Lanczos on the sparse matrices
+// (Spectra; the lowest `count` only, about linear in n), or `automatic`: sparse for the lowest
+// few modes of a large model (numerics::kSparseModesAbove kept DOF), dense otherwise.
+enum class EigenMethod { automatic, dense, sparse };
+
+// The lowest `count` modes (all if count <= 0, which needs the dense solver).
+Modes natural_modes(const BeamModel& model, const AssembledBeam& a, int count,
+                    EigenMethod method = EigenMethod::automatic);
 
 }  // namespace hxtube

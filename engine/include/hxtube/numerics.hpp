@@ -74,4 +74,18 @@ inline constexpr double kSameFrequency_Hz = 1e-12;
 // (two when it sits on a grid point) and one or two at each half-power crossing.
 inline constexpr int kMaxRefinedPerLevel = 6;
 
+// --- Natural modes of the finite-element tube (beam_fe.cpp) ---
+// Above this many kept DOF (about 100 elements) the lowest modes come from shift-invert Lanczos
+// on the sparse matrices: the dense solver's O(n^3) took 2.75 s at 300 elements and 31.6 s (and
+// 245 MB) at 600 (docs/PERFORMANCE.md has both solvers against elements).
+inline constexpr int kSparseModesAbove = 600;
+// The Lanczos shift, rad^2/s^2: just below zero, -(2 pi 0.1 Hz)^2, so that K - sigma M
+// factorises for a tube free to move as a rigid body and sits far below any tube's first mode.
+inline constexpr double kModesShift_rad2_per_s2 = -0.394784176;
+// Eigenvalues this close (relative) are one multiple eigenvalue (a bending pair).
+inline constexpr double kSameModeFrequency = 1e-8;
+// Lanczos restarts and relative tolerance on the eigenvalues.
+inline constexpr int kModesMaxRestarts = 1000;
+inline constexpr double kModesTolerance = 1e-12;
+
 }  // namespace hxtube::numerics
