@@ -102,6 +102,10 @@ double ConfigNode::number(const std::string& key, const char* unit, double fallb
 }
 
 double ConfigNode::required_number(const std::string& key, const char* unit, const Range& r) {
+    KeyDeclaration d;  // no default (number() below declares its placeholder 0; they disagree)
+    d.unit = unit;
+    d.range = r;
+    declare(*this, key, "number", std::move(d));
     if (!lookup(key)) fail(key, r.describe());
     return number(key, unit, 0.0, r);
 }
@@ -109,7 +113,7 @@ double ConfigNode::required_number(const std::string& key, const char* unit, con
 std::int64_t ConfigNode::integer(const std::string& key, std::int64_t fallback, std::int64_t lo,
                                  std::int64_t hi) {
     KeyDeclaration d;
-    d.fallback = fallback;
+    if (fallback >= lo && fallback <= hi) d.fallback = fallback;
     d.lo = lo;
     d.hi = hi;
     declare(*this, key, "integer", std::move(d));

@@ -24,6 +24,7 @@ struct Key {
     bool fallback_agrees = true;
     bool lo_agrees = true, hi_agrees = true;
     bool open = false;  // an object the parser also takes raw: any keys
+    bool unit_agrees = true;
     std::map<std::string, Key> keys;
     std::unique_ptr<Key> element;
 };
@@ -64,6 +65,7 @@ void merge(Key& k, const KeyDeclaration& d) {
         return;
     }
     if (k.decl.fallback != d.fallback) k.fallback_agrees = false;
+    if (k.decl.unit != d.unit) k.unit_agrees = false;  // a sweep axis' bounds: the swept key's unit
     // A bound that differs between documents depends on other keys (a window inside the
     // duration): the parser's to check.
     if (k.decl.range.lo != d.range.lo || k.decl.range.lo_open != d.range.lo_open || k.decl.lo != d.lo) k.lo_agrees = false;
@@ -114,7 +116,8 @@ json schema_of(const Key& k) {
         const Range& r = d.range;
         if (std::isfinite(r.lo) && k.lo_agrees) s[r.lo_open ? "exclusiveMinimum" : "minimum"] = r.lo;
         if (std::isfinite(r.hi) && k.hi_agrees) s[r.hi_open ? "exclusiveMaximum" : "maximum"] = r.hi;
-        s["description"] = d.unit == "1" ? std::string("dimensionless") : "in " + d.unit;
+        if (!k.unit_agrees) s["description"] = "in the unit of the swept parameter";
+        else if (!d.unit.empty()) s["description"] = d.unit == "1" ? std::string("dimensionless") : "in " + d.unit;
         with_default();
     } else if (k.kind == "integer") {
         s["type"] = nullable("integer");

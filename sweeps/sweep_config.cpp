@@ -3,13 +3,16 @@
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
+#include <limits>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "config_reader.hpp"
 #include "hxtube/invariant.hpp"
 #include "results_layout.hpp"
 #include "run_config.hpp"
+#include "sample_design.hpp"
 
 namespace hxtube {
 
@@ -133,8 +136,31 @@ Base read_base(ConfigNode& root, const std::string& base_dir) {
     }
 }
 
-std::vector<Axis> read_axes(ConfigNode& root, const Base& base) {
+// A sampled axis' distribution, its bounds and location in the parameter's unit.
+Distribution read_distribution(ConfigNode& a, const std::string& unit) {
+    Distribution d;
+    d.kind = a.choice("distribution", "uniform", {"uniform", "log_uniform", "normal", "lognormal"});
+    const char* u = unit.c_str();
+    const bool bounded = d.kind == "uniform" || d.kind == "log_uniform";
+    const Range bound = d.kind == "log_uniform" ? positive() : d.kind == "lognormal" ? non_negative() : any_number();
+    d.low = bounded || a.has("low") ? a.required_number("low", u, bound) : -INFINITY;
+    d.high = bounded || a.has("high") ? a.required_number("high", u, bound) : INFINITY;
+    if (!(d.high > d.low)) a.fail("high", fmt::format("a bound above low = {:g}", d.low));
+    if (d.kind == "normal") {
+        d.mean = a.required_number("mean", u, any_number());
+        d.std = a.required_number("std", u, positive());
+    } else if (d.kind == "lognormal") {
+        d.median = a.required_number("median", u, positive());
+        d.sigma_log = a.required_number("sigma_log", "1", positive());
+    }
+    return d;
+}
+
+// `sampling`: the design's method, or none for a grid or zip of listed values.
+std::vector<Axis> read_axes(ConfigNode& root, const Base& base, const std::optional<SampleMethod>& sampling,
+                            std::int64_t samples, std::uint64_t seed) {
     std::vector<Axis> axes;
+    std::vector<Distribution> distributions;
     for (ConfigNode& a : root.objects("axes")) {
         Axis ax;
         ax.column.path = a.text("path", "");
@@ -144,9 +170,15 @@ std::vector<Axis> read_axes(ConfigNode& root, const Base& base) {
         const std::string leaf = json::json_pointer(ax.column.path).back();
         ax.column.name = a.text("name", leaf);
         ax.column.unit = unit_of(base, ax.column.path, a, "path");
-        ax.values = axis_values(a);
+        if (sampling) distributions.push_back(read_distribution(a, ax.column.unit));
+        else ax.values = axis_values(a);
         a.finish();
         axes.push_back(std::move(ax));
+    }
+    if (sampling) {
+        if (axes.empty()) root.fail("axes", "the sampled parameters (a sampling study needs at least one axis)");
+        const std::vector<std::vector<double>> columns = sample_design(*sampling, samples, seed, distributions);
+        for (std::size_t j = 0; j < axes.size(); ++j) axes[j].values = columns[j];
     }
     return axes;
 }
@@ -300,8 +332,18 @@ SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir, doubl
     ConfigNode root(&doc, resolved_sweep, "");
     root.text("description", "");
     const Base base = read_base(root, base_dir);
-    const std::vector<Axis> axes = read_axes(root, base);
-    const bool zip = root.choice("combine", "grid", {"grid", "zip"}) == "zip";
+    // Sampling designs draw every axis' values at once; their points go in step, as zip's.
+    const std::string combine = root.choice("combine", "grid", {"grid", "zip", "latin_hypercube", "monte_carlo"});
+    std::optional<SampleMethod> sampling;
+    std::int64_t samples = 0;
+    std::uint64_t seed = 0;
+    if (combine == "latin_hypercube" || combine == "monte_carlo") {
+        sampling = combine == "monte_carlo" ? SampleMethod::monte_carlo : SampleMethod::latin_hypercube;
+        samples = root.integer("samples", 0, 1, static_cast<std::int64_t>(kMaxSweepPoints));  // required
+        seed = static_cast<std::uint64_t>(root.integer("seed", 0, 0, std::numeric_limits<std::int64_t>::max()));
+    }
+    const std::vector<Axis> axes = read_axes(root, base, sampling, samples, seed);
+    const bool zip = combine != "grid";
     if (zip)
         for (std::size_t i = 1; i < axes.size(); ++i)
             if (axes[i].values.size() != axes[0].values.size())

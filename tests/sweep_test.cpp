@@ -183,17 +183,26 @@ TEST_CASE("the results file matches the generated layout") {
     CHECK(prov["libraries"].contains("hdf5"));
 }
 
-TEST_CASE("results are identical for 1 thread, 2 threads and 2 MPI ranks") {
-    const std::string cfg = write_config("same.json", small_sweep());
-    const std::string a = scratch("same1.h5").string(), b = scratch("same2.h5").string(), c = scratch("same_mpi.h5").string();
-    REQUIRE(sh(binary() + " sweep " + cfg + " --out " + a + " --force -q --threads 1") == 0);
-    REQUIRE(sh(binary() + " sweep " + cfg + " --out " + b + " --force -q --threads 2") == 0);
-    REQUIRE(sh("OMP_NUM_THREADS=1 mpirun -n 2 --oversubscribe " + binary() + " sweep " + cfg + " --out " + c +
-               " --force -q > /dev/null 2>&1") == 0);
-    const std::string ta = table_text(a);
-    CHECK(ta.find("max_normal_force_N") != std::string::npos);
-    CHECK(ta == table_text(b));
-    CHECK(ta == table_text(c));
+TEST_CASE("results are identical for 1 thread, 2 threads and 2 MPI ranks, grids and sampling designs alike") {
+    json lhs = small_sweep();
+    lhs["combine"] = "latin_hypercube";
+    lhs["samples"] = 8;
+    lhs["seed"] = 5;
+    lhs["axes"] = json::parse(R"([{"path": "/support/K_N_per_m", "distribution": "log_uniform", "low": 1e6, "high": 1e8},
+        {"path": "/support/friction/mu0", "distribution": "normal", "mean": 0.4, "std": 0.1, "low": 0.1}])");
+    for (const json& doc : {small_sweep(), lhs}) {
+        CAPTURE(doc.dump());
+        const std::string cfg = write_config("same.json", doc);
+        const std::string a = scratch("same1.h5").string(), b = scratch("same2.h5").string(), c = scratch("same_mpi.h5").string();
+        REQUIRE(sh(binary() + " sweep " + cfg + " --out " + a + " --force -q --threads 1") == 0);
+        REQUIRE(sh(binary() + " sweep " + cfg + " --out " + b + " --force -q --threads 2") == 0);
+        REQUIRE(sh("OMP_NUM_THREADS=1 mpirun -n 2 --oversubscribe " + binary() + " sweep " + cfg + " --out " + c +
+                   " --force -q > /dev/null 2>&1") == 0);
+        const std::string ta = table_text(a);
+        CHECK(ta.find("max_normal_force_N") != std::string::npos);
+        CHECK(ta == table_text(b));
+        CHECK(ta == table_text(c));
+    }
 }
 
 TEST_CASE("random_response: each point's realisation from the seed and its identity, the same on any ranks and threads") {

@@ -158,21 +158,22 @@ def _axis_lengths(config: dict) -> list[tuple[str, int]]:
     out = []
     for axis in config.get("axes", []):
         name = axis.get("name") or axis["path"].rsplit("/", 1)[-1]
-        out.append((name, len(axis["values"]) if "values" in axis else int(axis["num"])))
+        length = len(axis["values"]) if "values" in axis else int(axis.get("num", config.get("samples", 0)))
+        out.append((name, length))
     return out
 
 
 def to_xarray(path: Path):
     """The ``/points`` table as an xarray Dataset on the sweep's grid: one dimension per axis
-    (and ``tube`` for a bundle of tubes), the axis values its coordinate; a ``zip`` sweep has
-    one dimension ``point``. Points not (yet) in the file are NaN."""
+    (and ``tube`` for a bundle of tubes), the axis values its coordinate; a ``zip`` sweep or a
+    sampling design has one dimension ``point``. Points not (yet) in the file are NaN."""
     import xarray as xr
 
     a = attributes(path)
     df = read_points(path)
     config, tubes = a["config_json"], a["tube_names"]
     axes = _axis_lengths(config)
-    if config.get("combine", "grid") == "zip" and axes:
+    if config.get("combine", "grid") != "grid" and axes:
         axes = [("point", axes[0][1])]
     dims = (["tube"] if len(tubes) > 1 else []) + [n for n, _ in axes]
     shape = ([len(tubes)] if len(tubes) > 1 else []) + [n for _, n in axes]

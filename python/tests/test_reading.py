@@ -49,6 +49,20 @@ def test_to_xarray_has_one_dimension_per_axis_and_the_tubes(small_sweep_file):
         assert float(cell.clearance_m) == row.clearance_m
 
 
+def test_a_sampling_design_is_one_point_dimension(tmp_path):
+    out = tmp_path / "lhs.h5"
+    hxtube_cli("sweep", ROOT / "configs/support_lhs.json", "--out", out, "-q")
+    ds = hxtube.to_xarray(out)
+    assert dict(ds.sizes) == {"point": 32}
+    df = hxtube.read_points(out)
+    assert list(df.columns[:4]) == ["clearance_m", "K", "mu0", "viscosity_Pa_s"]
+    assert ((df.clearance_m >= 0.18e-3) & (df.clearance_m <= 0.35e-3)).all()
+    # Latin hypercube: one clearance in each of the 32 equal strata.
+    strata = ((df.clearance_m - 0.18e-3) / (0.17e-3 / 32)).astype(int)
+    assert sorted(strata) == list(range(32))
+    np.testing.assert_array_equal(ds.mu0.values, df.mu0.values)
+
+
 def test_files_carry_provenance_as_attributes(small_sweep_file):
     a = hxtube.attributes(small_sweep_file)
     for key in ("git_commit", "command_line", "utc_time", "host"):
@@ -109,8 +123,10 @@ def shrunk(doc):
     for axis in doc.get("axes", []):
         if "values" in axis:
             axis["values"] = axis["values"][:1]
-        else:
+        elif "num" in axis:
             axis["num"] = 1
+    if "samples" in doc:
+        doc["samples"] = 2
     doc["tubes"] = doc.get("tubes", [])[:2]
     analyses = doc.get("analyses", {})
     fr = analyses.get("frequency_response")

@@ -75,3 +75,17 @@ def test_the_kernel_releases_the_interpreter(tmp_path):
     worker.join()
     assert inside["s"] > 0.1  # long enough to tell the two apart
     assert longest < 0.25 * inside["s"]
+
+
+def test_the_example_study_runs_and_plots(tmp_path):
+    import subprocess
+    import sys
+    done = subprocess.run([sys.executable, str(ROOT / "python/examples/clearance_study.py"), str(tmp_path)],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "clearance_study.png").stat().st_size > 10_000
+    ds = hxtube.to_xarray(tmp_path / "clearance_study.h5")
+    assert dict(ds.sizes) == {"clearance_m": 6, "K": 3}
+    # Stiffer contact, higher impact force, at every clearance.
+    peaks = ds.max_normal_force_N.transpose("clearance_m", "K").values
+    assert (np.diff(peaks, axis=1) > 0).all()
