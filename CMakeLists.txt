@@ -94,7 +94,9 @@ if(HXTUBE_PYTHON AND NOT HXTUBE_SANITIZE)
   find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
   set(PYBIND11_FINDPYTHON ON)
   find_package(pybind11 2.6 REQUIRED CONFIG)
-  pybind11_add_module(hxtube_python python/src/core_module.cpp)
+  # NO_EXTRAS: no link-time optimisation, whose serial LTRANS step buys nothing for a module that
+  # only calls into the library.
+  pybind11_add_module(hxtube_python NO_EXTRAS python/src/core_module.cpp)
   set_target_properties(hxtube_python PROPERTIES OUTPUT_NAME _core
                         LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/hxtube)
   target_link_libraries(hxtube_python PRIVATE hxtube_io)
