@@ -23,6 +23,7 @@ void register_commands(CLI::App& app) {
     register_run(app);
     register_validate(app);
     register_sweep(app);
+    register_merge(app);
     register_query(app);
     register_fit_fmod(app);
     register_modes(app);

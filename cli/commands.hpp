@@ -25,5 +25,6 @@ void register_query(CLI::App& app);
 void register_fit_fmod(CLI::App& app);
 void register_modes(CLI::App& app);
 void register_schema(CLI::App& app);
+void register_merge(CLI::App& app);
 
 }  // namespace hxtube

@@ -1,5 +1,6 @@
 // `hxtube sweep [CONFIG] [--out FILE.h5] [--resume]`: a parametric sweep on all threads and,
 // under mpirun, all ranks. Without CONFIG it runs the built-in default (configs/fig7.json).
+#include <cstdio>
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
@@ -15,11 +16,21 @@ namespace hxtube {
 
 namespace {
 struct SweepArgs {
-    std::string config, out;
+    std::string config, out, slice;
     std::vector<std::string> merges, sets;
     double max_steps = kDefaultMaxPlannedSteps;
     SweepOptions opt;
 };
+
+// "K/N" into the options' slice; anything else is bad input naming --slice.
+void parse_slice(const std::string& text, SweepOptions& o) {
+    long long k = -1, n = 0;
+    char slash = 0, rest = 0;
+    if (std::sscanf(text.c_str(), "%lld %c %lld %c", &k, &slash, &n, &rest) != 3 || slash != '/' || n < 1 || k < 0 || k >= n)
+        throw ConfigError("--slice", fmt::format("error: --slice expects K/N with 0 <= K < N, got \"{}\"", text));
+    o.slice_index = k;
+    o.slice_count = n;
+}
 
 // The sweep config, with each fragment merged into its base, then the overrides applied.
 SweepPlan load_plan(const SweepArgs& a) {
@@ -54,9 +65,13 @@ void register_sweep(CLI::App& app) {
     sub->add_option("--snapshot-interval", a->opt.snapshot_interval_s,
                     "seconds between rewrites of the results file (the journal is written per point)")
         ->check(CLI::Range(0.0, 1e6));
+    sub->add_option("--slice", a->slice,
+                    "compute only slice K of N (0 <= K < N): the points whose id % N == K, for array jobs; "
+                    "`hxtube merge` joins the slices' files");
     add_command(sub, [a, out] {
         MpiSession mpi;
         try {
+            if (!a->slice.empty()) parse_slice(a->slice, a->opt);
             const SweepPlan plan = load_plan(*a);
             a->opt.out = out->count() > 0 ? a->out
                          : a->config.empty() ? std::string("fig7.h5")

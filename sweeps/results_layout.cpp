@@ -99,7 +99,11 @@ const std::vector<RootAttribute>& root_attributes() {
          [](const P& p, const S&) { return json(static_cast<std::int64_t>(p.points.size())); }},
         {"points_done", "int64", "points in this file", [](const P&, const S& s) { return json(s.points_done); }},
         {"points_failed", "int64", "points with status failed", [](const P&, const S& s) { return json(s.points_failed); }},
-        {"complete", "int64", "1 once every point is in the file",
+        {"slice_index", "int64", "this file's share of the points: those whose point_id % slice_count is slice_index",
+         [](const P&, const S& s) { return json(s.slice_index); }},
+        {"slice_count", "int64", "1 for the whole sweep; N for one of N slices (sweep --slice K/N; hxtube merge joins them)",
+         [](const P&, const S& s) { return json(s.slice_count); }},
+        {"complete", "int64", "1 once every point of the slice (the sweep, when slice_count is 1) is in the file",
          [](const P&, const S& s) { return json(static_cast<std::int64_t>(s.complete ? 1 : 0)); }},
         };
         for (const ProvenanceField& f : provenance_fields())

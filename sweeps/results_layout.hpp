@@ -28,6 +28,7 @@ std::vector<TableSpec> plan_tables(const SweepPlan& plan);
 // What the file's root attributes hold, for a snapshot.
 struct SnapshotInfo {
     int ranks = 1, threads_per_rank = 1;
+    std::int64_t slice_index = 0, slice_count = 1;  // the share of the sweep's points (sweep --slice)
     double wall_time_s = 0;
     bool complete = false;
     std::int64_t points_done = 0, points_failed = 0;

@@ -33,9 +33,15 @@ Output check_output(const SweepOptions& o, const SweepPlan& plan) {
         } catch (const std::exception&) {
             // not an hxtube results file, or one from before fingerprints
         }
-        if (fingerprint != plan.config_hash)
-            throw ConfigError("--out", fmt::format("error: {} holds the results of another sweep (or is no results file); "
-                                                   "use another --out, or --force to overwrite it", o.out));
+        std::string slice;
+        try {
+            slice = read_root_attribute(o.out, "slice_index") + "/" + read_root_attribute(o.out, "slice_count");
+        } catch (const std::exception&) {
+            // a results file from before slices
+        }
+        if (fingerprint != plan.config_hash || slice != fmt::format("{}/{}", o.slice_index, o.slice_count))
+            throw ConfigError("--out", fmt::format("error: {} holds the results of another sweep or slice (or is no results "
+                                                   "file); use another --out, or --force to overwrite it", o.out));
         if (!journal && read_root_attribute(o.out, "complete") == "1") return Output::complete;
     }
     return Output::resume;

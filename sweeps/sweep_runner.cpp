@@ -170,14 +170,17 @@ std::string recv_string(const MPI_Status& st) {
 
 // Rank 0: hands out points, collects results, journals them and keeps the file up to date.
 SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiSession& mpi, int threads) {
-    const std::string journal_path = opt.out + ".journal";
+    const std::string journal_path = opt.out + ".journal", fingerprint = opt.journal_fingerprint(plan);
     std::map<std::int64_t, PointResult> done;
-    if (opt.resume && std::filesystem::exists(journal_path))
-        done = Journal::read(journal_path, plan.config_hash, plan.points.size());
-    Journal journal(journal_path, plan.config_hash, plan.points.size(), opt.resume && std::filesystem::exists(journal_path));
+    if (opt.resume && std::filesystem::exists(journal_path)) {
+        done = Journal::read(journal_path, fingerprint, plan.points.size());
+        std::erase_if(done, [&](const auto& d) { return !opt.in_slice(d.first); });
+    }
+    Journal journal(journal_path, fingerprint, plan.points.size(), opt.resume && std::filesystem::exists(journal_path));
 
     SweepSummary sum;
-    sum.total = static_cast<std::int64_t>(plan.points.size());
+    const auto all = static_cast<std::int64_t>(plan.points.size());
+    sum.total = all / opt.slice_count + (all % opt.slice_count > opt.slice_index ? 1 : 0);
     sum.ranks = mpi.size();
     sum.threads_per_rank = threads;
     for (const auto& [id, r] : done) sum.failed += !r.out.failure.empty();
@@ -188,12 +191,15 @@ SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiS
         info.threads_per_rank = threads;
         info.wall_time_s = seconds(Clock::now() - start);
         info.complete = complete;
+        info.slice_index = opt.slice_index;
+        info.slice_count = opt.slice_count;
         write_results_snapshot(opt.out, plan, done, info);
     };
-    snapshot(done.size() == plan.points.size());
+    const auto everything = [&] { return static_cast<std::int64_t>(done.size()) == sum.total; };
+    snapshot(everything());
 
     LocalQueues q;
-    for (std::int64_t id = 0; id < sum.total; ++id)
+    for (std::int64_t id = opt.slice_index; id < all; id += opt.slice_count)
         if (!done.count(id)) q.push_work(id);
     q.close_work();
     ComputeTeam compute(plan, q, threads);
@@ -238,7 +244,7 @@ SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiS
             snapshot(false);
             last_snapshot = Clock::now();
         }
-        if (workers == 0 && q.idle() && done.size() == plan.points.size()) break;
+        if (workers == 0 && q.idle() && everything()) break;
         q.wait_main();
     }
     compute.join();
@@ -301,6 +307,10 @@ SweepSummary run_worker(const SweepPlan& plan, int threads) {
 }
 
 }  // namespace
+
+std::string SweepOptions::journal_fingerprint(const SweepPlan& plan) const {
+    return slice_count == 1 ? plan.config_hash : fmt::format("{} slice {}/{}", plan.config_hash, slice_index, slice_count);
+}
 
 MpiSession::MpiSession(bool from_launcher) {
     // Started by a launcher? Open MPI, MPICH/Hydra and Slurm each set one of these.

@@ -16,6 +16,12 @@ struct SweepOptions {
     bool quiet = false;
     int threads = 0;                   // per rank; 0: OpenMP's default
     double snapshot_interval_s = 2.0;  // results file rewritten at most this often
+    // This run's share of the points, those with id % slice_count == slice_index (an array job's
+    // task; `hxtube merge` joins the slices' files).
+    std::int64_t slice_index = 0, slice_count = 1;
+    bool in_slice(std::int64_t id) const { return id % slice_count == slice_index; }
+    // What the journal is of: the sweep, and the slice of it.
+    std::string journal_fingerprint(const SweepPlan& plan) const;
 };
 
 struct SweepSummary {
