@@ -19,7 +19,9 @@ HXTUBE_STRESS_N=1000 HXTUBE_SANITIZED=1 ASAN_OPTIONS=detect_leaks=0:abort_on_err
   ctest --test-dir build-asan --output-on-failure -j "$jobs"
 
 # Fuzz the config parser for 30 s from the shipped configs and the regression corpus.
-CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHXTUBE_FUZZ=ON > /dev/null
+# -O1 without debug information: the build, not the 30 s of fuzzing, is what this step costs.
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O1 -DHXTUBE_FUZZ=ON \
+  -DHXTUBE_PYTHON=OFF > /dev/null
 cmake --build build-fuzz --target config_fuzzer -j "$jobs"
 corpus=$(mktemp -d)
 cp configs/*.json tests/fuzz/corpus/* "$corpus"/

@@ -375,7 +375,7 @@ FrequencyResponse Continuation::run() {
                 if (next) {
                     angle = std::acos(std::clamp((next->u - last.u).normalized().dot(last.tangent), -1.0, 1.0));
                     const double a0 = last.point.amplitude_m, a1 = next->point.amplitude_m;
-                    change = std::abs(a1 - a0) / std::max(a0, a1);
+                    change = a1 == a0 ? 0.0 : std::abs(a1 - a0) / std::max(a0, a1);  // 0/0 at rest
                 }
                 if (next && ((angle <= kMaxTurn_rad && change <= kMaxChange) || ds < 2 * ds_min)) break;
                 next.reset();
