@@ -4,7 +4,7 @@
 # cores, leaving the table and the plot in results/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tools/build.sh
+tools/build.sh hxtube  # the command line only: the tests are tools/run_tests.sh's
 mkdir -p results
 build/hxtube sweep --out results/fig7.h5 --force
 build/hxtube query results/fig7.h5 --select amplitude_N,resonant_frequency_Hz,peak_amplitude_m,zeta,zeta_status
