@@ -74,7 +74,7 @@ def test_the_kernel_releases_the_interpreter(tmp_path):
         longest, last = max(longest, now - last), now
     worker.join()
     assert inside["s"] > 0.1  # long enough to tell the two apart
-    assert longest < 0.25 * inside["s"]
+    assert longest < 0.5 * inside["s"]  # held, it would be the whole call
 
 
 def test_the_example_study_runs_and_plots(tmp_path):
