@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <iomanip>
 
 #include "hxtube/frequency_response.hpp"
 #include "test_support.hpp"
@@ -104,7 +105,8 @@ TEST_CASE("steady state on a beating response: chance agreement of two blocks is
 
 TEST_CASE("an orbit through the centre: the fixed-step and adaptive schemes converge to one amplitude") {
     // A diametral motion along z through the hole's centre at 0.3 N: at each crossing the
-    // normal reverses, and the wall memory must not carry the far wall's deflection over.
+    // normal reverses, and the wall memory must be carried over as the far wall's deflection
+    // (the same deflection vector), not as the near wall's.
     const RunSpec s = fig7_tube_at_0_3_N();
     FrequencyResponseOptions o = from_84_to_86_Hz();
     o.steady_rtol = 1e-6;
@@ -126,8 +128,8 @@ TEST_CASE("an orbit through the centre: the fixed-step and adaptive schemes conv
     const double rk_1 = amplitude(Scheme::rk4_added_mass, 1e-6, 0), rk_2 = amplitude(Scheme::rk4_added_mass, 5e-7, 0);
     const double rk_limit = 2 * rk_2 - rk_1;  // first order in dt (docs/PERFORMANCE.md)
     const double dp = amplitude(Scheme::dopri5_events, 8e-6, 1e-9);
-    MESSAGE("RK4 1 us " << rk_1 << ", 0.5 us " << rk_2 << ", limit " << rk_limit << "; dopri5 " << dp);
-    // Measured: dopri5 3e-5 below RK4's limit; 1.7e-4 below while the far wall's deflection
-    // was carried over.
-    CHECK(dp == doctest::Approx(rk_limit).epsilon(5e-5));
+    MESSAGE(std::setprecision(10) << "RK4 1 us " << rk_1 << ", 0.5 us " << rk_2 << ", limit " << rk_limit << "; dopri5 " << dp);
+    // Measured: dopri5 1.5e-7 below RK4's limit (RK4 at 1 and 0.5 us 3e-8 apart); 3e-5 below
+    // with the memory reset to an undeformed wall, 1.7e-4 with the near wall's carried over.
+    CHECK(dp == doctest::Approx(rk_limit).epsilon(1e-6));
 }

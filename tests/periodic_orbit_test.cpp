@@ -7,6 +7,7 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <vector>
 
 #include "config_reader.hpp"
 #include "hxtube/frequency_response.hpp"
@@ -111,6 +112,45 @@ TEST_CASE("shooting, linear oscillator: the continued branch gives the half-powe
     }
     CHECK(fr.curve.front().frequency_Hz == o.f_start_Hz);
     CHECK(fr.curve.back().frequency_Hz >= o.f_stop_Hz);
+}
+
+TEST_CASE("shooting, an orbit through the centre of a wet hole: the period map is smooth where the crossing moves between steps") {
+    // Fig. 7's tube at 0.3 N and 85 Hz: a diametral orbit along z, through the hole's centre twice
+    // a period. Starts slid along the orbit by 0 to 2 steps move each crossing across two step
+    // boundaries; the wall memory is carried through the centre with its sign flipped, so the end
+    // of the period is smooth in the slide. Measured: second differences of x(T) 1.7e-8 (typical
+    // scale) against first differences of 2.2e-4 everywhere; with the memory reset to an
+    // undeformed wall they were 6.5e-5 at the samples around each crossing's step change.
+    RunSpec s;
+    s.excitation.harmonics = {Harmonic{1, 0.3, 85.0}};
+    s.integration.scheme = Scheme::rk4_added_mass;
+    s.keep_history = false;
+    const int n = 735;  // 16 us steps
+    const PeriodMap map(s, 0, 85.0, n);
+    // Newton from the settled response (from rest it would need the transient's hundred periods).
+    const SettledFrequency settled = settle_frequency(s, FrequencyResponseOptions{}, 85.0,
+                                                      start_trajectory(make_tube_2dof(s), s.initial, 0.0), map.start_time_s());
+    const PeriodicOrbit orbit = find_periodic_orbit(map, OrbitStart{settled.end.x, settled.end.mem}, ShootingOptions{});
+    REQUIRE(orbit.converged);
+    CHECK(orbit.max_multiplier < 1.0);
+    CHECK(orbit.period.amplitude_m > 0.5 * s.support.clearance_m);  // a large orbit, through the centre...
+    CHECK(orbit.period.amplitude_m < s.support.clearance_m);        // ...clear of the wall
+    const Eigen::Vector4d velocity = settled.end.ev.dxdt;
+    const double h = 1.0 / (85.0 * n);
+    const int samples = 40;
+    std::vector<Eigen::Vector4d> ends;
+    for (int i = 0; i <= samples; ++i) {
+        OrbitStart p = orbit.start;
+        p.x += (2.0 * h * i / samples) * velocity;
+        ends.push_back((map(p).x_end.array() / map.scale().array()).matrix());
+    }
+    double first = 0, second = 0;
+    for (int i = 1; i < samples; ++i) {
+        first = std::max(first, (ends[i] - ends[i - 1]).cwiseAbs().maxCoeff());
+        second = std::max(second, (ends[i + 1] - 2 * ends[i] + ends[i - 1]).cwiseAbs().maxCoeff());
+    }
+    MESSAGE("largest first difference " << first << ", second " << second);
+    CHECK(second < 1e-3 * first);
 }
 
 TEST_CASE("shooting, no force: the orbit is the rest state and zeta is not measurable") {

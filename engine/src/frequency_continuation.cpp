@@ -25,9 +25,11 @@ using Mat5 = Eigen::Matrix<double, 5, 5>;
 
 // The secant's turn per continuation step: aimed at, and the most accepted (radians).
 constexpr double kTargetTurn_rad = 0.15, kMaxTurn_rad = 0.4;
-// The relative change of the orbit's amplitude per step: aimed at, and the most accepted. A
-// resonance is then sampled at about 5 % of its peak, wherever its phase turns.
-constexpr double kTargetChange = 0.05, kMaxChange = 0.15;
+// The relative change of the orbit's amplitude per step: aimed at, and the most accepted. The
+// branch's points only carry the corrector from one to the next (the peak and the half-power
+// points are found by root finding between them): aiming at 5 % cost 2x the periods for the
+// same zeta (docs/RESULTS.md).
+constexpr double kTargetChange = 0.2, kMaxChange = 0.5;
 // The peak's parabolic steps: the smallest span of their three points (grid steps), the most
 // a vertex may lie above the largest point (relative).
 constexpr double kPeakSpan = 0.02, kPeakLift = 0.01;
@@ -201,7 +203,7 @@ BranchPoint Continuation::restart_at(double f, Trajectory<Tube2Dof> from, double
     on_branch = true;
     if (std::optional<BranchPoint> p = shoot(OrbitStart{from.x, from.mem})) return std::move(*p);
     // Newton failed: time-march to the steady state and try again from there.
-    SettledFrequency settled = settle_frequency(base_, o_, f, std::move(from));
+    SettledFrequency settled = settle_frequency(base_, o_, f, std::move(from), map.start_time_s());
     steps_ += settled.run.steps;
     ++fallbacks_;
     if (settled.run.status != StepStatus::ok) status_ = settled.run.status;
@@ -277,8 +279,8 @@ Continuation::Measure Continuation::measure(bool upward) {
     if (p.size() < 3) { m.status = "too few frequencies"; return m; }
     // The peak: parabolic steps in frequency through the largest point and its neighbours, each
     // to a new orbit at the vertex, while the three span more than kPeakSpan grid steps: the
-    // amplitudes scatter by ~1e-4 relative (the map's jumps, periodic_orbit.hpp), which three
-    // closer points would turn into any vertex. A vertex above the largest point by more than
+    // amplitudes scatter by up to ~1e-4 relative (Newton's tolerance over 1 - the multiplier,
+    // near 1 at a lightly damped resonance), which three closer points would turn into any vertex. A vertex above the largest point by more than
     // kPeakLift is such an artefact, and the largest point is kept.
     for (int it = 0; it < 6; ++it) {
         const std::size_t k = argmax(p);

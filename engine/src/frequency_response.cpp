@@ -10,7 +10,7 @@
 namespace hxtube {
 
 SettledFrequency settle_frequency(const RunSpec& base, const FrequencyResponseOptions& o, double f,
-                                  Trajectory<Tube2Dof> tr) {
+                                  Trajectory<Tube2Dof> tr, double t0) {
     RunSpec spec = base;
     Harmonic& drive = spec.excitation.harmonics.at(static_cast<std::size_t>(o.excitation_index));
     drive.frequency_Hz = f;
@@ -21,7 +21,7 @@ SettledFrequency settle_frequency(const RunSpec& base, const FrequencyResponseOp
     const auto per_cycle = std::max<std::int64_t>(
         1, static_cast<std::int64_t>(std::ceil(period / spec.integration.dt_s - numerics::kStepsPerCycleSlack)));
     const double dt = period / static_cast<double>(per_cycle);
-    restart(sys, tr, 0.0, dt);
+    restart(sys, tr, t0, dt);
     // Each block to its end time: fixed steps of dt, or the adaptive scheme with dt_s its largest.
     Integrator<Tube2Dof> integrator = make_integrator(sys, spec.integration, dt);
 

@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "hxtube/integrate.hpp"
 
@@ -16,12 +17,21 @@ RunSpec at_frequency(RunSpec spec, int excitation_index, double f) {
     return spec;
 }
 
+// The first time at or after 0 where the harmonic, at frequency f, is at its crest.
+double crest_time(const Harmonic& h, double f) {
+    const double crest = h.waveform == Harmonic::Waveform::sine ? 0.5 * std::numbers::pi : 0.0;
+    const double turn = 2.0 * std::numbers::pi;
+    const double phase = std::fmod(std::fmod(crest - h.phase_rad, turn) + turn, turn);
+    return h.start_s + phase / (turn * f);
+}
+
 }  // namespace
 
 PeriodMap::PeriodMap(const RunSpec& base, int excitation_index, double frequency_Hz, int steps_per_period)
     : sys_(make_tube_2dof(at_frequency(base, excitation_index, frequency_Hz))),
       f_(frequency_Hz),
       dt_(1.0 / (frequency_Hz * steps_per_period)),
+      t0_(crest_time(base.excitation.harmonics.at(static_cast<std::size_t>(excitation_index)), frequency_Hz)),
       n_(steps_per_period),
       dir_(base.excitation.harmonics.at(static_cast<std::size_t>(excitation_index)).direction),
       scale_(sys_.typical_scale()) {}
@@ -29,9 +39,9 @@ PeriodMap::PeriodMap(const RunSpec& base, int excitation_index, double frequency
 PeriodResult PeriodMap::operator()(const OrbitStart& s) const {
     PeriodResult out;
     Trajectory<Tube2Dof> tr;
-    tr.t = 0;
+    tr.t = t0_;
     tr.x = s.x;
-    tr.ev = sys_.evaluate(0.0, s.x, s.mem, dt_);
+    tr.ev = sys_.evaluate(t0_, s.x, s.mem, dt_);
     tr.mem = sys_.commit(tr.ev);
     double lo = s.x[dir_], hi = s.x[dir_];
     auto observe = [&](const auto& smp) {
@@ -78,9 +88,10 @@ double largest_multiplier(const Eigen::Matrix4d& M) {
 
 }  // namespace
 
-// A column whose perturbed period straddles one of the map's jumps is off by jump / d: where
-// the differences say unstable, they are taken again at 10 d (a tenth of that error, ten times
-// the curvature's) and the less unstable kept. A true instability shows at both.
+// A column whose perturbed period meets a switch of the force law that the nominal one does not
+// is off by the switch's effect / d: where the differences say unstable, they are taken again at
+// 10 d (a tenth of that error, ten times the curvature's) and the less unstable kept. A true
+// instability shows at both.
 Eigen::Matrix4d monodromy(const PeriodMap& map, const OrbitStart& at, const PeriodResult& nominal,
                           const ShootingOptions& o, std::int64_t& steps) {
     const Eigen::Matrix4d M = differenced(map, at, nominal, o.fd_step, steps);
@@ -108,7 +119,7 @@ void floquet(PeriodicOrbit& orbit) {
 }
 
 // Forward differences of step d resolve a multiplier to about d (the map's curvature) plus the
-// map's jumps over d (about 5e-3 at the default step, periodic_orbit.hpp): 1e-2 is above both.
+// map's roughness over d (periodic_orbit.hpp): 1e-2 is above both at the default step.
 bool is_stable(double max_multiplier) { return max_multiplier < 1.0 + 1e-2; }
 
 PeriodicOrbit find_periodic_orbit(const PeriodMap& map, OrbitStart guess, const ShootingOptions& o) {

@@ -1,6 +1,7 @@
 #include "hxtube/support.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -255,13 +256,17 @@ unsigned Support::mode_of(const SupportEval& out) const {
 SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v,
                               const TubeResponse& r, const SupportMemory& mem, double h) const {
     const Kinematics k = kinematics(x, v, r);
-    // Through the centre the nearer wall changes sides; the new one starts undeformed
-    // (docs/MODEL.md, "wall memory at a centre crossing"): at the centre the film is a
-    // clearance thick on both sides and deflects neither wall measurably.
+    // A normal that turns by less than 90 degrees a step carries the memory along: the wall
+    // deflection follows the nearest point. One that turns further has passed the centre, where
+    // the film's pressure is antisymmetric and deflects the far wall as much the other way: a
+    // straight crossing flips the memory, so that the deflection vector, the effective centre
+    // and the film force stay continuous however the crossing falls between steps; in between,
+    // the factor is linear in the cosine, continuous in the state (docs/MODEL.md, "the wall
+    // memory at a centre crossing").
     SupportMemory wall = mem;
-    if (mem.n.dot(k.n) < 0) {
-        wall.Xw_film = wall.Xw_film_dot = wall.Xw_film_before = wall.Xw_film_dot_before = 0.0;
-        wall.step_before = 0.0;
+    if (const double carry = std::min(1.0, 1.0 + 2.0 * mem.n.dot(k.n)); carry < 1.0) {
+        wall.Xw_film *= carry; wall.Xw_film_dot *= carry;
+        wall.Xw_film_before *= carry; wall.Xw_film_dot_before *= carry;
     }
     // Under the `unloaded` exit asperities that would not press carry no contact: the film
     // holds the tube, and where a contact ends it takes over from the wall where the contact

@@ -71,7 +71,7 @@ struct FrequencyResponse {
 
 FrequencyResponse frequency_response(const RunSpec& base, const FrequencyResponseOptions& o);
 
-// One frequency time-marched from `from` until the block amplitude settles.
+// One frequency time-marched from `from`, restarted at t0, until the block amplitude settles.
 struct SettledFrequency {
     FrequencyPoint point;
     Trajectory<Tube2Dof> end;
@@ -79,7 +79,7 @@ struct SettledFrequency {
     std::int64_t evaluations = 0;
 };
 SettledFrequency settle_frequency(const RunSpec& base, const FrequencyResponseOptions& o, double f,
-                                  Trajectory<Tube2Dof> from);
+                                  Trajectory<Tube2Dof> from, double t0 = 0.0);
 
 // The shooting method (frequency_continuation.cpp).
 FrequencyResponse shooting_response(const RunSpec& base, const FrequencyResponseOptions& o);

@@ -18,10 +18,11 @@
 
 namespace hxtube {
 
-// The map is smooth but for jumps of a few 1e-7 (typical-scale units) where a step of the
-// centre crossing, which resets the wall memory, moves to the next step: the Newton tolerance
-// lies above them, and the difference step far enough above them to keep a straddling
-// column's error near 5e-3 (monodromy() re-differences where that would say unstable).
+// The map is continuous (the wall memory is carried through the centre, support.cpp) but not
+// smooth below ~1e-5 (typical-scale units): the force law switches inside steps (contact, the
+// suction cap) and the wall balance is solved to a tolerance. Measured on Fig. 7's branches, a
+// difference step of 1e-6 makes a stable orbit's largest multiplier 1.012, of 1e-5 1.007, of
+// 1e-4 (the default) 0.986; the Newton tolerance lies above that noise.
 struct ShootingOptions {
     double newton_tol = 1e-6;  // on max |x(T) - x(0)| in units of the tube's typical scale
     int max_newton = 12;
@@ -51,12 +52,17 @@ public:
     PeriodResult operator()(const OrbitStart& s) const;
 
     double frequency_Hz() const { return f_; }
+    // Where the period starts: the excitation's crest. Near resonance, where a strong response
+    // meets the wall, the displacement lags the force by a quarter period, so the tube then
+    // crosses the centre, far from either wall, and the wall memory the map carries is the
+    // film's small, slowly varying deflection rather than that of an impact or a contact exit.
+    double start_time_s() const { return t0_; }
     // Scaled state, u = x / scale: the units of the tolerances and of the continuation.
     const Eigen::Vector4d& scale() const { return scale_; }
 
 private:
     Tube2Dof sys_;
-    double f_, dt_;
+    double f_, dt_, t0_;
     int n_, dir_;
     Eigen::Vector4d scale_;
 };
