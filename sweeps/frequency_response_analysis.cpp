@@ -82,8 +82,12 @@ FrequencyResponseOptions read_options(ConfigNode& n, const json& base) {
     if (o.method == FrequencyMethod::shooting && n.has("refine_levels"))
         n.fail("refine_levels", "no refine_levels with method \"shooting\" (its peak and half-power points are found by "
                                 "root finding on the branch)");
-    if (o.method == FrequencyMethod::stepped_sine)
+    if (o.method == FrequencyMethod::shooting && n.has("sweep"))
+        n.fail("sweep", "no sweep direction with method \"shooting\" (its branch gives both: zeta and zeta_downward)");
+    if (o.method == FrequencyMethod::stepped_sine) {
         o.refine_levels = static_cast<int>(n.integer("refine_levels", o.refine_levels, 0, 20));
+        o.downward = n.choice("sweep", "up", {"up", "down"}) == "down";
+    }
     o.excitation_index = static_cast<int>(n.integer("excitation_index", 0, 0, 1000));
     o.block_cycles = static_cast<int>(n.integer("block_cycles", o.block_cycles, 1, 100000));
     o.steady_rtol = n.number("steady_rtol", "1", o.steady_rtol, {0.0, 1.0, true, true});

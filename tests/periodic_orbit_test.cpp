@@ -7,6 +7,7 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "config_reader.hpp"
@@ -151,6 +152,84 @@ TEST_CASE("shooting, an orbit through the centre of a wet hole: the period map i
     }
     MESSAGE("largest first difference " << first << ", second " << second);
     CHECK(second < 1e-3 * first);
+}
+
+namespace {
+
+// A hardening impact oscillator: the paper's tube, 1 % damped, between a frictionless pair of
+// dry flat bars 50 um off (soft bars, 2e5 N/m), under 0.1 N, whose free response (72 um) hits
+// them: the impacting branch bends up to a fold, its unstable middle part comes back down to
+// the grazing of the bars, and below that the free response carries on.
+RunSpec hardening_tube() {
+    RunSpec s;
+    s.support.geometry = SupportGeometry::flat_bar;
+    s.support.wet = false;
+    s.support.bar_normal_deg = 90;
+    s.support.clearance_m = 50e-6;
+    s.support.K_N_per_m = 2e5;
+    s.support.friction.mu0 = 0;
+    s.tube.damping_N_s_per_m = 2 * 0.01 * s.tube.mass_kg * std::sqrt(s.tube.stiffness_N_per_m / s.tube.mass_kg);
+    s.excitation.harmonics = {Harmonic{1, 0.1, 70.0}};
+    s.integration.scheme = Scheme::rk4_added_mass;
+    s.integration.dt_s = 16e-6;
+    s.keep_history = false;
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("shooting, a hardening impact oscillator: upward and downward stepped sines differ exactly between the folds") {
+    const RunSpec s = hardening_tube();
+    FrequencyResponseOptions o;
+    o.method = FrequencyMethod::shooting;
+    o.f_start_Hz = 70;
+    o.f_stop_Hz = 130;
+    o.num = 31;
+    const FrequencyResponse branch = frequency_response(s, o);
+    REQUIRE(branch.status == StepStatus::ok);
+    MESSAGE("folds " << branch.folds << ": up " << branch.fold_upward_Hz << " Hz, down " << branch.fold_downward_Hz << " Hz");
+    // The fold at the top of the impacting branch, and the corner where its unstable part
+    // meets the free response at the grazing of the bars; the restart above the top fold is
+    // time-marched (Newton from the fold's orbit does not reach the other branch).
+    REQUIRE(branch.folds == 2);
+    CHECK(branch.fallbacks <= 1);
+    CHECK(branch.fold_downward_Hz < branch.fold_upward_Hz);
+    // Stable up to the top fold, unstable back down to the grazing, stable below it.
+    int unstable = 0;
+    for (const FrequencyPoint& p : branch.curve) {
+        unstable += p.stable == 0;
+        if (p.frequency_Hz < branch.fold_downward_Hz - 0.5 || p.frequency_Hz > branch.fold_upward_Hz + 0.5) CHECK(p.stable == 1);
+    }
+    CHECK(unstable > 5);
+    CHECK(branch.zeta_downward != doctest::Approx(branch.zeta));
+    if (test::sanitized()) return;  // the stepped sines take 30x longer there
+    FrequencyResponseOptions sine;
+    sine.f_start_Hz = 70;
+    sine.f_stop_Hz = 130;
+    sine.num = 61;  // 1 Hz steps
+    sine.refine_levels = 0;
+    const FrequencyResponse up = frequency_response(s, sine);
+    sine.downward = true;
+    const FrequencyResponse down = frequency_response(s, sine);
+    REQUIRE(up.curve.size() == down.curve.size());
+    // The two sweeps part where the upward one is on the impacting branch and the downward one
+    // on the free response: between the folds, to a frequency step at either end (a step near a
+    // fold can shake the orbit off its shrinking basin a step early). Measured: they differ from
+    // 87 to 101 Hz, the folds at 86.46 and 102.29 Hz.
+    double low = INFINITY, high = -INFINITY;
+    for (std::size_t i = 0; i < up.curve.size(); ++i) {
+        const double f = up.curve[i].frequency_Hz;
+        REQUIRE(down.curve[i].frequency_Hz == f);
+        if (std::abs(up.curve[i].amplitude_m - down.curve[i].amplitude_m) > 0.1 * up.curve[i].amplitude_m) {
+            low = std::min(low, f);
+            high = std::max(high, f);
+        }
+    }
+    MESSAGE("the stepped sines differ from " << low << " to " << high << " Hz");
+    CHECK(low >= branch.fold_downward_Hz);
+    CHECK(low <= branch.fold_downward_Hz + 1.0);
+    CHECK(high <= branch.fold_upward_Hz);
+    CHECK(high >= branch.fold_upward_Hz - 2.0);
 }
 
 TEST_CASE("shooting, no force: the orbit is the rest state and zeta is not measurable") {

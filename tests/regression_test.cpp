@@ -99,7 +99,7 @@ const Case kCases[] = {
     {"avb_span", "avb_span.json", false},   {"fig6", "fig6.json", true},
     {"fig7", "fig7.json", true},            {"fig10", "fig10.json", true},
     {"fmod_sensitivity", "fmod_sensitivity.json", true}, {"multispan", "multispan.json", true, 2e-6},
-    {"tiny_points", "bench/tiny_points.json", true},
+    {"tiny_points", "bench/tiny_points.json", true}, {"hardening_fold", "hardening_fold.json", true},
 };
 
 // The shipped config cut to a few seconds: runs shortened, each axis to its ends, the stepped

@@ -30,9 +30,16 @@ constexpr double kTargetTurn_rad = 0.15, kMaxTurn_rad = 0.4;
 // points are found by root finding between them): aiming at 5 % cost 2x the periods for the
 // same zeta (docs/RESULTS.md).
 constexpr double kTargetChange = 0.2, kMaxChange = 0.5;
+// The continuation's first step after a (re)start and its smallest, in max_arclength_step.
+constexpr double kFirstStepFraction = 0.25, kMinStepFraction = 1e-3;
+// Halvings of the interval where a branch ends in a jump (a tenth of a grid step): to 1/160.
+constexpr int kJumpBisections = 4;
 // The peak's parabolic steps: the smallest span of their three points (grid steps), the most
 // a vertex may lie above the largest point (relative).
 constexpr double kPeakSpan = 0.02, kPeakLift = 0.01;
+
+// |b - a| relative to the larger (0 for two zeros: a branch at rest).
+double relative_change(double a, double b) { return a == b ? 0.0 : std::abs(b - a) / std::max(a, b); }
 
 struct BranchPoint {
     double s = 0;       // arclength
@@ -67,6 +74,14 @@ private:
 
     // The Jacobian, multipliers and tangent at a converged point (oriented along `previous`).
     bool linearise(BranchPoint& p, const PeriodResult& nominal, const Vec5& previous);
+    std::optional<BranchPoint> step(const BranchPoint& last, double& ds);
+    void trace_back(std::size_t restart, double jumped_from_Hz);
+    double locate_jump(const BranchPoint& end, double f_jump);
+    // The index of the first point of the segment that point i is in.
+    std::size_t segment_start(std::size_t i) const {
+        while (i > 0 && branch_[i - 1].segment == branch_[i].segment) --i;
+        return i;
+    }
     // Corrects the prediction onto the branch within the hyperplane normal to `tau` through it.
     std::optional<BranchPoint> correct(const Vec5& u_pred, const Vec5& tau, const Mat45& J0,
                                        const SupportMemory& mem, double reach);
@@ -96,6 +111,7 @@ private:
     std::vector<BranchPoint> branch_;
     std::int64_t steps_ = 0;
     int fallbacks_ = 0;
+    std::vector<double> jumps_up_Hz_;  // where a rising segment ended and its restart jumped
     StepStatus status_ = StepStatus::ok;
 };
 
@@ -334,9 +350,28 @@ Continuation::Measure Continuation::measure(bool upward) {
 
 // Folds: the tangent's frequency component changes sign between neighbours of one segment;
 // the fold frequency is the vertex of the parabola through the extreme point and its neighbours.
+// A segment that ends going down in frequency ended at a turn it could not pass (a corner such
+// as the grazing of an impacting branch, where the corrector finds no orbit on either side of
+// its hyperplane): the restart a tenth of a grid step above it is on the other branch, and the
+// turn is the downward fold, within that tenth.
 void Continuation::locate_folds(FrequencyResponse& fr) const {
+    // An upward sweep meets the lowest of the upward folds on its path first.
+    auto upward_fold = [&](double f) {
+        ++fr.folds;
+        fr.fold_upward_Hz = std::isnan(fr.fold_upward_Hz) ? f : std::min(fr.fold_upward_Hz, f);
+    };
+    for (double f : jumps_up_Hz_) upward_fold(f);
+    auto downward_fold = [&](double f) {
+        ++fr.folds;
+        fr.fold_downward_Hz = f;
+    };
     for (std::size_t i = 1; i + 1 < branch_.size(); ++i) {
         const BranchPoint &a = branch_[i - 1], &b = branch_[i], &c = branch_[i + 1];
+        if (a.segment == b.segment && b.segment != c.segment && b.point.method == "shooting" &&
+            a.point.method == "shooting" && b.point.frequency_Hz < a.point.frequency_Hz) {
+            downward_fold(b.point.frequency_Hz);
+            continue;
+        }
         if (a.segment != c.segment || b.point.method != "shooting") continue;
         const double fa = a.point.frequency_Hz, fb = b.point.frequency_Hz, fc = c.point.frequency_Hz;
         const bool maximum = fb > fa && fb >= fc, minimum = fb < fa && fb <= fc;
@@ -345,10 +380,101 @@ void Continuation::locate_folds(FrequencyResponse& fr) const {
         const double y[3] = {maximum ? fa : -fa, maximum ? fb : -fb, maximum ? fc : -fc};
         const auto [sv, fv] = parabola_vertex(s, y);
         const double f_fold = std::isnan(fv) ? fb : (maximum ? fv : -fv);
-        ++fr.folds;
-        if (maximum && std::isnan(fr.fold_upward_Hz)) fr.fold_upward_Hz = f_fold;
-        if (minimum) fr.fold_downward_Hz = f_fold;
+        if (minimum) {
+            downward_fold(f_fold);
+            continue;
+        }
+        upward_fold(f_fold);
     }
+}
+
+// One continuation step from `last` along its tangent: the next point, its secant as its
+// tangent, and ds adapted for the step after; none where the corrector fails at ds_min.
+std::optional<BranchPoint> Continuation::step(const BranchPoint& last, double& ds) {
+    const double ds_min = kMinStepFraction * o_.max_arclength_step;
+    std::optional<BranchPoint> next;
+    double angle = 0, change = 0;
+    while (ds >= ds_min) {
+        next = correct(last.u + ds * last.tangent, last.tangent, last.J, last.start.mem, 2 * ds);
+        // The step follows the curve: the secant turns by at most kMaxTurn a step.
+        if (next) {
+            angle = std::acos(std::clamp((next->u - last.u).normalized().dot(last.tangent), -1.0, 1.0));
+            change = relative_change(last.point.amplitude_m, next->point.amplitude_m);
+        }
+        if (next && ((angle <= kMaxTurn_rad && change <= kMaxChange) || ds < 2 * ds_min)) break;
+        next.reset();
+        ds *= 0.5;
+    }
+    if (!next) return next;
+    next->s = last.s + (next->u - last.u).norm();
+    next->segment = last.segment;
+    // The secant predicts the next point: unlike the null vector of the differenced Jacobian it
+    // carries none of the differences' error.
+    next->tangent = (next->u - last.u).normalized();
+    // Toward kTargetTurn and kTargetChange a step, by at most 1.5x; shorter when Newton needed
+    // many iterations.
+    ds *= std::clamp(std::min(kTargetTurn_rad / std::max(angle, 1e-12), kTargetChange / std::max(change, 1e-12)), 0.5, 1.5);
+    if (next->iterations >= 5) ds *= 0.7;
+    ds = std::clamp(ds, ds_min, o_.max_arclength_step);
+    return next;
+}
+
+Trajectory<Tube2Dof> trajectory_of(const OrbitStart& start) {
+    Trajectory<Tube2Dof> tr;
+    tr.ev.dxdt.setZero();  // settle_frequency re-evaluates the start
+    tr.x = start.x;
+    tr.mem = start.mem;
+    return tr;
+}
+
+// Where the branch through `end` ceases between its frequency and f_jump, at which Newton from
+// it found an orbit of another size: near a fold whose orbits Newton cannot resolve (the map's
+// noise there lies above its tolerance), as an upward stepped sine finds it, by time marching
+// from the last orbit that persists, halving the interval kJumpBisections times.
+double Continuation::locate_jump(const BranchPoint& end, double f_jump) {
+    double lo = end.point.frequency_Hz, hi = f_jump;
+    Trajectory<Tube2Dof> from = trajectory_of(end.start);
+    for (int k = 0; k < kJumpBisections; ++k) {
+        const double f = 0.5 * (lo + hi);
+        SettledFrequency settled = settle_frequency(base_, o_, f, from, map_at(f).start_time_s());
+        steps_ += settled.run.steps;
+        if (settled.run.status != StepStatus::ok) break;
+        if (relative_change(end.point.amplitude_m, settled.point.amplitude_m) <= kMaxChange) {
+            lo = f;
+            from = std::move(settled.end);
+        } else {
+            hi = f;
+        }
+    }
+    return 0.5 * (lo + hi);
+}
+
+// The branch a restart landed on, followed back down in frequency from it: the part an upward
+// continuation jumped over, which a downward sweep follows until it ends (at a fold, where it
+// turns back up toward the one the upward pass could not pass). Placed before `restart` in
+// branch order, in its segment, so that the branch reads continuously along its arclength.
+void Continuation::trace_back(std::size_t restart, double jumped_from_Hz) {
+    std::vector<BranchPoint> leg;
+    BranchPoint from = branch_[restart];
+    from.tangent = -from.tangent;
+    double ds = kFirstStepFraction * o_.max_arclength_step;
+    const double band = o_.f_stop_Hz - o_.f_start_Hz;
+    while (static_cast<int>(branch_.size() + leg.size()) < o_.max_branch_points) {
+        std::optional<BranchPoint> next = step(leg.empty() ? from : leg.back(), ds);
+        if (!next) break;
+        const double f = next->point.frequency_Hz;
+        leg.push_back(std::move(*next));
+        // Below the band by a band's width, or round the turn and above the frequency the
+        // upward pass jumped from: the rest of the branch is the upward pass's.
+        if (f < o_.f_start_Hz - band || f > jumped_from_Hz) break;
+    }
+    for (BranchPoint& p : leg) {
+        p.s = 2 * branch_[restart].s - p.s;  // arclength measured back from the restart
+        p.tangent = -p.tangent;
+    }
+    std::reverse(leg.begin(), leg.end());
+    branch_.insert(branch_.begin() + static_cast<std::ptrdiff_t>(restart), std::make_move_iterator(leg.begin()),
+                   std::make_move_iterator(leg.end()));
 }
 
 FrequencyResponse Continuation::run() {
@@ -359,56 +485,49 @@ FrequencyResponse Continuation::run() {
     bool on_branch = false;
     branch_.push_back(restart_at(o_.f_start_Hz, start_trajectory(start_sys, base_.initial, 0.0, base_.integration.initial_wall),
                                  0.0, on_branch));
-    double ds = 0.25 * o_.max_arclength_step;
-    const double ds_min = 1e-2 * o_.max_arclength_step;
+    double ds = kFirstStepFraction * o_.max_arclength_step;
     int segment = 0;
     // Until the branch leaves the band (upward, or downward by a band's width past a fold).
     const double band = o_.f_stop_Hz - o_.f_start_Hz;
     auto inside = [&](double f) { return f < o_.f_stop_Hz && f > o_.f_start_Hz - band; };
     while (status_ == StepStatus::ok && inside(branch_.back().point.frequency_Hz) &&
            static_cast<int>(branch_.size()) < o_.max_branch_points) {
-        const BranchPoint& last = branch_.back();
-        std::optional<BranchPoint> next;
-        double angle = 0, change = 0;
         if (on_branch)
-            while (ds >= ds_min) {
-                next = correct(last.u + ds * last.tangent, last.tangent, last.J, last.start.mem, 2 * ds);
-                // The step follows the curve: the secant turns by at most kMaxTurn a step.
-                if (next) {
-                    angle = std::acos(std::clamp((next->u - last.u).normalized().dot(last.tangent), -1.0, 1.0));
-                    const double a0 = last.point.amplitude_m, a1 = next->point.amplitude_m;
-                    change = a1 == a0 ? 0.0 : std::abs(a1 - a0) / std::max(a0, a1);  // 0/0 at rest
-                }
-                if (next && ((angle <= kMaxTurn_rad && change <= kMaxChange) || ds < 2 * ds_min)) break;
-                next.reset();
-                ds *= 0.5;
+            if (std::optional<BranchPoint> next = step(branch_.back(), ds)) {
+                branch_.push_back(std::move(*next));
+                continue;
             }
-        if (next) {
-            next->s = last.s + (next->u - last.u).norm();
-            next->segment = segment;
-            // The secant predicts the next point: unlike the null vector of the differenced
-            // Jacobian it carries none of the differences' error.
-            next->tangent = (next->u - last.u).normalized();
-            // Toward kTargetTurn and kTargetChange a step, by at most 1.5x; shorter when Newton
-            // needed many iterations.
-            ds *= std::clamp(std::min(kTargetTurn_rad / std::max(angle, 1e-12), kTargetChange / std::max(change, 1e-12)), 0.5, 1.5);
-            if (next->iterations >= 5) ds *= 0.7;
-            ds = std::clamp(ds, ds_min, o_.max_arclength_step);
-            branch_.push_back(std::move(*next));
-            continue;
-        }
         // The corrector failed at the smallest step (or the last point was time-marched): a
         // tenth of a grid step on, from the last state, time-marched if Newton fails there.
-        const double f = std::min(last.point.frequency_Hz + 0.1 * f_unit_, o_.f_stop_Hz);
-        Trajectory<Tube2Dof> from;
-        from.ev.dxdt.setZero();  // settle_frequency re-evaluates the start
-        from.x = last.start.x;
-        from.mem = last.start.mem;
+        // Falling, the branch is past a fold it turned at and has met a turn it cannot pass (a
+        // corner, such as the grazing of an impacting branch); above that fold only the other
+        // branch is left, so the restart is a tenth of a grid step above the fold, from the
+        // fold's orbit, and the other branch is traced back down from there to its own end.
+        const BranchPoint& last = branch_.back();
+        const std::size_t first = segment_start(branch_.size() - 1);
+        const bool falling = branch_.size() - 1 > first &&
+                             last.point.frequency_Hz < branch_[branch_.size() - 2].point.frequency_Hz;
+        const BranchPoint end = falling ? *std::max_element(branch_.begin() + static_cast<std::ptrdiff_t>(first), branch_.end(),
+                                                            [](const BranchPoint& a, const BranchPoint& b) {
+                                                                return a.point.frequency_Hz < b.point.frequency_Hz;
+                                                            })
+                                        : last;
+        const double f = std::min(end.point.frequency_Hz + 0.1 * f_unit_, o_.f_stop_Hz);
         ++segment;
-        BranchPoint p = restart_at(f, std::move(from), last.s + 1.0, on_branch);
+        BranchPoint p = restart_at(f, trajectory_of(end.start), last.s + 1.0, on_branch);
         p.segment = segment;
         branch_.push_back(std::move(p));
-        ds = 0.25 * o_.max_arclength_step;
+        ds = kFirstStepFraction * o_.max_arclength_step;
+        if (!on_branch) continue;
+        if (falling) {
+            trace_back(branch_.size() - 1, INFINITY);
+        } else if (branch_.size() - 2 > first &&
+                   relative_change(end.point.amplitude_m, branch_.back().point.amplitude_m) > kMaxChange) {
+            // Rising and landing on an orbit of another size: the branch turned back at a fold
+            // (or a corner) the corrector could not pass, and the upward sweep jumps there.
+            jumps_up_Hz_.push_back(locate_jump(end, f));
+            trace_back(branch_.size() - 1, end.point.frequency_Hz);
+        }
     }
     if (status_ == StepStatus::ok) {
         const Measure up = measure(true);

@@ -128,10 +128,15 @@ FrequencyResponse frequency_response(const RunSpec& base, const FrequencyRespons
     const Tube2Dof start_sys = make_tube_2dof(base);
     auto run_at = [&](double f) {
         if (done.count(f)) return true;
-        // Warm start from the nearest frequency below (the sweep goes upward), else the base start.
-        auto it = done.lower_bound(f);
-        Trajectory<Tube2Dof> from = it == done.begin() ? start_trajectory(start_sys, base.initial, 0.0, base.integration.initial_wall)
-                                                         : std::prev(it)->second.end;
+        // Warm start from the nearest frequency the sweep comes from (below it upward, above it
+        // downward), else the base start: where the response has two stable branches, the
+        // sweep stays on the one it is on until that ends, as a slow sweep on a shaker does.
+        Trajectory<Tube2Dof> from = start_trajectory(start_sys, base.initial, 0.0, base.integration.initial_wall);
+        if (o.downward) {
+            if (const auto it = done.upper_bound(f); it != done.end()) from = it->second.end;
+        } else if (const auto it = done.lower_bound(f); it != done.begin()) {
+            from = std::prev(it)->second.end;
+        }
         SettledFrequency s = settle_frequency(base, o, f, std::move(from));
         fr.steps += s.run.steps;
         fr.evaluations += s.evaluations;
@@ -144,7 +149,8 @@ FrequencyResponse frequency_response(const RunSpec& base, const FrequencyRespons
         fr.curve.clear();
         for (const auto& [f, s] : done) fr.curve.push_back(s.point);
     };
-    for (int i = 0; i < o.num; ++i) {
+    for (int k = 0; k < o.num; ++k) {
+        const int i = o.downward ? o.num - 1 - k : k;
         const double f = o.num == 1 ? o.f_start_Hz : o.f_start_Hz + (o.f_stop_Hz - o.f_start_Hz) * i / (o.num - 1);
         if (!run_at(f)) return fr;
     }
@@ -162,6 +168,7 @@ FrequencyResponse frequency_response(const RunSpec& base, const FrequencyRespons
                                    std::abs(b - fr.resonant_frequency_Hz) < numerics::kSameFrequency_Hz;
             if (near_peak || holds(fr.half_power_low_Hz) || holds(fr.half_power_high_Hz)) add.push_back(0.5 * (a + b));
         }
+        if (o.downward) std::reverse(add.begin(), add.end());
         for (double f : add)
             if (!run_at(f)) return fr;
         collect();

@@ -1,7 +1,8 @@
 // Frequency response of the 2-DOF tube (the paper's section 4.3.1, Fig. 6 and 7) and the
 // equivalent damping ratio from the half-power points, eq. (22), by one of two methods:
 // - stepped sine: each frequency run to a detected steady state, warm-started from the nearest
-//   frequency below it, on a grid refined at the peak and half-power points;
+//   frequency below it (an upward sweep) or above it (downward), on a grid refined at the peak
+//   and half-power points;
 // - shooting: the periodic orbits by Newton on the period map (periodic_orbit.hpp), followed in
 //   frequency by pseudo-arclength continuation (so folds are passed), with their Floquet
 //   stability, the peak and half-power points located on the branch by root finding.
@@ -24,6 +25,7 @@ struct FrequencyResponseOptions {
     double f_start_Hz = 75.0, f_stop_Hz = 95.0;
     int num = 21;                 // evenly spaced frequencies of the first pass
     int refine_levels = 3;        // bisections of the intervals at the peak and half-power points
+    bool downward = false;        // stepped sine: each frequency from the one above it
     int excitation_index = 0;     // the harmonic whose frequency is stepped
     int block_cycles = 5;         // amplitude measured over blocks of this many cycles
     // Steady: the last steady_blocks + 1 block amplitudes all lie within steady_rtol of one
