@@ -202,6 +202,9 @@ std::vector<double> read_numbers(ConfigNode& n, const std::string& key, const ch
     return v;
 }
 
+// The seed stream of an entry's shared part, far from the entries' own (one per force).
+constexpr std::size_t kSharedStream = std::size_t{1} << 32;
+
 // {"type": "random", "direction", "psd": {"frequency_Hz": [...], "N2_per_Hz": [...]}, "seed"}; on
 // the fe tube at a "node", or over "span_m": [x0, x1] with "correlation_length_m", the PSD then
 // per unit length ("N2_per_m2_per_Hz").
@@ -248,10 +251,19 @@ void read_random_force(ConfigNode& n, RunSpec& spec) {
     psd.finish();
     // Each entry its own stream of the seed: two entries with one seed are independent forces.
     const auto seed = static_cast<std::uint64_t>(n.integer("seed", 0, 0, std::numeric_limits<std::int64_t>::max()));
+    // "yz" forces correlated at every frequency (cross-spectrum yz_correlation S, coherence its
+    // square): each direction shares a part of weight |rho| with the other (RandomForceSpec).
+    if (direction != "yz" && n.has("yz_correlation"))
+        n.fail("yz_correlation", "no \"yz_correlation\" unless \"direction\" is \"yz\"");
+    const double rho = n.number("yz_correlation", "1", 0.0, closed(-1.0, 1.0));
     n.finish();
+    const std::size_t entry = spec.random_forces.size() + (spec.fe ? spec.fe->random_loads.size() : 0);
+    r.shared_weight = std::abs(rho);
+    r.shared_seed = derive_seed(seed, entry + kSharedStream);
     for (const int d : {0, 1}) {
         if (direction.find(d == 0 ? 'y' : 'z') == std::string::npos) continue;
         r.direction = d;
+        r.shared_sign = d == 1 && rho < 0 ? -1.0 : 1.0;
         r.seed = derive_seed(seed, spec.random_forces.size() + (spec.fe ? spec.fe->random_loads.size() : 0));
         if (!spec.fe) spec.random_forces.push_back(r);
         else if (!span) spec.fe->random_loads.push_back(point_load(r, node));

@@ -305,9 +305,9 @@ struct SweepPoints::Source {
         // Each point its own realisation of the random forces, from the config's seed and the
         // point's identity alone: the same whatever rank or thread runs it.
         const auto stream = static_cast<std::uint64_t>(p.id);
-        for (RandomForceSpec& r : p.spec.random_forces) r.seed = derive_seed(r.seed, stream);
+        for (RandomForceSpec& r : p.spec.random_forces) r = r.reseeded(stream);
         if (p.spec.fe)
-            for (RandomLoad& l : p.spec.fe->random_loads) l.force.seed = derive_seed(l.force.seed, stream);
+            for (RandomLoad& l : p.spec.fe->random_loads) l.force = l.force.reseeded(stream);
         return p;
     }
 };

@@ -5,9 +5,11 @@
 
 #include <unsupported/Eigen/FFT>
 
+#include <array>
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "hxtube/archard_wear.hpp"
@@ -244,6 +246,60 @@ TEST_CASE("random excitation config: errors at the offending key") {
     nlohmann::json big = random({{"frequency_Hz", {20.0, 5000.0}}, {"N2_per_Hz", {0.01, 0.01}}});
     big["integration"] = {{"duration_s", 1000.0}};
     CHECK(path(big) == "/integration/duration_s");
+}
+
+TEST_CASE("random force, y and z correlated: each has its PSD, and their correlation is yz_correlation at low and high frequencies alike") {
+    auto pair = [](double rho) {
+        nlohmann::json j{{"integration", {{"duration_s", 200.0}}},
+                         {"excitation", {{{"type", "random"}, {"direction", "yz"}, {"seed", 3},
+                                          {"psd", {{"frequency_Hz", {20.0, 200.0}}, {"N2_per_Hz", {0.01, 0.01}}}}}}}};
+        if (rho != 0) j["excitation"][0]["yz_correlation"] = rho;
+        const RunSpec spec = parse_run_config(j).spec;
+        REQUIRE(spec.random_forces.size() == 2);
+        return std::pair{RandomForce(spec.random_forces[0], 200.0), RandomForce(spec.random_forces[1], 200.0)};
+    };
+    // Correlation coefficients of the series and of their first differences (which weigh the
+    // band's top as the series weigh its bottom), and each variance against the PSD's 1.8 N^2.
+    auto stats = [](const RandomForce& a, const RandomForce& b) {
+        const std::vector<double>&x = a.samples(), &y = b.samples();
+        double xx = 0, yy = 0, xy = 0, dxx = 0, dyy = 0, dxy = 0;
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            xx += x[i] * x[i]; yy += y[i] * y[i]; xy += x[i] * y[i];
+            if (i == 0) continue;
+            const double dx = x[i] - x[i - 1], dy = y[i] - y[i - 1];
+            dxx += dx * dx; dyy += dy * dy; dxy += dx * dy;
+        }
+        const double n = static_cast<double>(x.size());
+        return std::array<double, 4>{xy / std::sqrt(xx * yy), dxy / std::sqrt(dxx * dyy), xx / n, yy / n};
+    };
+    // About 2 x 180 Hz x 200 s independent samples: a coefficient's standard error ~0.004.
+    for (double rho : {0.0, 0.6, -0.6, 1.0}) {
+        CAPTURE(rho);
+        const auto [y, z] = pair(rho);
+        const auto [r, r_diff, var_y, var_z] = stats(y, z);
+        CHECK(std::abs(r - rho) < 0.02);
+        CHECK(std::abs(r_diff - rho) < 0.02);
+        CHECK(var_y == doctest::Approx(1.8).epsilon(0.05));
+        CHECK(var_z == doctest::Approx(1.8).epsilon(0.05));
+    }
+    // Uncorrelated is the forces as before the option: the y force is its own realisation.
+    const auto [y0, z0] = pair(0.0);
+    const auto [y6, z6] = pair(0.6);
+    CHECK(y0.samples() != y6.samples());
+    const auto [y1, z1] = pair(1.0);
+    CHECK(y1.samples() == z1.samples());  // fully correlated: one force in both directions
+    // Only a "yz" entry takes one, within [-1, 1].
+    auto path = [](const nlohmann::json& j) {
+        try { parse_run_config(j); } catch (const ConfigError& e) { return e.path(); }
+        return std::string("(none)");
+    };
+    nlohmann::json bad{{"excitation", {{{"type", "random"}, {"direction", "z"}, {"yz_correlation", 0.5},
+                                        {"psd", {{"frequency_Hz", {20.0, 200.0}}, {"N2_per_Hz", {0.01, 0.01}}}}}}}};
+    CHECK(path(bad) == "/excitation/0/yz_correlation");
+    bad["excitation"][0]["direction"] = "yz";
+    CHECK(path(bad) == "(none)");
+    bad["excitation"][0]["yz_correlation"] = 1.5;
+    CHECK(path(bad) == "/excitation/0/yz_correlation");
 }
 
 TEST_CASE("span load: its nodal cross-spectra are S l_i l_j exp(-|x_i - x_j| / lambda), the limits those of a rigid and a point-wise load") {

@@ -36,11 +36,7 @@ FeTube::FeTube(const FeTubeSpec& spec, InertiaScheme scheme, SupportSkips skips,
             rows.col(static_cast<Eigen::Index>(i)) = node_rows(load.nodes[i]).row(1 + load.force.direction).transpose();
         random_gains_.push_back(rows * load.mix);
         std::vector<RandomForce> xi;
-        for (Eigen::Index j = 0; j < load.mix.cols(); ++j) {
-            RandomForceSpec f = load.force;
-            f.seed = derive_seed(load.force.seed, static_cast<std::uint64_t>(j));
-            xi.emplace_back(f, duration_s);
-        }
+        for (Eigen::Index j = 0; j < load.mix.cols(); ++j) xi.emplace_back(load.force.reseeded(static_cast<std::uint64_t>(j)), duration_s);
         random_processes_.push_back(std::move(xi));
     }
     scale_ = modal_scale();

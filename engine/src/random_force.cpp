@@ -82,19 +82,18 @@ std::int64_t RandomForce::sample_count(const ForcePsd& psd, double duration_s) {
     return n;
 }
 
-RandomForce::RandomForce(const RandomForceSpec& spec, double duration_s) : direction_(spec.direction) {
-    const std::int64_t n = sample_count(spec.psd, duration_s);
-    HXTUBE_INVARIANT(n <= numerics::kMaxRandomSamples, "the config bounds a random force's samples");
-    const double fs = sampling_rate(spec.psd);
-    dt_ = 1.0 / fs;
+namespace {
+
+// A realisation of the PSD from `seed`, n samples at fs.
+std::vector<double> realisation(const ForcePsd& psd, std::uint64_t seed, std::int64_t n, double fs) {
     const double df = fs / static_cast<double>(n);
     // x_j = sum over 0 < k < n/2 of sqrt(S(f_k) df) (A_k cos + B_k sin)(2 pi k j / n), with A, B
     // standard normal: variance sum S df; as an inverse FFT of the Hermitian spectrum.
     std::vector<std::complex<double>> spectrum(static_cast<std::size_t>(n));
-    Normals normal(spec.seed);
+    Normals normal(seed);
     for (std::int64_t k = 1; k < n / 2; ++k) {
         const auto [a, b] = normal.pair();
-        const double amp = 0.5 * std::sqrt(spec.psd(static_cast<double>(k) * df) * df);
+        const double amp = 0.5 * std::sqrt(psd(static_cast<double>(k) * df) * df);
         const std::complex<double> c(amp * a, -amp * b);
         spectrum[static_cast<std::size_t>(k)] = c;
         spectrum[static_cast<std::size_t>(n - k)] = std::conj(c);
@@ -102,8 +101,25 @@ RandomForce::RandomForce(const RandomForceSpec& spec, double duration_s) : direc
     std::vector<std::complex<double>> x(static_cast<std::size_t>(n));
     Eigen::FFT<double> fft;
     fft.inv(x, spectrum);  // scaled by 1/n
-    auto samples = std::make_shared<std::vector<double>>(static_cast<std::size_t>(n));
-    for (std::size_t j = 0; j < x.size(); ++j) (*samples)[j] = x[j].real() * static_cast<double>(n);
+    std::vector<double> out(static_cast<std::size_t>(n));
+    for (std::size_t j = 0; j < x.size(); ++j) out[j] = x[j].real() * static_cast<double>(n);
+    return out;
+}
+
+}  // namespace
+
+RandomForce::RandomForce(const RandomForceSpec& spec, double duration_s) : direction_(spec.direction) {
+    const std::int64_t n = sample_count(spec.psd, duration_s);
+    HXTUBE_INVARIANT(n <= numerics::kMaxRandomSamples, "the config bounds a random force's samples");
+    const double fs = sampling_rate(spec.psd);
+    dt_ = 1.0 / fs;
+    auto samples = std::make_shared<std::vector<double>>(realisation(spec.psd, spec.seed, n, fs));
+    if (spec.shared_weight > 0) {
+        // Interpolation is linear in the samples, so the mix holds between them too.
+        const std::vector<double> shared = realisation(spec.psd, spec.shared_seed, n, fs);
+        const double own = std::sqrt(1.0 - spec.shared_weight), common = spec.shared_sign * std::sqrt(spec.shared_weight);
+        for (std::size_t j = 0; j < shared.size(); ++j) (*samples)[j] = own * (*samples)[j] + common * shared[j];
+    }
     x_ = std::move(samples);
 }
 

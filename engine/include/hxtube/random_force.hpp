@@ -28,15 +28,29 @@ struct ForcePsd {
     double variance() const;
 };
 
+// A seed for stream `stream` of `seed` (a sweep point's identity, an entry's index) such that
+// neighbouring streams are unrelated: splitmix64 of the two mixed.
+std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t stream);
+
 struct RandomForceSpec {
     int direction = 1;  // 0: y, 1: z
     ForcePsd psd;
     std::uint64_t seed = 0;
-};
+    // A part shared with another force: F = sqrt(1 - w) X(seed) + sign sqrt(w) X(shared_seed),
+    // X independent realisations of the PSD. Two forces sharing one with weights w and signs
+    // s1, s2 have the PSD each and the correlation s1 s2 w at every frequency (coherence w^2).
+    double shared_weight = 0;
+    double shared_sign = 1;
+    std::uint64_t shared_seed = 0;
 
-// A seed for stream `stream` of `seed` (a sweep point's identity, an entry's index) such that
-// neighbouring streams are unrelated: splitmix64 of the two mixed.
-std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t stream);
+    // The same force's stream `stream` (a sweep point, a span's process): both seeds derived.
+    RandomForceSpec reseeded(std::uint64_t stream) const {
+        RandomForceSpec r = *this;
+        r.seed = derive_seed(seed, stream);
+        r.shared_seed = derive_seed(shared_seed, stream);
+        return r;
+    }
+};
 
 class RandomForce {
 public:
