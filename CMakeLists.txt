@@ -141,7 +141,13 @@ add_test(NAME slurm_script_test COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm_scr
 # libFuzzer target for the config parsers (needs clang): docs/STABILITY.md.
 option(HXTUBE_FUZZ "Build the libFuzzer config-parser target (clang only)" OFF)
 if(HXTUBE_FUZZ)
-  add_executable(config_fuzzer tests/fuzz/config_fuzzer.cpp io/config_reader.cpp io/config_declarations.cpp io/run_config.cpp ${ENGINE_SOURCES})
+  # The engine files the parsers reach (the link map of run_config's symbols): compiling the
+  # rest of the kernel, which the parsers never run, was a minute of the CI's fuzz step.
+  set(FUZZ_ENGINE_SOURCES beam_fe contact fe_tube impact_metrics random_force random_load scheme single_run
+      squeeze_film support support_geometry tube_6dof)
+  list(TRANSFORM FUZZ_ENGINE_SOURCES REPLACE "(.+)" "engine/src/\\1.cpp")
+  add_executable(config_fuzzer tests/fuzz/config_fuzzer.cpp io/config_reader.cpp io/config_declarations.cpp io/run_config.cpp
+                 ${FUZZ_ENGINE_SOURCES})
   target_include_directories(config_fuzzer PRIVATE engine/include io)
   target_link_libraries(config_fuzzer PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
   target_compile_options(config_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
