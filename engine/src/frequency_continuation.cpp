@@ -75,7 +75,7 @@ private:
     // The Jacobian, multipliers and tangent at a converged point (oriented along `previous`).
     bool linearise(BranchPoint& p, const PeriodResult& nominal, const Vec5& previous);
     std::optional<BranchPoint> step(const BranchPoint& last, double& ds);
-    void trace_back(std::size_t restart, double jumped_from_Hz);
+    void trace_back(std::size_t restart, double stop_above_Hz);
     double locate_jump(const BranchPoint& end, double f_jump);
     // The index of the first point of the segment that point i is in.
     std::size_t segment_start(std::size_t i) const {
@@ -296,8 +296,9 @@ Continuation::Measure Continuation::measure(bool upward) {
     // The peak: parabolic steps in frequency through the largest point and its neighbours, each
     // to a new orbit at the vertex, while the three span more than kPeakSpan grid steps: the
     // amplitudes scatter by up to ~1e-4 relative (Newton's tolerance over 1 - the multiplier,
-    // near 1 at a lightly damped resonance), which three closer points would turn into any vertex. A vertex above the largest point by more than
-    // kPeakLift is such an artefact, and the largest point is kept.
+    // near 1 at a lightly damped resonance), which three closer points would turn into any
+    // vertex. A vertex above the largest point by more than kPeakLift is such an artefact, and
+    // the largest point is kept.
     for (int it = 0; it < 6; ++it) {
         const std::size_t k = argmax(p);
         m.f_res = freq(p[k]);
@@ -352,8 +353,8 @@ Continuation::Measure Continuation::measure(bool upward) {
 // the fold frequency is the vertex of the parabola through the extreme point and its neighbours.
 // A segment that ends going down in frequency ended at a turn it could not pass (a corner such
 // as the grazing of an impacting branch, where the corrector finds no orbit on either side of
-// its hyperplane): the restart a tenth of a grid step above it is on the other branch, and the
-// turn is the downward fold, within that tenth.
+// its hyperplane): the turn is a downward fold there (run() restarts on the other branch). An
+// upward fold the corrector could not pass is where run() located the jump (jumps_up_Hz_).
 void Continuation::locate_folds(FrequencyResponse& fr) const {
     // An upward sweep meets the lowest of the upward folds on its path first.
     auto upward_fold = [&](double f) {
@@ -449,11 +450,12 @@ double Continuation::locate_jump(const BranchPoint& end, double f_jump) {
     return 0.5 * (lo + hi);
 }
 
-// The branch a restart landed on, followed back down in frequency from it: the part an upward
-// continuation jumped over, which a downward sweep follows until it ends (at a fold, where it
-// turns back up toward the one the upward pass could not pass). Placed before `restart` in
-// branch order, in its segment, so that the branch reads continuously along its arclength.
-void Continuation::trace_back(std::size_t restart, double jumped_from_Hz) {
+// The branch a restart landed on, followed back down in frequency from it: the part the
+// upward continuation jumped over, which a downward sweep follows until it ends (at a fold or
+// a corner), or until, round a fold, it is back above stop_above_Hz, the fold the forward pass
+// turned at or jumped from. Placed before `restart` in branch order, in its segment, so that
+// the branch reads continuously along its arclength.
+void Continuation::trace_back(std::size_t restart, double stop_above_Hz) {
     std::vector<BranchPoint> leg;
     BranchPoint from = branch_[restart];
     from.tangent = -from.tangent;
@@ -464,9 +466,9 @@ void Continuation::trace_back(std::size_t restart, double jumped_from_Hz) {
         if (!next) break;
         const double f = next->point.frequency_Hz;
         leg.push_back(std::move(*next));
-        // Below the band by a band's width, or round the turn and above the frequency the
-        // upward pass jumped from: the rest of the branch is the upward pass's.
-        if (f < o_.f_start_Hz - band || f > jumped_from_Hz) break;
+        // Below the band by a band's width, or round the turn and above the forward pass's fold:
+        // the rest of the branch is the forward pass's.
+        if (f < o_.f_start_Hz - band || f > stop_above_Hz) break;
     }
     for (BranchPoint& p : leg) {
         p.s = 2 * branch_[restart].s - p.s;  // arclength measured back from the restart
@@ -520,7 +522,7 @@ FrequencyResponse Continuation::run() {
         ds = kFirstStepFraction * o_.max_arclength_step;
         if (!on_branch) continue;
         if (falling) {
-            trace_back(branch_.size() - 1, INFINITY);
+            trace_back(branch_.size() - 1, end.point.frequency_Hz);
         } else if (branch_.size() - 2 > first &&
                    relative_change(end.point.amplitude_m, branch_.back().point.amplitude_m) > kMaxChange) {
             // Rising and landing on an orbit of another size: the branch turned back at a fold
