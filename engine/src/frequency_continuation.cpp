@@ -169,21 +169,20 @@ std::optional<BranchPoint> Continuation::correct(const Vec5& u_pred, const Vec5&
         const PeriodResult r = map_at(f_of(u))(start);
         steps_ += r.steps;
         if (r.status != StepStatus::ok) return std::nullopt;
-        const Eigen::Vector4d g = ((r.x_end - start.x).array() / scale_.array()).matrix();
-        const bool periodic = g.cwiseAbs().maxCoeff() <= o_.shooting.newton_tol;
-        if (periodic && memory_mismatch(start.mem, r.mem_before_end, scale_) <= o_.shooting.newton_tol) {
+        const PeriodIterate step = period_iterate(start, r, scale_, o_.shooting.newton_tol);
+        const Eigen::Vector4d& g = step.g;
+        if (step.next == PeriodIterate::Next::converged) {
             BranchPoint p = make_point(u, start, r, it);
             if (!linearise(p, r, tau)) return std::nullopt;
             p.point.cycles = static_cast<int>((steps_ - steps_before) / n_);
             return p;
         }
-        if (periodic) {
-            // Periodic in x but not yet in the memory: one more period on the memory it ended with.
+        if (step.next == PeriodIterate::Next::memory_only) {
             start.mem = r.mem_before_end;
             du_prev.setZero();
             continue;
         }
-        if (du_prev.squaredNorm() > 0) J += (g - g_prev - J * du_prev) * du_prev.transpose() / du_prev.squaredNorm();
+        if (du_prev.squaredNorm() > 0) broyden_update(J, g, g_prev, du_prev);
         Mat5 A;
         A.topRows<4>() = J;
         A.row(4) = tau.transpose();

@@ -108,6 +108,17 @@ double memory_mismatch(const SupportMemory& a, const SupportMemory& b, const Eig
                      std::abs(a.Xw_film_dot_before - b.Xw_film_dot_before) / v, std::abs(a.Xw_dot - b.Xw_dot) / v});
 }
 
+PeriodIterate period_iterate(const OrbitStart& start, const PeriodResult& period, const Eigen::Vector4d& scale, double tol) {
+    PeriodIterate it;
+    it.g = ((period.x_end - start.x).array() / scale.array()).matrix();
+    const double gmax = it.g.cwiseAbs().maxCoeff();
+    it.residual = std::max(gmax, memory_mismatch(start.mem, period.mem_before_end, scale));
+    it.next = it.residual <= tol ? PeriodIterate::Next::converged
+              : gmax <= tol      ? PeriodIterate::Next::memory_only
+                                 : PeriodIterate::Next::correct;
+    return it;
+}
+
 void floquet(PeriodicOrbit& orbit) {
     if (!orbit.monodromy.allFinite()) {
         orbit.multipliers.setConstant(NAN);
@@ -133,28 +144,26 @@ PeriodicOrbit find_periodic_orbit(const PeriodMap& map, OrbitStart guess, const 
         out.period = map(out.start);
         out.steps += out.period.steps;
         if (out.period.status != StepStatus::ok) return out;
-        const Eigen::Vector4d g = ((out.period.x_end - out.start.x).array() / scale).matrix();
-        const double gmax = g.cwiseAbs().maxCoeff();
-        out.residual = std::max(gmax, memory_mismatch(out.start.mem, out.period.mem_before_end, map.scale()));
-        if (out.residual <= o.newton_tol) {
+        const PeriodIterate step = period_iterate(out.start, out.period, map.scale(), o.newton_tol);
+        const Eigen::Vector4d& g = step.g;
+        out.residual = step.residual;
+        if (step.next == PeriodIterate::Next::converged) {
             out.converged = true;
             break;
         }
         if (out.iterations == o.max_newton) break;
-        if (gmax <= o.newton_tol) {
-            // Periodic in x but not yet in the memory: one more period on the memory it ended with.
+        if (step.next == PeriodIterate::Next::memory_only) {
             out.start.mem = out.period.mem_before_end;
             du_prev.setZero();
             continue;
         }
         if (!have_J || out.iterations % 4 == 0 || du_prev.squaredNorm() == 0) {
-            // Fresh differences at the start and every fourth iteration; Broyden's update
-            // (the secant condition J du = dg) between them.
+            // Fresh differences at the start and every fourth iteration, Broyden's between.
             J = monodromy(map, out.start, out.period, o, out.steps) - Eigen::Matrix4d::Identity();
             if (!J.allFinite()) return out;
             have_J = true;
         } else {
-            J += (g - g_prev - J * du_prev) * du_prev.transpose() / du_prev.squaredNorm();
+            broyden_update(J, g, g_prev, du_prev);
         }
         const Eigen::Vector4d du = -J.partialPivLu().solve(g);
         if (!du.allFinite()) return out;

@@ -90,6 +90,25 @@ struct PeriodicOrbit {
 // with the one it started from: a start on another orbit's memory is a kick at t = 0.
 double memory_mismatch(const SupportMemory& a, const SupportMemory& b, const Eigen::Vector4d& scale);
 
+// One Newton iterate of a period: x(T) - x(0) in scaled units, the residual (that, or the
+// memory's mismatch, whichever is larger) and what the iteration does next. The memory is
+// carried, not solved for: an iterate periodic in x but not in the memory runs one more period
+// on the memory it ended with.
+struct PeriodIterate {
+    enum class Next { converged, memory_only, correct };
+    Eigen::Vector4d g = Eigen::Vector4d::Zero();
+    double residual = 0;
+    Next next = Next::correct;
+};
+PeriodIterate period_iterate(const OrbitStart& start, const PeriodResult& period, const Eigen::Vector4d& scale, double tol);
+
+// Broyden's update of a Jacobian J of g after the step du changed g from g_prev to g: the
+// secant condition J du = g - g_prev, the least change of J that meets it.
+template <class Jacobian, class Step>
+void broyden_update(Jacobian& J, const Eigen::Vector4d& g, const Eigen::Vector4d& g_prev, const Step& du) {
+    J += (g - g_prev - J * du) * du.transpose() / du.squaredNorm();
+}
+
 // Floquet multipliers and the largest modulus of the orbit's monodromy matrix.
 void floquet(PeriodicOrbit& orbit);
 
