@@ -257,14 +257,15 @@ void read_random_force(ConfigNode& n, RunSpec& spec) {
         n.fail("yz_correlation", "no \"yz_correlation\" unless \"direction\" is \"yz\"");
     const double rho = n.number("yz_correlation", "1", 0.0, closed(-1.0, 1.0));
     n.finish();
-    const std::size_t entry = spec.random_forces.size() + (spec.fe ? spec.fe->random_loads.size() : 0);
+    // The forces read so far: this one's stream of the seed.
+    const auto forces = [&] { return spec.random_forces.size() + (spec.fe ? spec.fe->random_loads.size() : 0); };
     r.shared_weight = std::abs(rho);
-    r.shared_seed = derive_seed(seed, entry + kSharedStream);
+    r.shared_seed = derive_seed(seed, forces() + kSharedStream);
     for (const int d : {0, 1}) {
         if (direction.find(d == 0 ? 'y' : 'z') == std::string::npos) continue;
         r.direction = d;
         r.shared_sign = d == 1 && rho < 0 ? -1.0 : 1.0;
-        r.seed = derive_seed(seed, spec.random_forces.size() + (spec.fe ? spec.fe->random_loads.size() : 0));
+        r.seed = derive_seed(seed, forces());
         if (!spec.fe) spec.random_forces.push_back(r);
         else if (!span) spec.fe->random_loads.push_back(point_load(r, node));
         else {

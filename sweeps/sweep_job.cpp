@@ -56,7 +56,7 @@ SweepJob run_sweep_job(const SweepPlan& plan, const SweepOptions& opt, const Mpi
     SweepJob job;
     if (check_output(opt, plan) == Output::complete) {
         job.was_complete = true;
-        job.summary.total = static_cast<std::int64_t>(plan.points.size());
+        job.summary.total = opt.slice_size(static_cast<std::int64_t>(plan.points.size()));
         job.summary.done = std::stoll(read_root_attribute(opt.out, "points_done"));
         job.summary.failed = std::stoll(read_root_attribute(opt.out, "points_failed"));
         job.summary.is_root = mpi.rank() == 0;

@@ -180,7 +180,7 @@ SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiS
 
     SweepSummary sum;
     const auto all = static_cast<std::int64_t>(plan.points.size());
-    sum.total = all / opt.slice_count + (all % opt.slice_count > opt.slice_index ? 1 : 0);
+    sum.total = opt.slice_size(all);
     sum.ranks = mpi.size();
     sum.threads_per_rank = threads;
     for (const auto& [id, r] : done) sum.failed += !r.out.failure.empty();

@@ -20,6 +20,8 @@ struct SweepOptions {
     // task; `hxtube merge` joins the slices' files).
     std::int64_t slice_index = 0, slice_count = 1;
     bool in_slice(std::int64_t id) const { return id % slice_count == slice_index; }
+    // How many of a sweep's `all` points are in the slice.
+    std::int64_t slice_size(std::int64_t all) const { return all / slice_count + (all % slice_count > slice_index ? 1 : 0); }
     // What the journal is of: the sweep, and the slice of it.
     std::string journal_fingerprint(const SweepPlan& plan) const;
 };

@@ -77,6 +77,8 @@ private:
     std::optional<BranchPoint> step(const BranchPoint& last, double& ds);
     void trace_back(std::size_t restart, double stop_above_Hz);
     double locate_jump(const BranchPoint& end, double f_jump);
+    // How far down a branch is followed past a fold: a band's width below the band.
+    double lowest_Hz() const { return o_.f_start_Hz - (o_.f_stop_Hz - o_.f_start_Hz); }
     // The index of the first point of the segment that point i is in.
     std::size_t segment_start(std::size_t i) const {
         while (i > 0 && branch_[i - 1].segment == branch_[i].segment) --i;
@@ -459,7 +461,6 @@ void Continuation::trace_back(std::size_t restart, double stop_above_Hz) {
     BranchPoint from = branch_[restart];
     from.tangent = -from.tangent;
     double ds = kFirstStepFraction * o_.max_arclength_step;
-    const double band = o_.f_stop_Hz - o_.f_start_Hz;
     while (static_cast<int>(branch_.size() + leg.size()) < o_.max_branch_points) {
         std::optional<BranchPoint> next = step(leg.empty() ? from : leg.back(), ds);
         if (!next) break;
@@ -467,7 +468,7 @@ void Continuation::trace_back(std::size_t restart, double stop_above_Hz) {
         leg.push_back(std::move(*next));
         // Below the band by a band's width, or round the turn and above the forward pass's fold:
         // the rest of the branch is the forward pass's.
-        if (f < o_.f_start_Hz - band || f > stop_above_Hz) break;
+        if (f < lowest_Hz() || f > stop_above_Hz) break;
     }
     for (BranchPoint& p : leg) {
         p.s = 2 * branch_[restart].s - p.s;  // arclength measured back from the restart
@@ -488,9 +489,8 @@ FrequencyResponse Continuation::run() {
                                  0.0, on_branch));
     double ds = kFirstStepFraction * o_.max_arclength_step;
     int segment = 0;
-    // Until the branch leaves the band (upward, or downward by a band's width past a fold).
-    const double band = o_.f_stop_Hz - o_.f_start_Hz;
-    auto inside = [&](double f) { return f < o_.f_stop_Hz && f > o_.f_start_Hz - band; };
+    // Until the branch leaves the band (upward, or downward past lowest_Hz after a fold).
+    auto inside = [&](double f) { return f < o_.f_stop_Hz && f > lowest_Hz(); };
     while (status_ == StepStatus::ok && inside(branch_.back().point.frequency_Hz) &&
            static_cast<int>(branch_.size()) < o_.max_branch_points) {
         if (on_branch)
