@@ -2,6 +2,8 @@
 // tolerance, an error that follows the tolerance, and its keys in the config.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <cmath>
 #include <vector>
 
@@ -57,7 +59,7 @@ TEST_CASE("dopri5_events: the error follows the tolerance, whatever the largest 
     CHECK(err(2e-5, 1e-8) < err(2e-5, 1e-5) / 30);
     // And with the fixed-step scheme's limit: RK4 is first order here, and its runs at 125 and
     // 62.5 ns extrapolate to 276.6733 N.
-    CHECK(ref == doctest::Approx(276.6733).epsilon(3e-6));
+    CHECK(ref == test::approx(276.6733).epsilon(3e-6));
 }
 
 TEST_CASE("dopri5_events: peak forces converge monotonically as rtol falls to its floor") {

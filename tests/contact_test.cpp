@@ -1,6 +1,8 @@
 // Contact laws: Hunt-Crossley, the roughness blend, impact-angle friction, stick-slip.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <initializer_list>
 
 #include "hxtube/contact.hpp"
@@ -9,9 +11,9 @@ using namespace hxtube;
 
 TEST_CASE("roughness blend p: 0 and 1 at the zone edges with zero slope, monotone between") {
     const double hs = 3.5e-6, hr = 3e-6;
-    CHECK(roughness_blend(hs + hr, hs, hr) == doctest::Approx(0.0).epsilon(1e-15));
-    CHECK(roughness_blend(hs, hs, hr) == doctest::Approx(1.0).epsilon(1e-15));
-    CHECK(roughness_blend(hs + 0.5 * hr, hs, hr) == doctest::Approx(0.5));
+    CHECK(std::abs(roughness_blend(hs + hr, hs, hr)) <= 1e-15);
+    CHECK(roughness_blend(hs, hs, hr) == test::approx(1.0).epsilon(1e-15));
+    CHECK(roughness_blend(hs + 0.5 * hr, hs, hr) == test::approx(0.5));
     const double d = 1e-6 * hr;
     CHECK(std::abs(roughness_blend(hs + hr - d, hs, hr) - roughness_blend(hs + hr, hs, hr)) / d < 1e-3 / hr);
     CHECK(std::abs(roughness_blend(hs + d, hs, hr) - roughness_blend(hs, hs, hr)) / d < 1e-3 / hr);
@@ -28,9 +30,9 @@ TEST_CASE("roughness blend p: 0 and 1 at the zone edges with zero slope, monoton
 TEST_CASE("impact-angle friction, eq. (4)") {
     FrictionParams p;
     CHECK(impact_angle_friction(p, 1.0, 0.0) == 0.0);  // normal impact
-    CHECK(impact_angle_friction(p, 1.0, std::tan(20.0 * 3.141592653589793 / 180)) == doctest::Approx(0.2));
-    CHECK(impact_angle_friction(p, 1.0, 5.0) == doctest::Approx(0.4));
-    CHECK(impact_angle_friction(p, -0.1, 0.0) == doctest::Approx(0.4));  // grazing onset
+    CHECK(impact_angle_friction(p, 1.0, std::tan(20.0 * 3.141592653589793 / 180)) == test::approx(0.2));
+    CHECK(impact_angle_friction(p, 1.0, 5.0) == test::approx(0.4));
+    CHECK(impact_angle_friction(p, -0.1, 0.0) == test::approx(0.4));  // grazing onset
 }
 
 TEST_CASE("stick-slip friction switches on the static limit and the velocity band") {
@@ -53,16 +55,16 @@ TEST_CASE("stick-slip friction switches on the static limit and the velocity ban
     SUBCASE("with axial slip the kinetic force opposes the 2-D slip velocity, magnitude mu |Fn|") {
         const FrictionForce f = stick_slip_friction(p, mu, Fn, {0.03, -0.04}, {0.0, 0.0});
         CHECK_FALSE(f.stick);
-        CHECK(f.F.norm() == doctest::Approx(40.0));
-        CHECK(f.F[0] == doctest::Approx(-24.0));
-        CHECK(f.F[1] == doctest::Approx(32.0));
+        CHECK(f.F.norm() == test::approx(40.0));
+        CHECK(f.F[0] == test::approx(-24.0));
+        CHECK(f.F[1] == test::approx(32.0));
     }
     SUBCASE("sticking is decided on the 2-D holding force, not per component") {
         // Each component (30 N) is within mu |Fn| = 40 N, their resultant (42.4 N) is not.
         const FrictionForce f = stick_slip_friction(p, mu, Fn, {1e-6, 1e-6}, {30.0, 30.0});
         CHECK_FALSE(f.stick);
-        CHECK(f.F.norm() == doctest::Approx(40.0));
-        CHECK(f.F[0] == doctest::Approx(f.F[1]));
+        CHECK(f.F.norm() == test::approx(40.0));
+        CHECK(f.F[0] == test::approx(f.F[1]));
     }
 }
 
@@ -74,5 +76,5 @@ TEST_CASE("Hunt-Crossley: the damping term dissipates for either sign of Xw") {
             const double damping = hunt_crossley(K, beta, Xw, v) + K * Xw;
             CHECK(damping * v <= 0.0);
         }
-    CHECK(hunt_crossley(K, beta, 1e-6, 0.0) == doctest::Approx(-16.0));
+    CHECK(hunt_crossley(K, beta, 1e-6, 0.0) == test::approx(-16.0));
 }

@@ -2,6 +2,8 @@
 // superposition against direct integration, Case 3.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <string>
@@ -64,8 +66,8 @@ TEST_CASE("slender tube, 20 elements: first 3 bending frequencies within 0.5 % o
     const std::vector<double> fss = y_plane_Hz(ss, 3), fcc = y_plane_Hz(cc, 3);
     const double beta_cc[3] = {4.730041, 7.853205, 10.995608};
     for (int n = 0; n < 3; ++n) {
-        CHECK(fss[static_cast<std::size_t>(n)] == doctest::Approx(c * std::pow((n + 1) * pi, 2)).epsilon(0.005));
-        CHECK(fcc[static_cast<std::size_t>(n)] == doctest::Approx(c * beta_cc[n] * beta_cc[n]).epsilon(0.005));
+        CHECK(fss[static_cast<std::size_t>(n)] == test::approx(c * std::pow((n + 1) * pi, 2)).epsilon(0.005));
+        CHECK(fcc[static_cast<std::size_t>(n)] == test::approx(c * beta_cc[n] * beta_cc[n]).epsilon(0.005));
     }
 }
 
@@ -84,7 +86,7 @@ TEST_CASE("stubby tube: Timoshenko elements within 1 % of the Timoshenko closed 
         const double w2 = (-b - std::sqrt(b * b - 4 * a * c)) / (2 * a);
         const double eb = k * k * std::sqrt(EI / mA);
         CHECK(std::sqrt(w2) < 0.95 * eb);  // shear and rotary inertia matter here: 1 % tells them apart
-        CHECK(f[static_cast<std::size_t>(n - 1)] == doctest::Approx(std::sqrt(w2) / (2 * pi)).epsilon(0.01));
+        CHECK(f[static_cast<std::size_t>(n - 1)] == test::approx(std::sqrt(w2) / (2 * pi)).epsilon(0.01));
     }
 }
 
@@ -145,7 +147,7 @@ TEST_CASE("modal superposition with all modes equals direct integration of the f
         x += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
     }
     CHECK(std::abs(x[odof]) > 1e-7);
-    CHECK(y_modal == doctest::Approx(x[odof]).epsilon(1e-8));
+    CHECK(y_modal == test::approx(x[odof]).epsilon(1e-8));
 }
 
 TEST_CASE("Case 3 (configs/case3.json): three significant contacts at the support node") {
@@ -243,7 +245,7 @@ TEST_CASE("fe tube: friction on every DOF of the support node dissipates exactly
     });
     REQUIRE(sliding_time > 1e-4);
     CHECK(friction_work > 0.05 * E_start);
-    CHECK(E_start - E_end == doctest::Approx(friction_work).epsilon(0.02));
+    CHECK(E_start - E_end == test::approx(friction_work).epsilon(0.02));
 }
 
 TEST_CASE("node histories: a support node's recorded y and z are the support's, flat bars and all") {
@@ -281,7 +283,7 @@ TEST_CASE("sparse shift-invert Lanczos gives the dense solver's lowest modes, ea
         const double w2 = sparse.omega_rad_per_s[j] * sparse.omega_rad_per_s[j];
         const double scale = (a.K.norm() + w2 * a.M.norm()) * phi.col(j).norm();
         CHECK((a.K * phi.col(j) - w2 * (a.M * phi.col(j))).norm() < 1e-12 * scale);
-        CHECK(sparse.omega_rad_per_s[j] == doctest::Approx(dense.omega_rad_per_s[j]).epsilon(1e-6));
+        CHECK(sparse.omega_rad_per_s[j] == test::approx(dense.omega_rad_per_s[j]).epsilon(1e-6));
     }
     const Eigen::MatrixXd I = phi.transpose() * a.M * phi, W = phi.transpose() * a.K * phi;
     CHECK((I - Eigen::MatrixXd::Identity(count, count)).cwiseAbs().maxCoeff() < 1e-9);

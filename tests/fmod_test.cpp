@@ -1,6 +1,8 @@
 // The F_mod refit: the model ratio's limit, the least-squares fit, fit-fmod end to end.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -47,7 +49,7 @@ TEST_CASE("the short/finite ratio tends to 1 as L/D -> 0, as 1 + O((L/D)^2)") {
 }
 
 TEST_CASE("the ratio at L/D = 1 is the paper's 1.45 within 2 %") {
-    CHECK(model_ratio(diametral(1.0), {}).mean == doctest::Approx(1.45).epsilon(0.02));
+    CHECK(model_ratio(diametral(1.0), {}).mean == test::approx(1.45).epsilon(0.02));
 }
 
 TEST_CASE("the model ratio is a time mean: the adaptive scheme's uneven steps give the fixed-step value") {
@@ -61,8 +63,8 @@ TEST_CASE("the model ratio is a time mean: the adaptive scheme's uneven steps gi
     const ModelRatio fixed = model_ratio(f, {}), adaptive = model_ratio(a, {});
     REQUIRE(adaptive.status == StepStatus::ok);
     CHECK(adaptive.steps < fixed.steps);
-    CHECK(adaptive.mean == doctest::Approx(fixed.mean).epsilon(1e-3));
-    CHECK(adaptive.force_weighted == doctest::Approx(fixed.force_weighted).epsilon(1e-3));
+    CHECK(adaptive.mean == test::approx(fixed.mean).epsilon(1e-3));
+    CHECK(adaptive.force_weighted == test::approx(fixed.force_weighted).epsilon(1e-3));
 }
 
 TEST_CASE("the quadratic fit recovers known coefficients") {
@@ -75,9 +77,9 @@ TEST_CASE("the quadratic fit recovers known coefficients") {
         yn.push_back(y.back() + noise(rng));
     }
     const QuadraticFit exact = fit_quadratic(x, y, true);
-    CHECK(exact.b == doctest::Approx(0.05).epsilon(1e-10));
-    CHECK(exact.c == doctest::Approx(0.4).epsilon(1e-10));
-    CHECK(exact.r2 == doctest::Approx(1.0));
+    CHECK(exact.b == test::approx(0.05).epsilon(1e-10));
+    CHECK(exact.c == test::approx(0.4).epsilon(1e-10));
+    CHECK(exact.r2 == test::approx(1.0));
     const QuadraticFit noisy = fit_quadratic(x, yn, true);
     CHECK(std::abs(noisy.b - 0.05) < 4 * noisy.se_b);
     CHECK(std::abs(noisy.c - 0.4) < 4 * noisy.se_c);
@@ -103,15 +105,15 @@ TEST_CASE("fit-fmod end to end: a fragment that run and sweep accept; bad files 
     REQUIRE(sh(bin + " fit-fmod " + out + " --json --write-config " + frag + " > " + js) == 0);
     std::ifstream in(js);
     const nlohmann::json fit = nlohmann::json::parse(in);
-    CHECK(1 + fit["b"].get<double>() + fit["c"].get<double>() == doctest::Approx(1.45).epsilon(0.03));
-    CHECK(fit["free_intercept"]["a"].get<double>() == doctest::Approx(1.0).epsilon(0.05));
+    CHECK(1 + fit["b"].get<double>() + fit["c"].get<double>() == test::approx(1.45).epsilon(0.03));
+    CHECK(fit["free_intercept"]["a"].get<double>() == test::approx(1.0).epsilon(0.05));
     CHECK(fit.contains("se_b"));
     // The fragment switches the run to the modified short model with these coefficients.
     nlohmann::json doc = nlohmann::json::object();
     merge_fragment(doc, frag);
     const RunConfig rc = parse_run_config(doc);
     CHECK(rc.spec.film.model == FilmModel::short_length_modified);
-    CHECK(rc.spec.film.fmod.c == doctest::Approx(fit["c"].get<double>()));
+    CHECK(rc.spec.film.fmod.c == test::approx(fit["c"].get<double>()));
     CHECK(sh(bin + " run " + test::source_path("configs/case1.json") + " --merge " + frag + " -o " +
              fmod_scratch("merged.h5").string() + " --json > /dev/null") == 0);
     // Bad inputs: a sweep without the ratio or L/D, and L/D not swept.

@@ -2,6 +2,8 @@
 // case with a closed form: the tube clear of a dry support is a linear oscillator.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <cmath>
 #include <iomanip>
 
@@ -38,11 +40,11 @@ TEST_CASE("stepped sine of a linear oscillator: the half-power damping ratio is 
         // interpolated between frequencies 0.23 Hz apart at the crossings. Measured: 0.02004
         // (RK4), 0.02001 (adaptive); the peak within 2.4e-4 of f_n sqrt(1 - 2 zeta^2) (the
         // adaptive scheme's amplitudes are sampled at its steps of up to 100 us).
-        CHECK(fr.zeta == doctest::Approx(zeta).epsilon(5e-3));
-        CHECK(fr.resonant_frequency_Hz == doctest::Approx(f_peak).epsilon(5e-4));
+        CHECK(fr.zeta == test::approx(zeta).epsilon(5e-3));
+        CHECK(fr.resonant_frequency_Hz == test::approx(f_peak).epsilon(5e-4));
         // Peak amplitude F / (2 zeta k sqrt(1 - zeta^2)).
         CHECK(fr.peak_amplitude_m ==
-              doctest::Approx(0.1 / (2 * zeta * s.tube.stiffness_N_per_m * std::sqrt(1 - zeta * zeta))).epsilon(2e-3));
+              test::approx(0.1 / (2 * zeta * s.tube.stiffness_N_per_m * std::sqrt(1 - zeta * zeta))).epsilon(2e-3));
     }
 }
 
@@ -98,7 +100,7 @@ TEST_CASE("steady state on a beating response: chance agreement of two blocks is
             << " after " << chance.cycles);
     REQUIRE(settled.steady);
     CHECK(by_default.steady);
-    CHECK(by_default.amplitude_m == doctest::Approx(settled.amplitude_m).epsilon(2e-3));
+    CHECK(by_default.amplitude_m == test::approx(settled.amplitude_m).epsilon(2e-3));
     // The single pair is fooled here: this is the case the longer window is for.
     CHECK(std::abs(chance.amplitude_m / settled.amplitude_m - 1) > 5e-3);
 }
@@ -131,5 +133,5 @@ TEST_CASE("an orbit through the centre: the fixed-step and adaptive schemes conv
     MESSAGE(std::setprecision(10) << "RK4 1 us " << rk_1 << ", 0.5 us " << rk_2 << ", limit " << rk_limit << "; dopri5 " << dp);
     // Measured: dopri5 1.5e-7 below RK4's limit (RK4 at 1 and 0.5 us 3e-8 apart); 3e-5 below
     // with the memory reset to an undeformed wall, 1.7e-4 with the near wall's carried over.
-    CHECK(dp == doctest::Approx(rk_limit).epsilon(1e-6));
+    CHECK(dp == test::approx(rk_limit).epsilon(1e-6));
 }

@@ -2,6 +2,8 @@
 // uneven steps (the adaptive scheme's), and never reach across a change of force law.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -74,8 +76,8 @@ TEST_CASE("sampled signal: no parabola across a change of force law") {
         t_prev = t;
         first = false;
     }
-    CHECK(s.max() == doctest::Approx(1.0).epsilon(1e-15));
-    CHECK(s.integral() == doctest::Approx(exact).epsilon(1e-12));
+    CHECK(s.max() == test::approx(1.0).epsilon(1e-15));
+    CHECK(s.integral() == test::approx(exact).epsilon(1e-12));
 }
 
 TEST_CASE("impact metrics: no parabola across a zone change, where the paper's frozen film jumps") {

@@ -3,6 +3,8 @@
 // config checks.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -69,7 +71,7 @@ TEST_CASE("shooting, linear oscillator: the orbit is periodic to the tolerance, 
         CHECK(g.cwiseAbs().maxCoeff() <= o.newton_tol);
         // The amplitude is the forced response's, F / |k - m w^2 + i c w| (RK4 at w dt = 0.005).
         const double w = 2 * std::numbers::pi * f, k = s.tube.stiffness_N_per_m, m = s.tube.mass_kg, c = s.tube.damping_N_s_per_m;
-        CHECK(orbit.period.amplitude_m == doctest::Approx(0.1 / std::abs(std::complex<double>(k - m * w * w, c * w))).epsilon(1e-4));
+        CHECK(orbit.period.amplitude_m == test::approx(0.1 / std::abs(std::complex<double>(k - m * w * w, c * w))).epsilon(1e-4));
         // y and z are one oscillator each: each multiplier of the pair twice.
         const double wn = natural_frequency_rad(s), T = 1 / f;
         const std::complex<double> expected = std::exp(std::complex<double>(-kZeta, std::sqrt(1 - kZeta * kZeta)) * wn * T);
@@ -81,7 +83,7 @@ TEST_CASE("shooting, linear oscillator: the orbit is periodic to the tolerance, 
             matched += d < 1e-3;
         }
         CHECK(matched == 4);
-        CHECK(orbit.max_multiplier == doctest::Approx(std::exp(-kZeta * wn * T)).epsilon(1e-3));
+        CHECK(orbit.max_multiplier == test::approx(std::exp(-kZeta * wn * T)).epsilon(1e-3));
         CHECK(is_stable(orbit.max_multiplier));
     }
 }
@@ -98,13 +100,13 @@ TEST_CASE("shooting, linear oscillator: the continued branch gives the half-powe
     const double root = 2 * kZeta * std::sqrt(1 - kZeta * kZeta);
     const double f1 = fn * std::sqrt(1 - 2 * kZeta * kZeta - root), f2 = fn * std::sqrt(1 - 2 * kZeta * kZeta + root);
     const double fr_exact = fn * std::sqrt(1 - 2 * kZeta * kZeta);
-    CHECK(fr.resonant_frequency_Hz == doctest::Approx(fr_exact).epsilon(1e-3));
-    CHECK(fr.half_power_low_Hz == doctest::Approx(f1).epsilon(2e-4));
-    CHECK(fr.half_power_high_Hz == doctest::Approx(f2).epsilon(2e-4));
-    CHECK(fr.zeta == doctest::Approx((f2 - f1) / (2 * fr_exact)).epsilon(5e-3));
+    CHECK(fr.resonant_frequency_Hz == test::approx(fr_exact).epsilon(1e-3));
+    CHECK(fr.half_power_low_Hz == test::approx(f1).epsilon(2e-4));
+    CHECK(fr.half_power_high_Hz == test::approx(f2).epsilon(2e-4));
+    CHECK(fr.zeta == test::approx((f2 - f1) / (2 * fr_exact)).epsilon(5e-3));
     // A linear oscillator's branch has no fold, and its downward sweep is its upward one.
     CHECK(fr.folds == 0);
-    CHECK(fr.zeta_downward == doctest::Approx(fr.zeta));
+    CHECK(fr.zeta_downward == test::approx(fr.zeta));
     CHECK(fr.fallbacks == 0);
     CHECK(std::isnan(fr.period_doubling_Hz));
     // Ordered along the branch, rising in frequency, each orbit stable with |mu| = exp(-zeta w_n / f).
@@ -113,7 +115,7 @@ TEST_CASE("shooting, linear oscillator: the continued branch gives the half-powe
         CAPTURE(p.frequency_Hz);
         CHECK(p.method == "shooting");
         CHECK(p.stable == 1);
-        CHECK(p.max_multiplier == doctest::Approx(std::exp(-kZeta * 2 * std::numbers::pi * fn / p.frequency_Hz)).epsilon(1e-3));
+        CHECK(p.max_multiplier == test::approx(std::exp(-kZeta * 2 * std::numbers::pi * fn / p.frequency_Hz)).epsilon(1e-3));
         if (i > 0) CHECK(p.frequency_Hz > fr.curve[i - 1].frequency_Hz);
     }
     CHECK(fr.curve.front().frequency_Hz == o.f_start_Hz);
@@ -205,7 +207,7 @@ TEST_CASE("shooting, a hardening impact oscillator: upward and downward stepped 
         if (p.frequency_Hz < branch.fold_downward_Hz - 0.5 || p.frequency_Hz > branch.fold_upward_Hz + 0.5) CHECK(p.stable == 1);
     }
     CHECK(unstable > 5);
-    CHECK(branch.zeta_downward != doctest::Approx(branch.zeta));
+    CHECK(branch.zeta_downward != test::approx(branch.zeta));
     // The system is symmetric, so the branch was followed on the half-period map; the whole
     // period's gives the same folds and damping ratios (the same orbits, within Newton's
     // tolerance), and no symmetry breaking (impacts on both bars alike).
@@ -215,10 +217,10 @@ TEST_CASE("shooting, a hardening impact oscillator: upward and downward stepped 
     whole_period.shooting.half_period_symmetry = false;
     const FrequencyResponse whole = frequency_response(s, whole_period);
     REQUIRE(whole.folds == 2);
-    CHECK(whole.fold_upward_Hz == doctest::Approx(branch.fold_upward_Hz).epsilon(1e-4));
-    CHECK(whole.fold_downward_Hz == doctest::Approx(branch.fold_downward_Hz).epsilon(1e-4));
-    CHECK(whole.zeta == doctest::Approx(branch.zeta).epsilon(1e-3));
-    CHECK(whole.zeta_downward == doctest::Approx(branch.zeta_downward).epsilon(1e-3));
+    CHECK(whole.fold_upward_Hz == test::approx(branch.fold_upward_Hz).epsilon(1e-4));
+    CHECK(whole.fold_downward_Hz == test::approx(branch.fold_downward_Hz).epsilon(1e-4));
+    CHECK(whole.zeta == test::approx(branch.zeta).epsilon(1e-3));
+    CHECK(whole.zeta_downward == test::approx(branch.zeta_downward).epsilon(1e-3));
     if (test::sanitized()) return;  // the stepped sines take 30x longer there
     FrequencyResponseOptions sine;
     sine.f_start_Hz = 70;
@@ -326,8 +328,8 @@ TEST_CASE("shooting, symmetry breaking: stiff bars hit hard hold the tube on one
     PeriodicOrbit on_half_map = symmetric;
     on_half_map.jacobian = map_jacobian(half, symmetric.start, half(symmetric.start), fine, steps);
     floquet(on_half_map, 2);
-    CHECK(on_whole_map.max_multiplier == doctest::Approx(on_half_map.max_multiplier).epsilon(1e-3));
-    CHECK(on_half_map.max_multiplier == doctest::Approx(symmetric.max_multiplier).epsilon(0.05));
+    CHECK(on_whole_map.max_multiplier == test::approx(on_half_map.max_multiplier).epsilon(1e-3));
+    CHECK(on_half_map.max_multiplier == test::approx(symmetric.max_multiplier).epsilon(0.05));
     bool real_above_one = false;
     for (const auto& mu : on_whole_map.multipliers) real_above_one |= mu.real() > 1.01 && mu.imag() == 0;
     CHECK(real_above_one);

@@ -3,6 +3,8 @@
 // many seeds, and Archard's wear follows from the work rate.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <unsupported/Eigen/FFT>
 
 #include <array>
@@ -63,13 +65,13 @@ RandomResponseOptions linear_options(double duration_s) {
 
 TEST_CASE("force PSD table: log-log between points, zero outside, its integral exact") {
     ForcePsd p{{10.0, 100.0, 1000.0}, {1.0, 0.01, 0.01}};  // f^-2, then flat
-    CHECK(p(10.0) == doctest::Approx(1.0));
-    CHECK(p(20.0) == doctest::Approx(0.25));
-    CHECK(p(500.0) == doctest::Approx(0.01));
+    CHECK(p(10.0) == test::approx(1.0));
+    CHECK(p(20.0) == test::approx(0.25));
+    CHECK(p(500.0) == test::approx(0.01));
     CHECK(p(9.99) == 0.0);
     CHECK(p(1000.01) == 0.0);
     // integral of 100 / f^2 from 10 to 100 is 9, and 0.01 x 900 = 9.
-    CHECK(p.variance() == doctest::Approx(18.0).epsilon(1e-12));
+    CHECK(p.variance() == test::approx(18.0).epsilon(1e-12));
 }
 
 TEST_CASE("random force: the synthesised PSD (Welch) is the target's within its statistical error") {
@@ -79,7 +81,7 @@ TEST_CASE("random force: the synthesised PSD (Welch) is the target's within its 
     const RandomForce f(spec, 200.0);
     REQUIRE(f.period_s() >= 200.0);
     // The interpolant: the samples at the sample times, and continuous between.
-    CHECK(f(3 * f.sample_interval_s()) == doctest::Approx(f.samples()[3]).epsilon(1e-12));
+    CHECK(f(3 * f.sample_interval_s()) == test::approx(f.samples()[3]).epsilon(1e-12));
     // Welch on the samples (the interpolant between them changes the spectrum by its 0.9997
     // gain only): Hann-windowed segments of 4096 samples, 50 % overlap.
     const std::vector<double>& x = f.samples();
@@ -110,7 +112,7 @@ TEST_CASE("random force: the synthesised PSD (Welch) is the target's within its 
             target += spec.psd(static_cast<double>(k) * df);
         }
         CAPTURE(lo);
-        CHECK(measured / target == doctest::Approx(1.0).epsilon(0.05));
+        CHECK(measured / target == test::approx(1.0).epsilon(0.05));
     }
     // Outside the band nothing but the window's leakage.
     double outside = 0;
@@ -119,7 +121,7 @@ TEST_CASE("random force: the synthesised PSD (Welch) is the target's within its 
     // The variance is the PSD's integral.
     double var = 0;
     for (double v : x) var += v * v;
-    CHECK(var / static_cast<double>(x.size()) == doctest::Approx(spec.psd.variance()).epsilon(0.03));
+    CHECK(var / static_cast<double>(x.size()) == test::approx(spec.psd.variance()).epsilon(0.03));
 }
 
 TEST_CASE("random force: reproducible from its seed, and each seed its own realisation") {
@@ -148,7 +150,7 @@ TEST_CASE("random response, linear tube: the RMS displacement is sqrt(integral S
     CHECK(z.ci95 < 0.05 * exact);
     CHECK(r.stats.rms_displacement_y_m.mean == 0.0);  // no force in y
     CHECK(r.stats.impact_rate_per_s.mean == 0.0);
-    CHECK(r.simulated_s == doctest::Approx(100.0));
+    CHECK(r.simulated_s == test::approx(100.0));
     CHECK(!r.converged);  // a 0.1 % target is out of reach in 100 s
 }
 
@@ -176,33 +178,33 @@ TEST_CASE("random response: it stops when the target's interval is narrow enough
     // The stopping test is on the statistic reported (the RMS), not on its mean square, whose
     // relative interval is twice as wide: the run stops no later than the RMS allows.
     const Estimate& z = r.stats.rms_displacement_z_m;
-    CHECK(r.worst_rel_ci95 == doctest::Approx(z.ci95 / z.mean).epsilon(1e-12));
+    CHECK(r.worst_rel_ci95 == test::approx(z.ci95 / z.mean).epsilon(1e-12));
     CHECK(r.simulated_s < 200.0);
     CHECK(r.batches >= o.min_batches);
 }
 
 TEST_CASE("Student's t quantile t(0.975)") {
-    CHECK(student_t975(1) == doctest::Approx(12.7062).epsilon(1e-5));
-    CHECK(student_t975(2) == doctest::Approx(4.30265).epsilon(1e-5));
-    CHECK(student_t975(3) == doctest::Approx(3.18245).epsilon(1e-5));
-    CHECK(student_t975(11) == doctest::Approx(2.200985).epsilon(3e-6));
-    CHECK(student_t975(9) == doctest::Approx(2.26216).epsilon(1e-5));
-    CHECK(student_t975(30) == doctest::Approx(2.04227).epsilon(1e-6));
-    CHECK(student_t975(1e9) == doctest::Approx(1.959964).epsilon(1e-6));
+    CHECK(student_t975(1) == test::approx(12.7062).epsilon(1e-5));
+    CHECK(student_t975(2) == test::approx(4.30265).epsilon(1e-5));
+    CHECK(student_t975(3) == test::approx(3.18245).epsilon(1e-5));
+    CHECK(student_t975(11) == test::approx(2.200985).epsilon(3e-6));
+    CHECK(student_t975(9) == test::approx(2.26216).epsilon(1e-5));
+    CHECK(student_t975(30) == test::approx(2.042272456).epsilon(1e-7));
+    CHECK(student_t975(1e9) == test::approx(1.959963985).epsilon(1e-8));
 }
 
 TEST_CASE("Archard wear: a flat scar's volume, and the life it gives") {
     const double R = 7.94e-3, w = 0.0222, d = 1e-5;
     // A shallow segment: (4/3) sqrt(2 R) d^1.5 of area.
-    CHECK(flat_scar_volume_m3(R, w, d) == doctest::Approx(w * 4.0 / 3.0 * std::sqrt(2 * R) * std::pow(d, 1.5)).epsilon(1e-3));
+    CHECK(flat_scar_volume_m3(R, w, d) == test::approx(w * 4.0 / 3.0 * std::sqrt(2 * R) * std::pow(d, 1.5)).epsilon(1e-3));
     // Half the tube worn away: half the disc.
-    CHECK(flat_scar_volume_m3(R, w, R) == doctest::Approx(w * std::numbers::pi * R * R / 2).epsilon(1e-12));
+    CHECK(flat_scar_volume_m3(R, w, R) == test::approx(w * std::numbers::pi * R * R / 2).epsilon(1e-12));
     ArchardWearParams p;  // 20e-15 1/Pa, 1.02 mm wall, 40 %
     const WearLife life = archard_wear(p, 1e-3, R, w);
-    CHECK(life.volume_rate_m3_per_s == doctest::Approx(2e-17));
+    CHECK(life.volume_rate_m3_per_s == test::approx(2e-17));
     const double t = flat_scar_volume_m3(R, w, 0.408e-3) / 2e-17;
-    CHECK(life.years_to_wall_loss == doctest::Approx(t / (365.25 * 86400)));
-    CHECK(life.depth_rate_m_per_s == doctest::Approx(0.408e-3 / t));
+    CHECK(life.years_to_wall_loss == test::approx(t / (365.25 * 86400)));
+    CHECK(life.depth_rate_m_per_s == test::approx(0.408e-3 / t));
     CHECK(std::isinf(archard_wear(p, 0.0, R, w).years_to_wall_loss));
 }
 
@@ -279,8 +281,8 @@ TEST_CASE("random force, y and z correlated: each has its PSD, and their correla
         const auto [r, r_diff, var_y, var_z] = stats(y, z);
         CHECK(std::abs(r - rho) < 0.02);
         CHECK(std::abs(r_diff - rho) < 0.02);
-        CHECK(var_y == doctest::Approx(1.8).epsilon(0.05));
-        CHECK(var_z == doctest::Approx(1.8).epsilon(0.05));
+        CHECK(var_y == test::approx(1.8).epsilon(0.05));
+        CHECK(var_z == test::approx(1.8).epsilon(0.05));
     }
     // Uncorrelated is the forces as before the option: the y force is its own realisation.
     const auto [y0, z0] = pair(0.0);
@@ -311,16 +313,16 @@ TEST_CASE("span load: its nodal cross-spectra are S l_i l_j exp(-|x_i - x_j| / l
     CHECK(l.nodes.front() == 4);
     const Eigen::MatrixXd C = l.mix * l.mix.transpose();
     // The first node carries from the span's start to half an element past it, 0.035 m.
-    CHECK(C(0, 0) == doctest::Approx(0.035 * 0.035));
-    CHECK(C(1, 1) == doctest::Approx(0.03 * 0.03));
-    CHECK(C(1, 2) == doctest::Approx(0.03 * 0.03 * std::exp(-0.03 / 0.05)));
+    CHECK(C(0, 0) == test::approx(0.035 * 0.035));
+    CHECK(C(1, 1) == test::approx(0.03 * 0.03));
+    CHECK(C(1, 2) == test::approx(0.03 * 0.03 * std::exp(-0.03 / 0.05)));
     // The tributary lengths add up to the span.
     const RandomLoad rigid = span_load(beam, f, 0.1, 0.4, 1e9);
     const Eigen::MatrixXd Cr = rigid.mix * rigid.mix.transpose();
-    CHECK(Cr.sum() == doctest::Approx(0.3 * 0.3).epsilon(1e-9));  // the whole span's force, coherent
+    CHECK(Cr.sum() == test::approx(0.3 * 0.3).epsilon(1e-9));  // the whole span's force, coherent
     const RandomLoad loose = span_load(beam, f, 0.1, 0.4, 1e-9);
     const Eigen::MatrixXd Cl = loose.mix * loose.mix.transpose();
-    CHECK(Cl.sum() == doctest::Approx(Cl.diagonal().sum()).epsilon(1e-12));  // independent nodes
+    CHECK(Cl.sum() == test::approx(Cl.diagonal().sum()).epsilon(1e-12));  // independent nodes
 }
 
 TEST_CASE("random response, finite-element tube: the RMS at a support node is the modal sum's") {

@@ -2,6 +2,8 @@
 // distribution's law and bounds, the design from the seed alone, and config errors at the key.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -33,14 +35,14 @@ json lhs_sweep(const json& axes, std::int64_t samples = 20) {
 
 TEST_CASE("inverse normal CDF: Phi(Phi^-1(p)) = p to rounding, from the far tails to the centre") {
     CHECK(inverse_normal_cdf(0.5) == 0.0);
-    CHECK(inverse_normal_cdf(0.975) == doctest::Approx(1.959963984540054).epsilon(1e-15));
-    CHECK(inverse_normal_cdf(0.001) == doctest::Approx(-3.090232306167814).epsilon(1e-15));
+    CHECK(inverse_normal_cdf(0.975) == test::approx(1.959963984540054).epsilon(1e-15));
+    CHECK(inverse_normal_cdf(0.001) == test::approx(-3.090232306167814).epsilon(1e-15));
     for (double p : {1e-300, 1e-100, 1e-20, 1e-8, 0.01, 0.02425, 0.1, 0.3, 0.5, 0.7, 0.9, 0.97575, 0.999, 1 - 1e-12}) {
         const double x = inverse_normal_cdf(p);
         // Relative in the smaller tail probability (what the CDF resolves).
         const double tail = std::min(p, 1 - p);
         CHECK(std::abs(normal_cdf(x) - p) <= 1e-14 * tail + 1e-17);
-        if (tail >= 1e-8) CHECK(inverse_normal_cdf(1 - p) == doctest::Approx(-x).epsilon(1e-9));  // 1 - p exact enough
+        if (tail >= 1e-8) CHECK(std::abs(inverse_normal_cdf(1 - p) + x) <= 1e-9 * std::abs(x));  // 1 - p exact enough
     }
 }
 
@@ -82,24 +84,24 @@ TEST_CASE("each distribution: its law, within its bounds, from the seed alone") 
     const std::int64_t n = 20000;
     const auto c = sample_design(SampleMethod::monte_carlo, n, 11, d);
     const double se = 1 / std::sqrt(static_cast<double>(n));  // in units of the standard deviation
-    CHECK(mean(c[0]) == doctest::Approx(3.0).epsilon(4 * se * (2 / std::sqrt(12.0)) / 3.0));
+    CHECK(mean(c[0]) == test::approx(3.0).epsilon(4 * se * (2 / std::sqrt(12.0)) / 3.0));
     std::vector<double> logs;
     for (double x : c[1]) logs.push_back(std::log10(x));
-    CHECK(mean(logs) == doctest::Approx(7.0).epsilon(4 * se * (2 / std::sqrt(12.0)) / 7.0));
+    CHECK(mean(logs) == test::approx(7.0).epsilon(4 * se * (2 / std::sqrt(12.0)) / 7.0));
     for (std::size_t j = 0; j < 4; ++j)
         for (double x : c[j]) {
             REQUIRE(x >= d[j].low);
             REQUIRE(x <= d[j].high);
         }
     // The truncated normal is symmetric about its mean (the bounds are not: 3 sigma below, 4 above).
-    CHECK(mean(c[2]) == doctest::Approx(0.4).epsilon(0.01));
+    CHECK(mean(c[2]) == test::approx(0.4).epsilon(0.01));
     std::vector<double> sorted = c[3];
     std::sort(sorted.begin(), sorted.end());
-    CHECK(sorted[sorted.size() / 2] == doctest::Approx(1e-3).epsilon(0.02));  // the median
+    CHECK(sorted[sorted.size() / 2] == test::approx(1e-3).epsilon(0.02));  // the median
     double var = 0;
     for (double x : c[4]) var += (x - mean(c[4])) * (x - mean(c[4]));
-    CHECK(mean(c[4]) == doctest::Approx(5.0).epsilon(4 * se * 2 / 5));
-    CHECK(std::sqrt(var / static_cast<double>(n)) == doctest::Approx(2.0).epsilon(0.03));
+    CHECK(mean(c[4]) == test::approx(5.0).epsilon(4 * se * 2 / 5));
+    CHECK(std::sqrt(var / static_cast<double>(n)) == test::approx(2.0).epsilon(0.03));
     CHECK(sample_design(SampleMethod::monte_carlo, n, 11, d) == c);
     CHECK(sample_design(SampleMethod::monte_carlo, n, 12, d) != c);
 }

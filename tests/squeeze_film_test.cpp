@@ -1,6 +1,8 @@
 // Squeeze-film forces: limits, the printed form, the finite-length model and F_mod.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <array>
 #include <cmath>
 #include <initializer_list>
@@ -42,13 +44,13 @@ TEST_CASE("short film at e = 0 is eq. (18): isotropic viscous and added-mass ter
     const double A = g.L * g.L * g.L * g.R;
     const FilmForce F = short_film(g, f, 0.0, 0.3, -0.2);
     const double c = f.viscosity_Pa_s * pi * A / std::pow(g.Cr, 3);
-    CHECK(F.Fn0 == doctest::Approx(-c * 0.3).epsilon(1e-14));
-    CHECK(F.Ft0 == doctest::Approx(c * 0.2).epsilon(1e-14));
-    CHECK(F.Mn == doctest::Approx(f.density_kg_per_m3 * pi * A / (12 * g.Cr)).epsilon(1e-14));
-    CHECK(F.Mt == doctest::Approx(F.Mn).epsilon(1e-14));
+    CHECK(F.Fn0 == test::approx(-c * 0.3).epsilon(1e-14));
+    CHECK(F.Ft0 == test::approx(c * 0.2).epsilon(1e-14));
+    CHECK(F.Mn == test::approx(f.density_kg_per_m3 * pi * A / (12 * g.Cr)).epsilon(1e-14));
+    CHECK(F.Mt == test::approx(F.Mn).epsilon(1e-14));
     // The sheet's numbers for the paper's support: 1.83 N s/m and about 5.5 g.
-    CHECK(c == doctest::Approx(1.83).epsilon(0.005));
-    CHECK(F.Mn == doctest::Approx(5.5e-3).epsilon(0.01));
+    CHECK(c == test::approx(1.83).epsilon(0.005));
+    CHECK(F.Mn == test::approx(5.5e-3).epsilon(0.01));
 }
 
 TEST_CASE("short film is smooth through e = 0 (no switch to eq. 18 needed)") {
@@ -70,8 +72,8 @@ TEST_CASE("cancellation-free form equals the printed eq. (1) at moderate eccentr
             const double e = eps * g.Cr;
             const FilmForce F = short_film(g, f, e, vn, vt);
             const Printed P = printed_eq1(g, f, e, vn, vt, an, at);
-            CHECK(F.normal(an) == doctest::Approx(P.Fn).epsilon(1e-9));
-            CHECK(F.tangential(at) == doctest::Approx(P.Ft).epsilon(1e-9));
+            CHECK(F.normal(an) == test::approx(P.Fn).epsilon(1e-9));
+            CHECK(F.tangential(at) == test::approx(P.Ft).epsilon(1e-9));
         }
     }
 }
@@ -82,20 +84,20 @@ TEST_CASE("signed e continues the film force through the hole centre (mirror sym
     // The state (e, vn, vt) seen from -n is (-e, -vn, -vt); forces flip with the frame.
     const FilmForce a = short_film(g, f, 0.4 * g.Cr, 0.2, 0.1);
     const FilmForce b = short_film(g, f, -0.4 * g.Cr, -0.2, -0.1);
-    CHECK(a.Fn0 == doctest::Approx(-b.Fn0).epsilon(1e-14));
-    CHECK(a.Ft0 == doctest::Approx(-b.Ft0).epsilon(1e-14));
-    CHECK(a.Mn == doctest::Approx(b.Mn).epsilon(1e-14));
+    CHECK(a.Fn0 == test::approx(-b.Fn0).epsilon(1e-14));
+    CHECK(a.Ft0 == test::approx(-b.Ft0).epsilon(1e-14));
+    CHECK(a.Mn == test::approx(b.Mn).epsilon(1e-14));
 }
 
 TEST_CASE("side-leakage factor: series and direct forms agree where they meet") {
     for (double x : {0.1, 0.3, 1.0}) {
         const long double xl = x;
         const double exact = static_cast<double>(1.0L - std::tanh(xl) / xl);
-        CHECK(side_leakage(x) == doctest::Approx(exact).epsilon(1e-13));
+        CHECK(side_leakage(x) == test::approx(exact).epsilon(1e-13));
     }
     const double below = side_leakage(std::nextafter(0.1, 0.0)), at = side_leakage(0.1);
-    CHECK(below == doctest::Approx(at).epsilon(1e-12));
-    CHECK(side_leakage(1e-4) == doctest::Approx(1e-8 / 3).epsilon(1e-8));
+    CHECK(below == test::approx(at).epsilon(1e-13));
+    CHECK(side_leakage(1e-4) == test::approx(1e-8 / 3).epsilon(1e-8));
 }
 
 TEST_CASE("finite-length film eq. (23) tends to eq. (1) as L/D -> 0, term by term") {
@@ -135,8 +137,8 @@ TEST_CASE("finite-length film is weaker than the short model at L/D = 1") {
 
 TEST_CASE("F_mod of eq. (24)") {
     CHECK(fmod_factor(0.0, {}) == 1.0);
-    CHECK(fmod_factor(1.0, {}) == doctest::Approx(1.0 / 1.4337).epsilon(1e-14));
-    CHECK(fmod_factor(2.0, {0.1, 0.2}) == doctest::Approx(1.0 / 2.0).epsilon(1e-14));
+    CHECK(fmod_factor(1.0, {}) == test::approx(1.0 / 1.4337).epsilon(1e-14));
+    CHECK(fmod_factor(2.0, {0.1, 0.2}) == test::approx(1.0 / 2.0).epsilon(1e-14));
 }
 
 TEST_CASE("fluid inertia and energy: the Lagrangian terms conserve it, eq. (1)'s make it as the tube leaves") {

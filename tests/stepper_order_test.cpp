@@ -5,6 +5,8 @@
 // x(t) = (cos W t - cos w t) / (w^2 - W^2).
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <cmath>
 
 #include "hxtube/integrator.hpp"
@@ -46,7 +48,7 @@ double end_error(Integrator integrator) {
     const IntegrateResult r = integrate(sys, integrator, ForcedOscillator::State::Zero(), 0.0, kEnd,
                                         [&](const auto& s) { x_end = s.x[0]; });
     REQUIRE(r.status == StepStatus::ok);
-    REQUIRE(r.t_end == doctest::Approx(kEnd));
+    REQUIRE(r.t_end == test::approx(kEnd));
     return std::abs(x_end - exact(kEnd));
 }
 
@@ -79,7 +81,7 @@ TEST_CASE("RK4 measures dt times the system's rate from its stages (a linear osc
         const ForcedOscillator::State x(0.01, -0.3);
         const auto ev = sys.evaluate(0.2, x, mem, 0.0);
         const auto s = Rk4<ForcedOscillator>().attempt(sys, 0.2, x, ev, mem, dt);
-        CHECK(s.h_rate == doctest::Approx(kW * dt).epsilon(1e-9));
+        CHECK(s.h_rate == test::approx(kW * dt).epsilon(1e-9));
     }
 }
 
@@ -114,7 +116,7 @@ TEST_CASE("every scheme is found by its name and the factory builds its integrat
         double x_end = NAN;
         const IntegrateResult r = integrate_run(sys, ForcedOscillator::State::Zero(), p, [&](const auto& s) { x_end = s.x[0]; });
         CHECK(r.status == StepStatus::ok);
-        CHECK(x_end == doctest::Approx(exact(kEnd)).epsilon(1e-6));
+        CHECK(x_end == test::approx(exact(kEnd)).epsilon(1e-6));
         // A refined run is tighter in the scheme's own setting.
         const IntegrationParams f = refined(p);
         CHECK((t.adaptive ? f.rtol < p.rtol : f.dt_s < p.dt_s));

@@ -1,6 +1,8 @@
 // Zones, transitions and friction on the whole 2-DOF tube.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -134,7 +136,7 @@ TEST_CASE("stick-slip: a tangential pull below mu_s |Fn| sticks, above it slides
             vmax = std::max(vmax, std::abs(tr.vt[i]));
             // Sliding friction is Coulomb with the plateau coefficient (grazing onset).
             if (!tr.stick[i] && std::abs(tr.vt[i]) > 1e-3)
-                CHECK(std::abs(tr.Ft[i]) == doctest::Approx(0.4 * std::abs(tr.Fn[i])).epsilon(1e-9));
+                CHECK(std::abs(tr.Ft[i]) == test::approx(0.4 * std::abs(tr.Fn[i])).epsilon(1e-9));
         }
         CHECK(vmax > 1e-2);
     }
@@ -195,12 +197,12 @@ TEST_CASE("every support type: the config selects it, and its wall gap is a dist
         const Eigen::Vector2d normal = bar_normal(spec.support);
         for (const Eigen::Vector2d& x : {Eigen::Vector2d(1e-4, 0), Eigen::Vector2d(-3e-5, 7e-5), Eigen::Vector2d(2e-5, -9e-5)}) {
             const WallGap g = wall_gap(t.geometry, normal, x);
-            CHECK(g.n.norm() == doctest::Approx(1.0));
+            CHECK(g.n.norm() == test::approx(1.0));
             CHECK(g.e >= 0);
-            CHECK(g.e == doctest::Approx(x.dot(g.n)));  // the normal points toward the tube
+            CHECK(g.e == test::approx(x.dot(g.n)));  // the normal points toward the tube
             // The shape is symmetric about its centre: the opposite position faces the other wall.
             const WallGap o = wall_gap(t.geometry, normal, -x);
-            CHECK(o.e == doctest::Approx(g.e));
+            CHECK(o.e == test::approx(g.e));
             CHECK((o.n + g.n).norm() < 1e-12);
         }
     }
@@ -227,7 +229,7 @@ TEST_CASE("a tube leaving the wall fast: no friction on a tensile force, and suc
     const SupportEval in = dry.evaluate({0.0, e}, {0.5, 0.1}, r, SupportMemory{}, 1e-6);
     REQUIRE(in.Fn < 0);
     CHECK(in.blend > 0);
-    CHECK(in.Ft == doctest::Approx(in.blend * in.mu_k * std::abs(in.Fn)));
+    CHECK(in.Ft == test::approx(in.blend * in.mu_k * std::abs(in.Fn)));
     CHECK(in.Ft * in.vt < 0);
     // With a film, the cap holds in every zone.
     const Support wet(p, fluid, FilmParams{}, InertiaScheme::exact_added_mass);
@@ -249,7 +251,7 @@ TEST_CASE("the initial wall: undeformed 1 us before the start, or the balance at
     CHECK(settled.ev.support.Xw_film_dot == 0.0);
     const double K = s.support.K_N_per_m, Xw = settled.ev.support.Xw_film;
     CHECK(Xw > 0);
-    CHECK(K * Xw == doctest::Approx(-settled.ev.support.Fn).epsilon(1e-6));
+    CHECK(K * Xw == test::approx(-settled.ev.support.Fn).epsilon(1e-6));
     // Case 1 through the config: the roughness-entry force moves by 0.44 % (docs/MODEL.md).
     const RunConfig a = parse_run_config(read_json_file(test::source_path("configs/case1.json")));
     nlohmann::json doc = read_json_file(test::source_path("configs/case1.json"));
@@ -260,7 +262,7 @@ TEST_CASE("the initial wall: undeformed 1 us before the start, or the balance at
     sa.keep_history = sb.keep_history = false;
     const double fa = run_single(sa).metrics.normal_force_at_roughness_entry_N;
     const double fb = run_single(sb).metrics.normal_force_at_roughness_entry_N;
-    CHECK(fb / fa - 1 == doctest::Approx(0.0044).epsilon(0.1));
+    CHECK(fb / fa - 1 == test::approx(0.0044).epsilon(0.1));
 }
 
 TEST_CASE("a soft wall left behind: no balance once the film gap reaches 2 Cr, with that reason") {
@@ -287,7 +289,7 @@ TEST_CASE("a soft wall left behind: no balance once the film gap reaches 2 Cr, w
         const double y = h.column(History::index("y"))[last], z = h.column(History::index("z"))[last];
         const double vy = h.column(History::index("vy"))[last], vz = h.column(History::index("vz"))[last];
         const double vn = (y * vy + z * vz) / std::hypot(y, z);
-        CHECK(h.column(History::index("hx"))[last] == doctest::Approx(2 * Cr).epsilon(1e-3));
+        CHECK(h.column(History::index("hx"))[last] == test::approx(2 * Cr).epsilon(1e-3));
         CHECK(h.column(History::index("Xw"))[last] > Cr);  // deflected far more than the clearance
         CHECK(-vn > 1.0 / (1.5 * beta));                    // leaving faster than the wall recovers
         // A wall that recovers fast enough follows the tube: the same run completes.
@@ -339,13 +341,13 @@ TEST_CASE("the contact exit: the carried film balance, or the asperities unloadi
     const std::vector<double> a = contact_ends(*fb.history), b = contact_ends(*un.history);
     REQUIRE(a.size() == 3);
     REQUIRE(b.size() == a.size());
-    CHECK(a[0] - b[0] == doctest::Approx(0.23e-3).epsilon(0.05));
+    CHECK(a[0] - b[0] == test::approx(0.23e-3).epsilon(0.05));
     for (std::size_t i = 0; i < a.size(); ++i) CHECK(b[i] <= a[i]);
     // Case 1's fast impacts leave before it matters: its metrics agree to 1e-6 (docs/MODEL.md).
     const RunResult c1 = with_exit("configs/case1.json", "film_balance");
     const RunResult c1u = with_exit("configs/case1.json", "unloaded");
-    CHECK(c1u.metrics.max_normal_force_N == doctest::Approx(c1.metrics.max_normal_force_N).epsilon(1e-6));
-    CHECK(c1u.metrics.wear_work_rate_W == doctest::Approx(c1.metrics.wear_work_rate_W).epsilon(1e-5));
+    CHECK(c1u.metrics.max_normal_force_N == test::approx(c1.metrics.max_normal_force_N).epsilon(1e-6));
+    CHECK(c1u.metrics.wear_work_rate_W == test::approx(c1.metrics.wear_work_rate_W).epsilon(1e-5));
     CHECK(tensile_contact_samples(*c1.history) > 0);
     CHECK(tensile_contact_samples(*c1u.history) == 0);
 }

@@ -2,6 +2,8 @@
 // ranks and threads, a real kill -9 and --resume, failures recorded, query errors.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -77,24 +79,24 @@ TEST_CASE("a sweep config expands grid, zip and tubes in a documented order") {
     CHECK(p.params[0].unit == "N/m");
     CHECK(p.params[1].unit == "1");
     // First axis slowest.
-    CHECK(p.points[1].params[0] == doctest::Approx(1e6));
-    CHECK(p.points[1].params[1] == doctest::Approx(0.4));
-    CHECK(p.points[2].params[0] == doctest::Approx(1e7));
-    CHECK(p.points[5].spec.support.K_N_per_m == doctest::Approx(1e8));
+    CHECK(p.points[1].params[0] == test::approx(1e6));
+    CHECK(p.points[1].params[1] == test::approx(0.4));
+    CHECK(p.points[2].params[0] == test::approx(1e7));
+    CHECK(p.points[5].spec.support.K_N_per_m == test::approx(1e8));
     j["combine"] = "zip";
     j["axes"][1]["values"] = {0.1, 0.2, 0.3};
     p = parse_sweep_config(j, ".");
     CHECK(p.points.size() == 3);
-    CHECK(p.points[2].spec.support.friction.mu0 == doctest::Approx(0.3));
+    CHECK(p.points[2].spec.support.friction.mu0 == test::approx(0.3));
     j["tubes"] = json::parse(R"([{"name": "tight", "set": {"/support/clearance_m": 0.1e-3, "/initial/y_m": 0.05e-3}},
                                  {"name": "loose", "set": {"/support/clearance_m": 0.3e-3}}])");
     p = parse_sweep_config(j, ".");
     CHECK(p.points.size() == 6);
     REQUIRE(p.params.size() == 4);  // two axes, then the tubes' keys
     CHECK(p.points[4].tube_index == 1);
-    CHECK(p.points[4].spec.support.clearance_m == doctest::Approx(0.3e-3));
+    CHECK(p.points[4].spec.support.clearance_m == test::approx(0.3e-3));
     for (std::size_t i = 0; i < p.params.size(); ++i)
-        if (p.params[i].name == "y_m") CHECK(p.points[4].params[i] == doctest::Approx(0.17e-3));  // the base's, resolved
+        if (p.params[i].name == "y_m") CHECK(p.points[4].params[i] == test::approx(0.17e-3));  // the base's, resolved
 }
 
 TEST_CASE("a swept parameter takes the unit its run-config key declares") {
@@ -550,7 +552,7 @@ TEST_CASE("validate takes sweep configs too: every point checked, the count prin
 TEST_CASE("unbounded work is refused before any work: points x steps against a cap a flag raises") {
     // 6 points of 0.005 s at the adaptive scheme's largest step, 8 us: 625 steps each at least.
     const SweepPlan plan = parse_sweep_config(small_sweep(), ".");
-    CHECK(plan.planned_steps == doctest::Approx(6 * 625));
+    CHECK(plan.planned_steps == test::approx(6 * 625));
     CHECK_THROWS_AS(parse_sweep_config(small_sweep(), ".", 6 * 625 - 1), ConfigError);
     // A stepped sine over [1e-300, 1e300] Hz, or 1e7 cycles at each of 1e5 frequencies.
     json fr = json::parse(R"({"base": {"excitation": [{"amplitude_N": 0.3, "frequency_Hz": 80}]},

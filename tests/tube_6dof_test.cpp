@@ -3,6 +3,8 @@
 // and twists and rocks the tube as it should.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -68,12 +70,12 @@ TEST_CASE("6-DOF tube: each DOF has the frequency of the simply supported span's
     const Tube6DofParams p = simply_supported_midspan(s, l, 0.0);
     const double EI = s.E_Pa * s.I(), m = s.mass_per_length();
     const double w1 = std::pow(pi / l, 2) * std::sqrt(EI / m), w2 = std::pow(2 * pi / l, 2) * std::sqrt(EI / m);
-    CHECK(omega(p, 1) == doctest::Approx(w1).epsilon(1e-12));
-    CHECK(omega(p, 2) == doctest::Approx(w1).epsilon(1e-12));
-    CHECK(omega(p, 4) == doctest::Approx(w2).epsilon(1e-12));
-    CHECK(omega(p, 5) == doctest::Approx(w2).epsilon(1e-12));
-    CHECK(omega(p, 0) == doctest::Approx(pi / l * std::sqrt(s.E_Pa / s.density_kg_per_m3)).epsilon(1e-12));
-    CHECK(omega(p, 3) == doctest::Approx(pi / l * std::sqrt(s.G() / s.density_kg_per_m3)).epsilon(1e-12));
+    CHECK(omega(p, 1) == test::approx(w1).epsilon(1e-12));
+    CHECK(omega(p, 2) == test::approx(w1).epsilon(1e-12));
+    CHECK(omega(p, 4) == test::approx(w2).epsilon(1e-12));
+    CHECK(omega(p, 5) == test::approx(w2).epsilon(1e-12));
+    CHECK(omega(p, 0) == test::approx(pi / l * std::sqrt(s.E_Pa / s.density_kg_per_m3)).epsilon(1e-12));
+    CHECK(omega(p, 3) == test::approx(pi / l * std::sqrt(s.G() / s.density_kg_per_m3)).epsilon(1e-12));
 
     // The same span as Euler-Bernoulli finite elements, ends pinned and held axially and in
     // torsion: its first bending, axial and torsional modes and second bending mode.
@@ -90,13 +92,13 @@ TEST_CASE("6-DOF tube: each DOF has the frequency of the simply supported span's
             if (modes.plane[static_cast<std::size_t>(i)] == plane && ++seen == k) return modes.omega_rad_per_s[i];
         return 0.0;
     };
-    CHECK(omega(p, 1) == doctest::Approx(lowest('y', 1)).epsilon(1e-3));
-    CHECK(omega(p, 5) == doctest::Approx(lowest('y', 2)).epsilon(1e-3));
-    CHECK(omega(p, 0) == doctest::Approx(lowest('x', 1)).epsilon(1e-3));
-    CHECK(omega(p, 3) == doctest::Approx(lowest('t', 1)).epsilon(1e-3));
+    CHECK(omega(p, 1) == test::approx(lowest('y', 1)).epsilon(1e-3));
+    CHECK(omega(p, 5) == test::approx(lowest('y', 2)).epsilon(1e-3));
+    CHECK(omega(p, 0) == test::approx(lowest('x', 1)).epsilon(1e-3));
+    CHECK(omega(p, 3) == test::approx(lowest('t', 1)).epsilon(1e-3));
     // The lateral modal mass is half the span's; the paper's 2-DOF tube (0.24 kg, 85 Hz) is close.
-    CHECK(p.mass[1] == doctest::Approx(m * l / 2));
-    CHECK(omega(p, 1) / (2 * pi) == doctest::Approx(85.0).epsilon(0.03));
+    CHECK(p.mass[1] == test::approx(m * l / 2));
+    CHECK(omega(p, 1) / (2 * pi) == test::approx(85.0).epsilon(0.03));
 }
 
 TEST_CASE("6-DOF friction acts at the contact point: it dissipates mu |Fn| |v_slip| and twists the tube") {
@@ -131,15 +133,15 @@ TEST_CASE("6-DOF friction acts at the contact point: it dissipates mu |Fn| |v_sl
         const double power = (ev.F - ev.Fn * n).dot(v) + ev.F_extra.dot(extra.v);
         const Eigen::Vector2d slip(v.dot(t) + r * extra.v[1],
                                    extra.v[0] + r * (extra.v[2] * n.y() - extra.v[3] * n.x()));
-        CHECK(ev.v_slip == doctest::Approx(slip.norm()).epsilon(1e-12));
+        CHECK(ev.v_slip == test::approx(slip.norm()).epsilon(1e-12));
         if (ev.stick) continue;
         ++sliding;
-        CHECK(power == doctest::Approx(-0.4 * std::abs(ev.Fn) * ev.v_slip).epsilon(1e-10));
+        CHECK(power == test::approx(-0.4 * std::abs(ev.Fn) * ev.v_slip).epsilon(1e-10));
         // Its moments: r Ft about X; the axial force's r (nz, -ny) Fa about (Y, Z).
         CHECK(ev.F_extra[0] == ev.Fa);
-        CHECK(ev.F_extra[1] == doctest::Approx(r * ev.Ft).epsilon(1e-12));
-        CHECK(ev.F_extra[2] == doctest::Approx(r * n.y() * ev.Fa).epsilon(1e-12));
-        CHECK(ev.F_extra[3] == doctest::Approx(-r * n.x() * ev.Fa).epsilon(1e-12));
+        CHECK(ev.F_extra[1] == test::approx(r * ev.Ft).epsilon(1e-12));
+        CHECK(ev.F_extra[2] == test::approx(r * n.y() * ev.Fa).epsilon(1e-12));
+        CHECK(ev.F_extra[3] == test::approx(-r * n.x() * ev.Fa).epsilon(1e-12));
     }
     CHECK(sliding > 150);
 }
@@ -187,7 +189,7 @@ TEST_CASE("6-DOF spin-down: a spinning or axially sliding tube pressed on a dry 
             if (t_measured < 0 && ev.stick) t_measured = sm.t;
             if (t_measured > 0 && sm.t < t_measured + 1e-3) max_slip_after = std::max(max_slip_after, ev.v_slip);
         });
-        CHECK(t_measured == doctest::Approx(t_stick).epsilon(0.02));
+        CHECK(t_measured == test::approx(t_stick).epsilon(0.02));
         CHECK(max_slip_after < sp.friction.stick_velocity_m_per_s);
     }
 }

@@ -44,9 +44,12 @@ FilmForce short_film(const FilmGeometry& g, const FluidParams& f, double e, doub
 
 double side_leakage(double x) {
     if (std::abs(x) >= kSeriesBelow) return 1.0 - std::tanh(x) / x;
-    // tanh(x)/x = 1 - x^2/3 + 2x^4/15 - 17x^6/315 + 62x^8/2835 - 1382x^10/155925 + ...
+    // tanh(x)/x = 1 - x^2/3 + 2x^4/15 - 17x^6/315 + 62x^8/2835 - 1382x^10/155925
+    //             + 21844x^12/6081075 - ...: below kSeriesBelow the first omitted term is under
+    // 5e-15 of the sum, less than the direct form's cancellation error where they meet.
     const double x2 = x * x;
-    return x2 * (1.0 / 3 - x2 * (2.0 / 15 - x2 * (17.0 / 315 - x2 * (62.0 / 2835 - x2 * 1382.0 / 155925))));
+    return x2 * (1.0 / 3 -
+                 x2 * (2.0 / 15 - x2 * (17.0 / 315 - x2 * (62.0 / 2835 - x2 * (1382.0 / 155925 - x2 * 21844.0 / 6081075)))));
 }
 
 FilmForce finite_film_1d(const FilmGeometry& g, const FluidParams& f, double e, double vn,

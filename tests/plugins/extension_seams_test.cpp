@@ -4,6 +4,8 @@
 // other file knowing them.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <filesystem>
 
 #include "config_reader.hpp"
@@ -82,8 +84,8 @@ TEST_CASE("a test-only analysis registered in its own file runs end to end") {
     REQUIRE(c >= 0);
     CHECK(t.columns[static_cast<std::size_t>(c)].unit == "J");
     // Case 1: m = 0.24 kg, k = 69 kN/m, y0 = 0.17 mm, vz0 = 0.34 m/s (and 0 in the second point).
-    CHECK(t.numbers[static_cast<std::size_t>(c)][0] == doctest::Approx(2 * (0.5 * 0.24 * 0.34 * 0.34 + 0.5 * 69e3 * 0.17e-3 * 0.17e-3)));
-    CHECK(t.numbers[static_cast<std::size_t>(c)][1] == doctest::Approx(2 * 0.5 * 69e3 * 0.17e-3 * 0.17e-3));
+    CHECK(t.numbers[static_cast<std::size_t>(c)][0] == test::approx(2 * (0.5 * 0.24 * 0.34 * 0.34 + 0.5 * 69e3 * 0.17e-3 * 0.17e-3)));
+    CHECK(t.numbers[static_cast<std::size_t>(c)][1] == test::approx(2 * 0.5 * 69e3 * 0.17e-3 * 0.17e-3));
     // The test-only metric in the transient analysis' columns, and consistent with /impacts:
     // no impact carries more than its peak force times its duration.
     const int m = t.index("test_max_impulse_N_s");
