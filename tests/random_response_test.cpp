@@ -16,6 +16,7 @@
 
 #include "hxtube/archard_wear.hpp"
 #include "hxtube/fe_tube.hpp"
+#include "hxtube/modal_random_load.hpp"
 #include "hxtube/random_load.hpp"
 #include "hxtube/random_response.hpp"
 #include "run_config.hpp"
@@ -323,6 +324,35 @@ TEST_CASE("span load: its nodal cross-spectra are S l_i l_j exp(-|x_i - x_j| / l
     const RandomLoad loose = span_load(beam, f, 0.1, 0.4, 1e-9);
     const Eigen::MatrixXd Cl = loose.mix * loose.mix.transpose();
     CHECK(Cl.sum() == test::approx(Cl.diagonal().sum()).epsilon(1e-12));  // independent nodes
+}
+
+TEST_CASE("a random load's modal forces: the interpolant of G xi is G times the processes' interpolants, in either basis") {
+    BeamModel beam;
+    RandomForceSpec f;
+    f.psd = {{20.0, 200.0}, {1.0, 1.0}};
+    f.seed = 11;
+    const RandomLoad span = span_load(beam, f, 0.1, 0.4, 0.05);  // 10 processes
+    const double duration = 0.05;
+    const auto processes = span.mix.cols();
+    // Fewer modes than processes: the modal series are kept; more: the processes are.
+    for (const Eigen::Index modes : {Eigen::Index{3}, Eigen::Index{24}}) {
+        CAPTURE(modes);
+        const Eigen::MatrixXd gains = Eigen::MatrixXd::Random(modes, processes);
+        const ModalRandomLoad load(span, gains, duration);
+        std::vector<RandomForce> xi;
+        for (Eigen::Index j = 0; j < processes; ++j) xi.emplace_back(f.reseeded(static_cast<std::uint64_t>(j)), duration);
+        const double period = xi[0].period_s(), dt = xi[0].sample_interval_s();
+        // Between samples, on one, and across the end of the period, where the series wrap.
+        for (const double t : {0.0, 0.3 * dt, 0.0123, 17.5 * dt, period - 0.4 * dt, period + 1.7 * dt}) {
+            CAPTURE(t);
+            Eigen::VectorXd expected = Eigen::VectorXd::Zero(modes);
+            for (Eigen::Index j = 0; j < processes; ++j) expected += xi[static_cast<std::size_t>(j)](t) * gains.col(j);
+            Eigen::VectorXd got = Eigen::VectorXd::Zero(modes);
+            load.add_to(t, got);
+            CHECK((got - expected).norm() <= 1e-13 * gains.cwiseAbs().sum());
+            CHECK(expected.norm() > 0);
+        }
+    }
 }
 
 TEST_CASE("random response, finite-element tube: the RMS at a support node is the modal sum's") {

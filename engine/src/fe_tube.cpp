@@ -34,10 +34,7 @@ FeTube::FeTube(const FeTubeSpec& spec, InertiaScheme scheme, SupportSkips skips,
         Eigen::MatrixXd rows(nm, static_cast<Eigen::Index>(load.nodes.size()));
         for (std::size_t i = 0; i < load.nodes.size(); ++i)
             rows.col(static_cast<Eigen::Index>(i)) = node_rows(load.nodes[i]).row(1 + load.force.direction).transpose();
-        random_gains_.push_back(rows * load.mix);
-        std::vector<RandomForce> xi;
-        for (Eigen::Index j = 0; j < load.mix.cols(); ++j) xi.emplace_back(load.force.reseeded(static_cast<std::uint64_t>(j)), duration_s);
-        random_processes_.push_back(std::move(xi));
+        random_loads_.emplace_back(load, rows * load.mix, duration_s);
     }
     scale_ = modal_scale();
 }
@@ -60,9 +57,7 @@ FeTube::Evaluation FeTube::evaluate(double t, const State& x, const Memory& mem,
         -(two_zeta_omega_.array() * qd.array() + omega_.array().square() * q.array()).matrix();
     for (std::size_t i = 0; i < force_rows_.size(); ++i)
         qdd += force_rows_[i].transpose() * spec_.forces[i].harmonic(t);
-    for (std::size_t k = 0; k < random_gains_.size(); ++k)
-        for (std::size_t j = 0; j < random_processes_[k].size(); ++j)
-            qdd += random_processes_[k][j](t) * random_gains_[k].col(static_cast<Eigen::Index>(j));
+    for (const ModalRandomLoad& load : random_loads_) load.add_to(t, qdd);
     for (std::size_t s = 0; s < supports_.size(); ++s) {
         const Row2& R = support_rows_[s];
         ev.node_x[s] = R * q;

@@ -126,19 +126,18 @@ RandomForce::RandomForce(const RandomForceSpec& spec, double duration_s) : direc
 double RandomForce::operator()(double t) const {
     const std::vector<double>& x = *x_;
     const auto n = static_cast<std::int64_t>(x.size());
-    const double u = t / dt_;
-    const double fl = std::floor(u);
-    const double s = u - fl;
-    const std::int64_t i = static_cast<std::int64_t>(fl);
+    const auto [i, s] = sample_position(t, dt_);
     double p0, p1, p2, p3;
     if (i >= 1 && i + 2 < n) {  // inside the period: no wrapping (every evaluation but a few)
         const double* q = x.data() + i - 1;
         p0 = q[0]; p1 = q[1]; p2 = q[2]; p3 = q[3];
     } else {
-        auto at = [&](std::int64_t k) { return x[static_cast<std::size_t>(((k % n) + n) % n)]; };
+        auto at = [&](std::int64_t k) { return x[static_cast<std::size_t>(periodic_index(k, n))]; };
         p0 = at(i - 1); p1 = at(i); p2 = at(i + 1); p3 = at(i + 2);
     }
-    return p1 + 0.5 * s * (p2 - p0 + s * (2 * p0 - 5 * p1 + 4 * p2 - p3 + s * (3 * (p1 - p2) + p3 - p0)));
+    double out;
+    catmull_rom(p0, p1, p2, p3, s, out);
+    return out;
 }
 
 }  // namespace hxtube

@@ -12,6 +12,7 @@
 
 #include "hxtube/beam_fe.hpp"
 #include "hxtube/excitation.hpp"
+#include "hxtube/modal_random_load.hpp"
 #include "hxtube/random_load.hpp"
 #include "hxtube/support.hpp"
 
@@ -113,9 +114,7 @@ private:
     std::vector<Eigen::Matrix2d> support_mobility_;
     std::vector<std::optional<ExtraRows>> support_extra_;
     std::vector<Eigen::Matrix<double, 1, Eigen::Dynamic, 1, 1, kMaxModes>> force_rows_;
-    // Each random load's independent processes and their modal gains (modes x processes).
-    std::vector<std::vector<RandomForce>> random_processes_;
-    std::vector<Eigen::MatrixXd> random_gains_;
+    std::vector<ModalRandomLoad> random_loads_;
 };
 
 }  // namespace hxtube

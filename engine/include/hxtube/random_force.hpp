@@ -11,6 +11,7 @@
 // std::normal_distribution (whose algorithm the standard leaves open).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -51,6 +52,28 @@ struct RandomForceSpec {
         return r;
     }
 };
+
+// Where time t falls in a series sampled every dt: sample i and the fraction s in [0, 1) of the
+// way to the next.
+struct SamplePosition {
+    std::int64_t i;
+    double s;
+};
+inline SamplePosition sample_position(double t, double dt) {
+    const double u = t / dt, fl = std::floor(u);
+    return {static_cast<std::int64_t>(fl), u - fl};
+}
+
+// The periodic cubic Hermite (Catmull-Rom) interpolant between p1 and p2 at fraction s, from the
+// samples either side: continuous with its slope. Linear in the samples, so it serves a scalar
+// series and a vector one (Eigen columns) alike.
+template <class T, class Out>
+void catmull_rom(const T& p0, const T& p1, const T& p2, const T& p3, double s, Out& out) {
+    out = p1 + 0.5 * s * (p2 - p0 + s * (2 * p0 - 5 * p1 + 4 * p2 - p3 + s * (3 * (p1 - p2) + p3 - p0)));
+}
+
+// Sample k of a periodic series of n.
+inline std::int64_t periodic_index(std::int64_t k, std::int64_t n) { return ((k % n) + n) % n; }
 
 class RandomForce {
 public:
