@@ -5,7 +5,7 @@
 // The load keeps whichever series has fewer rows, the modal forces (a span's many processes
 // onto fewer modes) or the processes themselves (a point load's one, G applied at each
 // evaluation), stored sample by sample: an evaluation reads four adjacent columns, where reading
-// each process's own series cost a cache miss per process (docs/PERFORMANCE.md).
+// each process's own series cost a cache miss per process (docs/RANDOM.md, the multi-span example).
 #pragma once
 
 #include <Eigen/Core>
