@@ -262,7 +262,9 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
     // straight crossing flips the memory, so that the deflection vector, the effective centre
     // and the film force stay continuous however the crossing falls between steps; in between,
     // the factor is linear in the cosine, continuous in the state (docs/MODEL.md, "the wall
-    // memory at a centre crossing").
+    // memory at a centre crossing"). A pass off the centre that the steps resolve turns the
+    // normal gradually and carries the deflection round instead: the two part when the wall is
+    // deflected far (docs/STABILITY.md).
     SupportMemory wall = mem;
     if (const double carry = std::min(1.0, 1.0 + 2.0 * mem.n.dot(k.n)); carry < 1.0) {
         wall.Xw_film *= carry; wall.Xw_film_dot *= carry;
