@@ -95,12 +95,11 @@ private:
         RunSpec fine = p.spec;
         fine.integration = refined(p.spec.integration);
         const RunResult r = run_single(fine);
-        const double factor = traits(p.spec.integration.scheme).error_factor;
         for (const char* name : kEstimated) {
             const auto& read = impact_metric_column(name).read;
             const double a = read(coarse).is_number() ? read(coarse).get<double>() : NAN;
             const double b = read(r.metrics).is_number() ? read(r.metrics).get<double>() : NAN;
-            out.row[std::string(name) + "_error"] = cell(r.ok() ? factor * std::abs(a - b) : NAN);
+            out.row[std::string(name) + "_error"] = cell(r.ok() ? estimated_error(p.spec.integration.scheme, a, b) : NAN);
         }
     }
 

@@ -193,7 +193,7 @@ TEST_CASE("randomised stress, the schemes against each other: RK4 and dopri5_eve
             e.ok = ra.ok() && rb.ok();
             if (!e.ok) return e;
             e.value = ra.metrics.max_normal_force_N;
-            e.error = traits(scheme).error_factor * std::abs(e.value - rb.metrics.max_normal_force_N);
+            e.error = estimated_error(scheme, e.value, rb.metrics.max_normal_force_N);
             return e;
         };
         const Estimate rk = estimate(Scheme::rk4_added_mass), dp = estimate(Scheme::dopri5_events);

@@ -4,6 +4,8 @@
 // scheme.cpp is the one place a scheme is known by name.
 #pragma once
 
+#include <cmath>
+
 #include <string>
 #include <vector>
 
@@ -51,6 +53,10 @@ const SchemeTraits* find_scheme(const std::string& name);
 
 // The settings of an error estimate's second run.
 IntegrationParams refined(const IntegrationParams& p);
+// The estimated error of a metric from a run of `scheme` (`coarse`) and its refined() run (`fine`).
+inline double estimated_error(Scheme scheme, double coarse, double fine) {
+    return traits(scheme).error_factor * std::abs(coarse - fine);
+}
 // The adaptive integrator's options from the run's settings.
 AdaptiveOptions adaptive_options(const IntegrationParams& p);
 
