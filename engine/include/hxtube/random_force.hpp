@@ -64,7 +64,7 @@ inline SamplePosition sample_position(double t, double dt) {
     return {static_cast<std::int64_t>(fl), u - fl};
 }
 
-// The periodic cubic Hermite (Catmull-Rom) interpolant between p1 and p2 at fraction s, from the
+// The cubic Hermite (Catmull-Rom) interpolant between p1 and p2 at fraction s, from the
 // samples either side: continuous with its slope. Linear in the samples, so it serves a scalar
 // series and a vector one (Eigen columns) alike.
 template <class T, class Out>
