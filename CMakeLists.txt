@@ -129,6 +129,15 @@ foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_test(NAME ${name} COMMAND hxtube_tests --source-file=*${name}.cpp)
 endforeach()
+# The longest first under ctest -j, which a fresh build (CI's) has no timings to order by:
+# about their seconds on 2 cores, plain and sanitized together.
+foreach(cost stress_test:140 reliability_test:110 scheme_comparison_test:70 frequency_response_test:60
+             regression_test:50 sweep_test:40 periodic_orbit_test:36 random_response_test:33)
+  string(REPLACE ":" ";" pair ${cost})
+  list(GET pair 0 test_name)
+  list(GET pair 1 seconds)
+  set_tests_properties(${test_name} PROPERTIES COST ${seconds})
+endforeach()
 
 # Test-only plug-ins (an analysis, a metric column) registered from their test file: in their own
 # executable, so that the other tests and the shipped binary see only the built-in ones.
