@@ -4,8 +4,9 @@
 // Interpolation is linear in the samples, so G xi(t) is the interpolant of the series G xi_k.
 // The load keeps whichever series has fewer rows, the modal forces (a span's many processes
 // onto fewer modes) or the processes themselves (a point load's one, G applied at each
-// evaluation), stored sample by sample: an evaluation reads four adjacent columns, where reading
-// each process's own series cost a cache miss per process (docs/RANDOM.md, the multi-span example).
+// evaluation), stored sample by sample: an evaluation is one interpolation of four adjacent
+// columns, where each process was interpolated on its own and its modal gains added (82 of each
+// a stage in the multi-span example, docs/RANDOM.md).
 #pragma once
 
 #include <Eigen/Core>
