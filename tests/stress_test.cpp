@@ -5,11 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <map>
 #include <random>
 #include <string>
-#include <vector>
 
 #include "stress_draws.hpp"
 #include "test_support.hpp"
