@@ -8,6 +8,7 @@
 #include "approx.hpp"
 
 #include <cmath>
+#include <span>
 
 #include "hxtube/integrator.hpp"
 
@@ -31,6 +32,10 @@ struct ForcedOscillator {
         return {State(x[1], std::cos(kForcing * t) - kW * kW * x[0])};
     }
     static Memory commit(const Evaluation&) { return {}; }
+    // No support: nothing for the IMEX scheme to integrate implicitly.
+    static std::span<const SupportEval> supports(const Evaluation&) { return {}; }
+    static std::span<SupportEval> supports(Evaluation&) { return {}; }
+    static std::span<SupportMemory> supports(Memory&) { return {}; }
     unsigned mode(const Evaluation&) const { return 0; }
     double wall_error(const Evaluation&) const { return 0; }
     State typical_scale() const { return State(1.0 / (kW * kW), 1.0 / kW); }
@@ -69,6 +74,9 @@ TEST_CASE("each stepper converges at its declared order") {
     const double dp = measured_order<Dopri5<ForcedOscillator>>();
     MESSAGE("measured orders: Dormand-Prince ", dp);
     CHECK(std::abs(dp - Dopri5<ForcedOscillator>::order) < 0.25);
+    const double ark = measured_order<ArkImex<ForcedOscillator>>();
+    MESSAGE("measured orders: ARK4(3)6L explicit half ", ark);
+    CHECK(std::abs(ark - ArkImex<ForcedOscillator>::order) < 0.25);
 }
 
 TEST_CASE("RK4 measures dt times the system's rate from its stages (a linear oscillator: w dt)") {

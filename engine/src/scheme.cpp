@@ -21,6 +21,9 @@ const std::vector<SchemeTraits>& schemes() {
         {Scheme::dopri5_events, "dopri5_events",
          "adaptive Dormand-Prince 5(4) with located events and second-order wall rates", true, 8e-6,
          InertiaScheme::exact_added_mass, WallRate::bdf2, 1.0, 0.1, 1.0 / 0.9},
+        {Scheme::ark4_imex_events, "ark4_imex_events",
+         "adaptive additive Runge-Kutta 4(3), the walls' deflections integrated with the tube (stiff stages)", true,
+         8e-6, InertiaScheme::exact_added_mass, WallRate::backward_difference, 0.5, 0.1, 1.0 / 0.9},
     };
     return s;
 }

@@ -141,45 +141,68 @@ Support::FilmBalance Support::film_balance(const Kinematics& k, const TubeRespon
     const bool bdf2 = wall_rate_ == WallRate::bdf2 && h > 0 && ratio > 0 && ratio <= numerics::kBdf2MaxRatio;
     FilmBalance out;
     out.bdf2 = bdf2;
-    auto fluid_trial = [&](double Xw) -> FilmTrial {
-        double Xw_dot, Xw_ddot;
-        if (bdf2) {
-            // BDF2 on the wall's deflection and on its rate, as a first-order system (X, X'):
-            // the slope at the end of the quadratic through the last two accepted values and
-            // this one, for each.
-            const double w = ratio, c0 = (1 + 2 * w) / (1 + w), c1 = -(1 + w), c2 = w * w / (1 + w);
-            Xw_dot = (c0 * Xw + c1 * mem.Xw_film + c2 * mem.Xw_film_before) / h;
-            Xw_ddot = (c0 * Xw_dot + c1 * mem.Xw_film_dot + c2 * mem.Xw_film_dot_before) / h;
-        } else {
-            Xw_dot = h > 0 ? (Xw - mem.Xw_film) / h : mem.Xw_film_dot;
-            Xw_ddot = h > 0 ? (Xw_dot - mem.Xw_film_dot) / h : 0.0;
-        }
+    // The film forces for a wall deflection, rate and acceleration.
+    auto forces = [&](double Xw, double Xw_dot, double Xw_ddot) -> FilmTrial {
         const double ee = e - Xw;
         const FilmForce F = film(ee, vn - Xw_dot, vt);
-        double Fn;
+        double Fn, slope;
         if (lagged) {
             Fn = F.normal(aln - Xw_ddot);
+            slope = F.Mn;
         } else {
             // Solve Fn = F0n - Mn (a_n - Xw''), Ft = F0t - Mt a_t with a = a_free + C F.
             const double a11 = 1.0 + F.Mn * Cnn, a12 = F.Mn * Cnt;
             const double a21 = F.Mt * Ctn, a22 = 1.0 + F.Mt * Ctt;
             const double b1 = F.Fn0 - F.Mn * (a0n - Xw_ddot), b2 = F.Ft0 - F.Mt * a0t;
-            Fn = (b1 * a22 - a12 * b2) / (a11 * a22 - a12 * a21);
+            const double det = a11 * a22 - a12 * a21;
+            Fn = (b1 * a22 - a12 * b2) / det;
+            slope = F.Mn * a22 / det;
         }
         // eq. (15): suction, a film force pulling the tube toward the wall its centre is nearer
         // to (+n), is capped by cavitation. The side is the tube centre's, fixed during the
         // Newton iteration: taking it from the effective centre e - Xw would flip the cap inside
         // the iteration when a violent motion deflects the wall past the centre, and the
         // residual's jump there would pass for a root.
-        if (Fn > max_suction_) Fn = max_suction_;
+        if (Fn > max_suction_) {
+            Fn = max_suction_;
+            slope = 0;
+        }
         const double Ft = lagged ? F.tangential(alt) : (F.Ft0 - F.Mt * (a0t + Ctn * Fn)) / (1.0 + F.Mt * Ctt);
-        return {Fn, Ft, Xw_dot};
+        return {Fn, Ft, Xw_dot, Xw_ddot, slope};
+    };
+    // A trial deflection, its rates by backward differences from the accepted memory (the
+    // paper's section 4.1; an IMEX stage's memory is its stage base and h its gamma h), or BDF2.
+    auto fluid_trial = [&](double Xw) -> FilmTrial {
+        if (bdf2) {
+            // BDF2 on the wall's deflection and on its rate, as a first-order system (X, X'):
+            // the slope at the end of the quadratic through the last two accepted values and
+            // this one, for each.
+            const double w = ratio, c0 = (1 + 2 * w) / (1 + w), c1 = -(1 + w), c2 = w * w / (1 + w);
+            const double Xw_dot = (c0 * Xw + c1 * mem.Xw_film + c2 * mem.Xw_film_before) / h;
+            return forces(Xw, Xw_dot, (c0 * Xw_dot + c1 * mem.Xw_film_dot + c2 * mem.Xw_film_dot_before) / h);
+        }
+        const double Xw_dot = h > 0 ? (Xw - mem.Xw_film) / h : mem.Xw_film_dot;
+        return forces(Xw, Xw_dot, h > 0 ? (Xw_dot - mem.Xw_film_dot) / h : 0.0);
     };
 
     // Without a film nothing deflects the wall: the balance K Xw (1 + 1.5 beta Xw') = 0 has the
     // root Xw = 0, which the iteration would find to 1e-9 N / K.
     out.solve = WallSolve{0.0, 0, true};
-    out.forces = FilmTrial{0.0, 0.0, 0.0};
+    out.forces = FilmTrial{0.0, 0.0, 0.0, 0.0, 0.0};
+    if (solve_wall_ && mem.wall_given) {
+        // The wall as the IMEX scheme integrated it, with the acceleration that balances it
+        // there (Fn is affine in it), so that the force on the tube is the wall's; the given one
+        // where none does (no added mass, or the suction cap holds).
+        const double X = mem.Xw_film, V = mem.Xw_film_dot;
+        out.solve.Xw = X;
+        out.forces = forces(X, V, mem.given_ddot);
+        if (out.forces.dFn_dXw_ddot > 0) {
+            const double balanced = -(K * X + 1.5 * beta * K * std::abs(X) * V);
+            const FilmTrial t = forces(X, V, mem.given_ddot + (balanced - out.forces.Fn) / out.forces.dFn_dXw_ddot);
+            if (t.dFn_dXw_ddot > 0) out.forces = t;
+        }
+        return out;
+    }
     if (solve_wall_) {
         FilmTrial last{};
         double last_Xw = std::numeric_limits<double>::quiet_NaN();
@@ -266,7 +289,8 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
     // normal gradually and carries the deflection round instead: the two part when the wall is
     // deflected far (docs/STABILITY.md).
     SupportMemory wall = mem;
-    if (const double carry = std::min(1.0, 1.0 + 2.0 * mem.n.dot(k.n)); carry < 1.0) {
+    const double carry = std::min(1.0, 1.0 + 2.0 * mem.n.dot(k.n));
+    if (carry < 1.0) {
         wall.Xw_film *= carry; wall.Xw_film_dot *= carry;
         wall.Xw_film_before *= carry; wall.Xw_film_dot_before *= carry;
     }
@@ -280,6 +304,10 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
         wall.Xw_film_dot = mem.Xw_dot;
         wall.step_before = 0.0;
     }
+    // An IMEX stage's increments, along the memory's normal like the rest.
+    wall.Xw_film += carry * mem.stage_dX;
+    wall.Xw_film_dot += carry * mem.stage_dV;
+    wall.given_ddot = carry * mem.given_ddot;
     const FilmBalance fb = film_balance(k, r, wall, h);
     SupportEval out;
     out.newton_iterations = fb.solve.iterations;
@@ -289,7 +317,8 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
     out.e = k.e; out.vn = k.vn; out.vt = k.vt;
     out.n = k.n;
     out.v_slip = k.slip.norm();
-    out.Xw_film = fb.solve.Xw; out.Xw_film_dot = fb.forces.Xw_dot;
+    out.Xw_film = fb.solve.Xw; out.Xw_film_dot = fb.forces.Xw_dot; out.Xw_film_ddot = fb.forces.Xw_ddot;
+    out.carry = carry;
     out.memory_Xw_film = wall.Xw_film; out.memory_age = h;
     out.memory_Xw_film_dot = wall.Xw_film_dot;
     out.Xw_film_error = fb.local_error;

@@ -16,6 +16,7 @@ public:
     using Evaluation = typename System::Evaluation;
 
     static constexpr int order = 5;
+    static constexpr int error_order = 4;  // the embedded solution's
     static constexpr bool has_error_estimate = true;
 
     StepTrial<System> attempt(const System& sys, double t, const State& x, const Evaluation& ev, const Memory& mem,

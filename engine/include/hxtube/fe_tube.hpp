@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "hxtube/beam_fe.hpp"
@@ -19,7 +20,6 @@
 namespace hxtube {
 
 inline constexpr int kMaxModes = 96;
-inline constexpr int kMaxSupports = 8;
 
 struct LooseSupport {
     int node = 10;
@@ -73,6 +73,10 @@ public:
 
     Evaluation evaluate(double t, const State& x, const Memory& mem, double h) const;
     Memory commit(const Evaluation& ev) const;
+    // The supports' evaluations and memories, for a stepper that integrates their walls (ArkImex).
+    static std::span<const SupportEval> supports(const Evaluation& ev) { return {ev.support.data(), static_cast<std::size_t>(ev.supports)}; }
+    static std::span<SupportEval> supports(Evaluation& ev) { return {ev.support.data(), static_cast<std::size_t>(ev.supports)}; }
+    std::span<SupportMemory> supports(Memory& m) const { return {m.support.data(), supports_.size()}; }
     // The supports' modes side by side (Support::kModeBits each): an event at any support.
     unsigned mode(const Evaluation& ev) const;
     // The largest of the supports' wall errors (Support::wall_error).

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "hxtube/ark_imex.hpp"
 #include "hxtube/dopri5.hpp"
 #include "hxtube/initial_wall.hpp"
 #include "hxtube/invariant.hpp"
@@ -182,7 +183,7 @@ public:
     using Trial = StepTrial<System>;
 
     AdaptiveIntegrator(const System& sys, const AdaptiveOptions& o)
-        : o_(o), h_(o.initial_step_s), scale_(sys.typical_scale()) {
+        : o_(o), controller_(Stepper::error_order), h_(o.initial_step_s), scale_(sys.typical_scale()) {
         HXTUBE_INVARIANT(o.max_step_s > 0 && o.initial_step_s > 0 && o.rtol > 0, "adaptive options must be positive");
     }
 

@@ -14,6 +14,7 @@ class Integrator {
 public:
     using Fixed = FixedStepIntegrator<System, Rk4<System>>;
     using Adaptive = AdaptiveIntegrator<System, Dopri5<System>, PiController>;
+    using AdaptiveImex = AdaptiveIntegrator<System, ArkImex<System>, PiController>;
 
     template <class I>
     explicit Integrator(I i) : v_(std::move(i)) {}
@@ -27,13 +28,15 @@ public:
     }
 
 private:
-    std::variant<Fixed, Adaptive> v_;
+    std::variant<Fixed, Adaptive, AdaptiveImex> v_;
 };
 
 // `fixed_dt` is the step of a fixed-step scheme (a stepped sine fits it to the period); the
 // adaptive scheme takes its largest step and tolerance from `p`.
 template <class System>
 Integrator<System> make_integrator(const System& sys, const IntegrationParams& p, double fixed_dt) {
+    if (p.scheme == Scheme::ark4_imex_events)
+        return Integrator<System>(typename Integrator<System>::AdaptiveImex(sys, adaptive_options(p)));
     if (traits(p.scheme).adaptive) return Integrator<System>(typename Integrator<System>::Adaptive(sys, adaptive_options(p)));
     return Integrator<System>(typename Integrator<System>::Fixed(fixed_dt));
 }

@@ -17,7 +17,8 @@ namespace hxtube {
 enum class Scheme {
     rk4_added_mass,  // RK4 with the fluid inertia solved exactly with the tube's acceleration
     rk4_lagged,      // the paper's eq. (20): RK4 with the previous step's acceleration
-    dopri5_events    // adaptive Dormand-Prince 5(4), exact added mass, located events
+    dopri5_events,   // adaptive Dormand-Prince 5(4), exact added mass, located events
+    ark4_imex_events // adaptive additive Runge-Kutta 4(3): the walls integrated implicitly
 };
 
 // The default: the adaptive scheme, the cheapest for a given accuracy in every transient case

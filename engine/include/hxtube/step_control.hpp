@@ -50,13 +50,17 @@ double scaled_error(const System& sys, const StepTrial<System>& s, const typenam
 }
 
 // Gustafsson's PI controller as in Hairer's DOPRI5: the next step from this error and the last
-// accepted one, between 0.2x and 10x (5x right after a rejection).
+// accepted one, between 0.2x and 10x (5x right after a rejection). Its exponent follows the
+// order of the embedded error estimate (4 for Dormand-Prince, as Hairer's).
 struct PiController {
+    static constexpr double beta = 0.04;
+    explicit PiController(int error_order = 4) : alpha(1.0 / (error_order + 1) - 0.75 * beta) {}
+    double alpha;
     double err_old = 1e-4;
     bool rejected_last = false;
 
     double next(double h, double err) const {
-        constexpr double beta = 0.04, alpha = 0.2 - 0.75 * beta, safety = 0.9;
+        constexpr double safety = 0.9;
         const double fac = err > 0 ? safety * std::pow(err, -alpha) * std::pow(err_old, beta) : 10.0;
         return h * std::clamp(fac, 0.2, rejected_last ? 5.0 : 10.0);
     }

@@ -13,6 +13,9 @@ namespace hxtube {
 
 enum class Zone : int { fluid = 0, transition = 1, full_contact = 2 };
 
+// The most loose supports one tube model holds (their modes share a 32-bit word).
+inline constexpr int kMaxSupports = 8;
+
 // The support node's other degrees of freedom, in the order x, rx, ry, rz: what friction at the
 // contact point needs from a tube that has them (6-DOF, finite elements). Generalised forces
 // on them are (Fx, Mx, My, Mz).
@@ -65,6 +68,12 @@ struct SupportMemory {
     // reverses it has crossed the centre, and the deflection remembered is the far wall's.
     Eigen::Vector2d n = Eigen::Vector2d::Zero();
     Eigen::Vector2d a_lag = Eigen::Vector2d::Zero();  // accepted acceleration (lagged scheme)
+    // A stage of the IMEX scheme (ArkImex), which integrates the wall: the increments of the
+    // deflection and its rate over the step so far, added to those above (along this memory's
+    // normal). With `wall_given` the wall is the step's result, its acceleration `given_ddot`,
+    // and no balance is solved. Zero and false for every other scheme.
+    double stage_dX = 0, stage_dV = 0, given_ddot = 0;
+    bool wall_given = false;
 
     // The same acceleration with an undeformed wall and no contact (a start).
     SupportMemory undeformed() const {
@@ -91,6 +100,10 @@ struct SupportEval {
     double v_slip = 0;          // speed of the tube's surface over the support at the contact, m/s
     double Xw = 0, Xw_dot = 0;  // wall deflection, m, and rate, m/s
     double Xw_film = 0, Xw_film_dot = 0;  // eq. (9) deflection and rate
+    double Xw_film_ddot = 0;              // and its acceleration (the film inertia's)
+    // What the memory's wall was multiplied by to follow the normal: 1 along the same normal,
+    // -1 for a straight crossing of the centre (Support::evaluate).
+    double carry = 1;
     // The memory it was found from, and h (what the next memory keeps as "before").
     double memory_Xw_film = 0, memory_Xw_film_dot = 0, memory_age = 0;
     // Local error of Xw_film over the step from the memory, m: the wall rates integrate the
@@ -143,7 +156,8 @@ private:
         Eigen::Vector2d n, t, slip;
         double e = 0, vn = 0, vt = 0;
     };
-    struct FilmTrial { double Fn, Ft, Xw_dot; };
+    // dFn_dXw_ddot: the slope of the uncapped Fn in the wall's acceleration (its added mass).
+    struct FilmTrial { double Fn, Ft, Xw_dot, Xw_ddot, dFn_dXw_ddot; };
     // The film's wall balance of eq. (9): the deflection found, the film forces there, and the
     // deflection's local error over the step.
     struct FilmBalance {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <span>
 #include <cmath>
 
 #include "hxtube/excitation.hpp"
@@ -43,6 +44,10 @@ public:
     }
 
     static Memory commit(const Evaluation& ev) { return Support::commit(ev.support, ev.dxdt.tail<2>()); }
+    // The supports' evaluations and memories, for a stepper that integrates their walls (ArkImex).
+    static std::span<const SupportEval> supports(const Evaluation& ev) { return {&ev.support, 1}; }
+    static std::span<SupportEval> supports(Evaluation& ev) { return {&ev.support, 1}; }
+    static std::span<SupportMemory> supports(Memory& m) { return {&m, 1}; }
     unsigned mode(const Evaluation& ev) const { return support_.mode(ev.support); }
     double wall_error(const Evaluation& ev) const { return support_.wall_error(ev.support); }
     // Magnitudes the adaptive scheme's error is relative to: the clearance, and the speed of an

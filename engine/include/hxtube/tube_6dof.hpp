@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <span>
 
 #include "hxtube/beam_fe.hpp"
 #include "hxtube/excitation.hpp"
@@ -41,6 +42,10 @@ public:
         return Support::commit(ev.support, ev.dxdt.segment<2>(7));
     }
     unsigned mode(const Evaluation& ev) const { return support_.mode(ev.support); }
+    // The supports' evaluations and memories, for a stepper that integrates their walls (ArkImex).
+    static std::span<const SupportEval> supports(const Evaluation& ev) { return {&ev.support, 1}; }
+    static std::span<SupportEval> supports(Evaluation& ev) { return {&ev.support, 1}; }
+    static std::span<SupportMemory> supports(Memory& m) { return {&m, 1}; }
     double wall_error(const Evaluation& ev) const { return support_.wall_error(ev.support); }
     // As Tube2Dof's: the clearance (as an angle at the tube's radius for rotations) and the
     // speed of such an orbit at the lateral frequency; zero at a held DOF.

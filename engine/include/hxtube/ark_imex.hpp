@@ -1,0 +1,139 @@
+// Additive Runge-Kutta ARK4(3)6L[2]SA (Kennedy & Carpenter, Appl. Numer. Math. 44, 2003): the
+// tube explicitly, the support walls implicitly, in one step (docs/MODEL.md, "The wall as an
+// integrated state").
+//
+// The wall balance eq. (9) is a stiff ODE in the film deflection X (its relaxation K / C_film
+// reaches 1e10 1/s near the centre), second order with the film's added mass: the other
+// schemes take its rates by differences from the memory (first order or BDF2), outside the
+// Runge-Kutta stages. Here the walls are part of the solution: (X, X') is advanced by the
+// stiffly accurate, L-stable ESDIRK half of the pair, each stage solving the balance for its X
+// with X' = (X - base) / (gamma h) and X'' = (X' - base') / (gamma h) (the same bracketed
+// Newton iteration, on a stage memory shifted by the earlier stages' increments), while the
+// tube takes the explicit half with the stage forces. Both halves share the weights b and the
+// embedded weights d, so the tube's and the walls' local errors come from the same stages, and
+// the controller sees the wall's real error, not an estimate from the memory.
+//
+// The first stage is the evaluation at the step's start (ESDIRK: explicit). Its wall rates are
+// the last stage's (implicit first-same-as-last): evaluating the balance anew at the new tube
+// state would divide its O(h^p) residual by the film's added mass, which is tiny where the
+// wall is stiff. The state's own evaluation takes the wall as integrated (no balance solved).
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include "hxtube/step_trial.hpp"
+#include "hxtube/support.hpp"
+
+namespace hxtube {
+
+template <class System>
+class ArkImex {
+public:
+    using State = typename System::State;
+    using Memory = typename System::Memory;
+    using Evaluation = typename System::Evaluation;
+
+    static constexpr int order = 4;
+    static constexpr int error_order = 3;  // the embedded solution's
+    static constexpr bool has_error_estimate = true;
+
+    StepTrial<System> attempt(const System& sys, double t, const State& x, const Evaluation& ev, const Memory& mem,
+                              double h) const {
+        StepTrial<System> out;
+        std::array<State, kStages> k;
+        // Each stage's wall rates (X', X'') per support, in the sense of the memory's normal.
+        std::array<std::array<Wall, kMaxWalls>, kStages> w{};
+        const int walls = static_cast<int>(sys.supports(ev).size());
+        auto record = [&](int i, const Evaluation& e) {
+            k[i] = e.dxdt;
+            const auto s = sys.supports(e);
+            for (int j = 0; j < walls; ++j) w[i][j] = {s[j].carry * s[j].Xw_film_dot, s[j].carry * s[j].Xw_film_ddot};
+        };
+        record(0, ev);
+        // The memory with the walls advanced by h sum_j a_ij w_j: the stage's base, or with
+        // `given` the step's end.
+        auto shifted = [&](const double* a, int stages, bool given) {
+            Memory m = mem;
+            auto ms = sys.supports(m);
+            for (int j = 0; j < walls; ++j) {
+                Wall d{0, 0};
+                for (int l = 0; l < stages; ++l) {
+                    d.X += a[l] * w[l][j].X;
+                    d.V += a[l] * w[l][j].V;
+                }
+                ms[j].stage_dX = h * d.X;
+                ms[j].stage_dV = h * d.V;
+                ms[j].wall_given = given;
+                ms[j].given_ddot = w[kStages - 1][j].V;
+            }
+            return m;
+        };
+        for (int i = 1; i < kStages; ++i) {
+            State xi = x;
+            for (int l = 0; l < i; ++l) xi += (h * kAe[i][l]) * k[l];
+            const Evaluation e = sys.evaluate(t + kC[i] * h, xi, shifted(kAi[i], i, false), kGamma * h);
+            ++out.evaluations;
+            if (e.status() != StepStatus::ok) {
+                out.status = e.status();
+                return out;
+            }
+            record(i, e);
+        }
+        out.x = x;
+        State err = State::Zero(x.size());
+        for (int l = 0; l < kStages; ++l) {
+            out.x += (h * kB[l]) * k[l];
+            err += (h * (kB[l] - kD[l])) * k[l];
+        }
+        if (!out.x.allFinite()) {
+            out.status = StepStatus::non_finite_state;
+            return out;
+        }
+        // Stiffly accurate: the walls' end values are the last stage's, X_n + h sum b_j X'_j.
+        out.ev = sys.evaluate(t + h, out.x, shifted(kB, kStages, true), 0.0);
+        ++out.evaluations;
+        out.status = out.ev.status();
+        out.err = err;
+        auto es = sys.supports(out.ev);
+        for (int j = 0; j < walls; ++j) {
+            double e = 0;
+            for (int l = 0; l < kStages; ++l) e += (kB[l] - kD[l]) * w[l][j].X;
+            es[j].Xw_film_error = std::abs(h * e);
+        }
+        return out;
+    }
+
+private:
+    struct Wall { double X, V; };
+    static constexpr int kStages = 6;
+    static constexpr int kMaxWalls = kMaxSupports;
+    static constexpr double kGamma = 0.25;
+    static constexpr double kC[kStages] = {0.0, 1.0 / 2, 83.0 / 250, 31.0 / 50, 17.0 / 20, 1.0};
+    // The explicit half (ERK).
+    static constexpr double kAe[kStages][kStages] = {
+        {},
+        {1.0 / 2},
+        {13861.0 / 62500, 6889.0 / 62500},
+        {-116923316275.0 / 2393684061468, -2731218467317.0 / 15368042101831, 9408046702089.0 / 11113171139209},
+        {-451086348788.0 / 2902428689909, -2682348792572.0 / 7519795681897, 12662868775082.0 / 11960479115383,
+         3355817975965.0 / 11060851509271},
+        {647845179188.0 / 3216320057751, 73281519250.0 / 8382639484533, 552539513391.0 / 3454668386233,
+         3354512671639.0 / 8306763924573, 4040.0 / 17871},
+    };
+    // The implicit half (ESDIRK) below its diagonal gamma; its last row is kB.
+    static constexpr double kAi[kStages][kStages] = {
+        {},
+        {1.0 / 4},
+        {8611.0 / 62500, -1743.0 / 31250},
+        {5012029.0 / 34652500, -654441.0 / 2922500, 174375.0 / 388108},
+        {15267082809.0 / 155376265600, -71443401.0 / 120774400, 730878875.0 / 902184768, 2285395.0 / 8070912},
+        {82889.0 / 524892, 0.0, 15625.0 / 83664, 69875.0 / 102672, -2260.0 / 8211},
+    };
+    static constexpr double kB[kStages] = {82889.0 / 524892, 0.0, 15625.0 / 83664, 69875.0 / 102672, -2260.0 / 8211,
+                                           1.0 / 4};
+    static constexpr double kD[kStages] = {4586570599.0 / 29645900160, 0.0, 178811875.0 / 945068544,
+                                           814220225.0 / 1159782912, -3700637.0 / 11593932, 61727.0 / 225920};
+};
+
+}  // namespace hxtube
