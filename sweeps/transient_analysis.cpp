@@ -39,7 +39,8 @@ public:
             const Column& c = impact_metric_column(name).column;
             err.columns.push_back({c.name + "_error", "float64", c.unit,
                                    fmt::format("estimated error of {}: the change in a second run with the integrator "
-                                               "tightened (RK4: dt/2; dopri5_events: rtol/10), scaled by the scheme's "
+                                               "tightened (RK4: dt/2; dopri5_events: rtol/10; ark4_imex_events: rtol/10 and half the "
+                                               "largest step), scaled by the scheme's "
                                                "order; NaN if that run failed", c.name)});
         }
         return {main, err};

@@ -27,7 +27,7 @@ RunSpec diametral(double LD) {
     s.keep_history = false;
     return s;
 }
-int sh(const std::string& cmd) { return WEXITSTATUS(std::system(cmd.c_str())); }
+using test::sh;
 fs::path fmod_scratch(const std::string& n) {
     const fs::path d = fs::temp_directory_path() / "hxtube_fmod_test";
     fs::create_directories(d);

@@ -102,3 +102,11 @@ TEST_CASE("randomised stress, adaptive scheme: the same sets with dopri5_events"
     // docs/STABILITY.md); the Lagrangian terms hold the bound in every set (asserted above).
     CHECK(st.over_bound <= std::max(2L, n / 500));
 }
+
+TEST_CASE("randomised stress, IMEX scheme: the same sets with ark4_imex_events") {
+    // The walls integrated with the tube (docs/STABILITY.md): a tenth of the sets, as above.
+    const long n = test::stress_sets(10000) / 10;
+    const StressStats st = stress(n, Scheme::ark4_imex_events, true);
+    CHECK(st.failed <= st.runs / 50);
+    CHECK(st.over_bound <= std::max(2L, n / 500));
+}

@@ -1,0 +1,88 @@
+// ark4_imex_events: the walls integrated with the tube (issue 12 item 8). Its order on a wet
+// support, where the other schemes' wall rates come from differences over the memory; and the
+// stress sets where that memory made the schemes disagree with their estimates.
+#include <doctest/doctest.h>
+
+#include "approx.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include "hxtube/integrator.hpp"
+#include "stress_draws.hpp"
+#include "test_support.hpp"
+
+using namespace hxtube;
+
+namespace {
+
+// A free orbit inside the film's reach, never touching: Case 1's support with a soft wall (the
+// film deflects it by a tenth of the clearance) and a film 30 times as viscous, so that the
+// wall's own dynamics, relaxation and added mass, are in every step.
+RunSpec wet_orbit() {
+    RunSpec s = test::case1();
+    s.support.K_N_per_m = 2e5;
+    s.fluid.viscosity_Pa_s = 0.03;
+    s.initial << 0.12e-3, 0.0, 0.0, 0.12;
+    s.integration.duration_s = 2e-3;
+    return s;
+}
+
+struct End { double y, Xw; };
+
+template <class Stepper>
+End end_state(const RunSpec& s, double dt) {
+    const Tube2Dof sys = make_tube_2dof(s);
+    FixedStepIntegrator<Tube2Dof, Stepper> integrator(dt);
+    End e{NAN, NAN};
+    int contacts = 0;
+    const IntegrateResult r = integrate(sys, integrator, s.initial, 0.0, s.integration.duration_s, [&](const auto& sm) {
+        e = {sm.x[0], sm.ev.support.Xw_film};
+        contacts += sm.ev.support.zone != Zone::fluid;
+    });
+    REQUIRE(r.status == StepStatus::ok);
+    REQUIRE(contacts == 0);
+    return e;
+}
+
+}  // namespace
+
+TEST_CASE("ark4_imex_events: the tube and its film-deflected wall converge together, at fourth order without the film's inertia") {
+    RunSpec s = wet_orbit();
+    const double Cr = s.support.clearance_m, dt = 1e-4;
+    // The errors at dt, dt/2 and dt/4 against dt/32, in the tube's y and the wall's deflection.
+    auto errors = [&](const RunSpec& spec) {
+        const End ref = end_state<ArkImex<Tube2Dof>>(spec, dt / 32);
+        CHECK(std::abs(ref.Xw) > 0.05 * Cr);  // the wall is deflected: its dynamics converge too
+        std::vector<End> e;
+        for (const double k : {1.0, 2.0, 4.0}) {
+            const End a = end_state<ArkImex<Tube2Dof>>(spec, dt / k);
+            e.push_back({std::abs(a.y - ref.y) / Cr, std::abs(a.Xw - ref.Xw) / Cr});
+        }
+        MESSAGE("density " << spec.fluid.density_kg_per_m3 << ": errors / Cr at dt, dt/2, dt/4: tube " << e[0].y << ", "
+                           << e[1].y << ", " << e[2].y << "; wall " << e[0].Xw << ", " << e[1].Xw << ", " << e[2].Xw);
+        return e;
+    };
+    // Without the film's inertia the wall is a first-order stiff ODE: both at the pair's order
+    // (measured 4.7 and 4.0).
+    RunSpec dry_inertia = s;
+    dry_inertia.fluid.density_kg_per_m3 = 0;
+    const std::vector<End> a = errors(dry_inertia);
+    CHECK(std::log2(a[0].y / a[1].y) > 3.5);
+    CHECK(std::log2(a[0].Xw / a[1].Xw) > 3.5);
+    // With it the wall is a stiff second-order ODE (its added mass against K and the film's
+    // damping), where the ESDIRK's stage order 2 shows (order reduction): the tube still at
+    // about 3.5, the wall at 1.75 over the two halvings (measured), from an error of 5e-9 Cr.
+    const std::vector<End> b = errors(s);
+    CHECK(std::log2(b[0].y / b[1].y) > 3.0);
+    CHECK(std::log2(b[0].Xw / b[2].Xw) / 2 > 1.5);
+    CHECK(b[0].Xw < 1e-8);
+    // RK4 on the same orbit, its wall by backward differences from the memory: first order,
+    // and 1000 times the error at a quarter of the step.
+    const End ref = end_state<ArkImex<Tube2Dof>>(s, dt / 32);
+    const End r1 = end_state<Rk4<Tube2Dof>>(s, dt / 4), r2 = end_state<Rk4<Tube2Dof>>(s, dt / 8);
+    const double rk4 = std::abs(r1.y - ref.y) / Cr;
+    MESSAGE("RK4 at dt/4, dt/8: " << rk4 << ", " << std::abs(r2.y - ref.y) / Cr << " Cr");
+    CHECK(std::log2(rk4 * Cr / std::abs(r2.y - ref.y)) < 1.5);
+    CHECK(rk4 > 1000 * b[0].y);
+}
