@@ -21,12 +21,15 @@ endif()
 add_compile_options(-fPIC)
 
 # AddressSanitizer and UndefinedBehaviorSanitizer for the whole build (tools/run_tests.sh runs
-# the suite a second time with them).
-option(HXTUBE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# the suite a second time with them). UBSan's checks of arithmetic and control flow, not the
+# pointer checks (alignment, null, object-size, pointer-overflow, vptr), which ASan or a crash
+# already catch and which doubled the build (periodic_orbit.cpp: 46 s against 24 s).
+set(HXTUBE_UBSAN_CHECKS signed-integer-overflow,shift,bounds,float-cast-overflow,integer-divide-by-zero,vla-bound,return,unreachable,bool,enum,builtin)
+option(HXTUBE_SANITIZE "Build with -fsanitize=address and UBSan's arithmetic checks" OFF)
 if(HXTUBE_SANITIZE)
   # -g1: line tables for the reports; -O1: half the compile time of -O2, still fast enough to run.
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g1 -O1)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=address,${HXTUBE_UBSAN_CHECKS} -fno-omit-frame-pointer -fno-sanitize-recover=all -g1 -O1)
+  add_link_options(-fsanitize=address,${HXTUBE_UBSAN_CHECKS})
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

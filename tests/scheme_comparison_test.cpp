@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <iomanip>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "hxtube/scheme.hpp"
@@ -139,4 +140,55 @@ TEST_CASE("a stress set's refinement ladder: RK4 and dopri5_events converge to o
     CHECK(dp_crossing.back() == 0.0);
     CHECK(dp.front() == test::approx(dp.back()).epsilon(1e-5));
     CHECK(rk.back() == test::approx(dp.back()).epsilon(1e-4));
+}
+
+TEST_CASE("randomised stress, each scheme against a converged reference: ark4_imex_events within its estimate") {
+    // The reference: ark4_imex_events and dopri5_events at rtol 1e-10 and an eighth of the
+    // largest step, where they agree to 1e-5 (else the set is left out). Each scheme at its
+    // defaults with its error estimate; a miss below 1e-6 of the peak is within the references'
+    // own resolution. HXTUBE_STRESS_REFERENCE_N sets the number of sets (docs/STABILITY.md).
+    const char* env = std::getenv("HXTUBE_STRESS_REFERENCE_N");
+    if (!env && test::sanitized()) return;  // the references' steps; numbers, not memory
+    const long n = env ? std::atol(env) : 20;
+    std::mt19937_64 rng(test::kStressSeed);
+    struct Tally { long compared = 0, within = 0, within3 = 0; double worst = 0; };
+    std::vector<std::pair<Scheme, Tally>> tally{{Scheme::rk4_added_mass, {}}, {Scheme::dopri5_events, {}},
+                                                {Scheme::ark4_imex_events, {}}};
+    long references = 0;
+    for (long i = 0; i < n; ++i) {
+        const Draw d = draw(rng);
+        auto reference = [&](Scheme s) {
+            RunSpec a = d.spec;
+            a.integration.scheme = s;
+            a.integration.rtol = 1e-10;
+            a.integration.dt_s /= 8;
+            return run_single(a);
+        };
+        const RunResult ra = reference(Scheme::ark4_imex_events), rd = reference(Scheme::dopri5_events);
+        const double ref = ra.metrics.max_normal_force_N;
+        if (!ra.ok() || !rd.ok() || std::abs(ref - rd.metrics.max_normal_force_N) > 1e-5 * std::max(1.0, std::abs(ref))) continue;
+        ++references;
+        for (auto& [scheme, t] : tally) {
+            RunSpec a = d.spec;
+            a.integration.scheme = scheme;
+            RunSpec b = a;
+            b.integration = refined(a.integration);
+            const RunResult r1 = run_single(a), r2 = run_single(b);
+            if (!r1.ok() || !r2.ok()) continue;
+            const double m = r1.metrics.max_normal_force_N, miss = std::abs(m - ref);
+            const double allowed = estimated_error(scheme, m, r2.metrics.max_normal_force_N) + 1e-6 * std::max(1.0, std::abs(ref));
+            ++t.compared;
+            t.within += miss <= allowed;
+            t.within3 += miss <= 3 * allowed;
+            t.worst = std::max(t.worst, miss / allowed);
+        }
+    }
+    MESSAGE(references << " of " << n << " sets with a reference");
+    for (const auto& [scheme, t] : tally)
+        MESSAGE("  " << std::string(traits(scheme).name) << ": within its estimate in " << t.within << " of " << t.compared
+                     << ", within 3x in " << t.within3 << ", worst " << t.worst << "x");
+    REQUIRE(references >= n - n / 10);
+    const Tally& ark = tally.back().second;
+    CHECK(ark.compared == references);
+    CHECK(ark.within3 >= ark.compared - ark.compared / 50);
 }
