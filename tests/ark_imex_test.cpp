@@ -6,6 +6,7 @@
 #include "approx.hpp"
 
 #include <cmath>
+#include <iomanip>
 #include <vector>
 
 #include "hxtube/integrator.hpp"
@@ -85,4 +86,28 @@ TEST_CASE("ark4_imex_events: the tube and its film-deflected wall converge toget
     MESSAGE("RK4 at dt/4, dt/8: " << rk4 << ", " << std::abs(r2.y - ref.y) / Cr << " Cr");
     CHECK(std::log2(rk4 * Cr / std::abs(r2.y - ref.y)) < 1.5);
     CHECK(rk4 > 1000 * b[0].y);
+}
+
+TEST_CASE("ark4_imex_events: a diametral orbit through the centre of a wet hole converges to dopri5_events' limit") {
+    // The tube crosses the centre along y with the wall deflected, so that every crossing flips
+    // the wall's memory within one step (docs/MODEL.md): the stages' rates must follow it.
+    RunSpec s = wet_orbit();
+    s.initial << 0.12e-3, 0.0, -0.3, 0.0;
+    s.integration.duration_s = 4e-3;
+    auto peak = [&](Scheme scheme, double rtol) {
+        RunSpec a = s;
+        a.integration.scheme = scheme;
+        a.integration.rtol = rtol;
+        const RunResult r = run_single(a);
+        REQUIRE(r.ok());
+        return r.metrics.max_normal_force_N;
+    };
+    const double dp = peak(Scheme::dopri5_events, 1e-10), ark = peak(Scheme::ark4_imex_events, 1e-10);
+    const double ark_default = peak(Scheme::ark4_imex_events, 1e-7);
+    MESSAGE(std::setprecision(10) << "peak Fn: dopri5_events at 1e-10 " << dp << " N, ark4_imex_events at 1e-10 " << ark << " N, at 1e-7 "
+                                               << ark_default << " N");
+    CHECK(ark == test::approx(dp).epsilon(1e-6));
+    // Measured 4e-5 off at 1e-7 when the step's first stage took the rates along the normal of
+    // the memory before (a crossing's flip applied twice).
+    CHECK(ark_default == test::approx(dp).epsilon(1e-5));
 }

@@ -45,10 +45,15 @@ public:
         // Each stage's wall rates (X', X'') per support, in the sense of the memory's normal.
         std::array<std::array<Wall, kMaxWalls>, kStages> w{};
         const int walls = static_cast<int>(sys.supports(ev).size());
+        // A stage's carry turns its rates back to the memory's normal; the step's start is where
+        // the memory was taken (its carry is from the memory before).
         auto record = [&](int i, const Evaluation& e) {
             k[i] = e.dxdt;
             const auto s = sys.supports(e);
-            for (int j = 0; j < walls; ++j) w[i][j] = {s[j].carry * s[j].Xw_film_dot, s[j].carry * s[j].Xw_film_ddot};
+            for (int j = 0; j < walls; ++j) {
+                const double c = i > 0 ? s[j].carry : 1.0;
+                w[i][j] = {c * s[j].Xw_film_dot, c * s[j].Xw_film_ddot};
+            }
         };
         record(0, ev);
         // The memory with the walls advanced by h sum_j a_ij w_j: the stage's base, or with
@@ -65,7 +70,7 @@ public:
                 ms[j].stage_dX = h * d.X;
                 ms[j].stage_dV = h * d.V;
                 ms[j].wall_given = given;
-                ms[j].given_ddot = w[kStages - 1][j].V;
+                ms[j].given_ddot = given ? w[kStages - 1][j].V : 0.0;
             }
             return m;
         };
