@@ -103,7 +103,8 @@ void for_each_setting(const RunSpec& spec0, const WorkPrecisionGrid& g, WorkPrec
     };
     for (Scheme s : {Scheme::rk4_lagged, Scheme::rk4_added_mass})
         for (double dt : g.dts) add(s, dt, spec0.integration.rtol);
-    for (double rtol : g.rtols) add(Scheme::dopri5_events, g.adaptive_max_step_s, rtol);
+    for (Scheme s : {Scheme::dopri5_events, Scheme::ark4_imex_events})
+        for (double rtol : g.rtols) add(s, g.adaptive_max_step_s, rtol);
 }
 
 // The reference run at the grid's reference tolerance and at half of it.

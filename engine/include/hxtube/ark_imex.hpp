@@ -13,10 +13,11 @@
 // embedded weights d, so the tube's and the walls' local errors come from the same stages, and
 // the controller sees the wall's real error, not an estimate from the memory.
 //
-// The first stage is the evaluation at the step's start (ESDIRK: explicit). Its wall rates are
-// the last stage's (implicit first-same-as-last): evaluating the balance anew at the new tube
-// state would divide its O(h^p) residual by the film's added mass, which is tiny where the
-// wall is stiff. The state's own evaluation takes the wall as integrated (no balance solved).
+// The first stage is the evaluation at the step's start (ESDIRK: explicit). That evaluation
+// takes the walls as integrated (the last stage's X and X', no balance solved) with the
+// acceleration X'' that balances them at the new tube state, so that the force on the tube
+// stays the wall's from one step to the next; where none can (no added mass, the suction cap)
+// the last stage's X''.
 #pragma once
 
 #include <array>
