@@ -13,6 +13,7 @@ const std::vector<SchemeTraits>& schemes() {
     // The RK4 schemes converge at first order here (backward-differenced wall rates and
     // stepped-over switches, docs/PERFORMANCE.md), so m(dt) errs by about 2 |m(dt) - m(dt/2)|;
     // the adaptive scheme's error is about proportional to rtol: |m(rtol) - m(rtol/10)| / 0.9.
+    // The IMEX scheme's steps are mostly its largest step, so its second run halves that too.
     static const std::vector<SchemeTraits> s{
         {Scheme::rk4_added_mass, "rk4_added_mass", "fixed-step RK4, the film's added mass solved with the tube's response",
          false, 1e-6, InertiaScheme::exact_added_mass, WallRate::backward_difference, 0.5, 1.0, 2.0},
