@@ -111,3 +111,40 @@ TEST_CASE("ark4_imex_events: a diametral orbit through the centre of a wet hole 
     // the memory before (a crossing's flip applied twice).
     CHECK(ark_default == test::approx(dp).epsilon(1e-5));
 }
+
+TEST_CASE("ark4_imex_events: issue 12's film-inertia point, where every scheme converges to one peak") {
+    // K 2.75e8 N/m, 2.3e-4 Pa s, 681 kg/m^3, a 918 N force, a start at 0.92 m/s (the rest
+    // Case 1's): a stiff contact under a dense, nearly inviscid film, where the memory's
+    // differenced wall acceleration had RK4 and dopri5_events 15x apart.
+    if (test::sanitized()) return;  // RK4's fine steps; numbers, not memory
+    RunSpec s = test::case1();
+    s.support.K_N_per_m = 2.75e8;
+    s.fluid.viscosity_Pa_s = 2.3e-4;
+    s.fluid.density_kg_per_m3 = 681;
+    s.excitation.harmonics = {Harmonic{0, 918.0, 120.0, 0.0}};
+    s.initial << 0.0, 0.0, 0.92, 0.0;
+    // The first impact. Over 2 ms the later impacts' peaks spread by 1 % between the schemes
+    // and tolerances, with either convective inertia (measured, not resolved here).
+    s.integration.duration_s = 6e-4;
+    auto peak = [&](Scheme scheme, double dt, double rtol) {
+        RunSpec a = s;
+        a.integration.scheme = scheme;
+        a.integration.dt_s = dt;
+        a.integration.rtol = rtol;
+        const RunResult r = run_single(a);
+        REQUIRE(r.ok());
+        return r.metrics.max_normal_force_N;
+    };
+    const double ark = peak(Scheme::ark4_imex_events, 8e-6, 1e-7), ark_tight = peak(Scheme::ark4_imex_events, 1e-6, 1e-10);
+    const double dp_tight = peak(Scheme::dopri5_events, 1e-6, 1e-10);
+    const double rk16 = peak(Scheme::rk4_added_mass, 1e-6 / 16, 1e-7), rk128 = peak(Scheme::rk4_added_mass, 1e-6 / 128, 1e-7);
+    MESSAGE(std::setprecision(10) << "peak Fn: ark4_imex_events " << ark << " N (default), " << ark_tight
+                                  << " N (rtol 1e-10, 1 us); dopri5_events " << dp_tight << " N; rk4 at 1/16 us " << rk16
+                                  << " N, 1/128 us " << rk128 << " N");
+    // Measured: 7141.899563 and 7141.899572 N at rtol 1e-10; the IMEX default 7141.913 N; RK4
+    // 7141.642 and 7141.856 N.
+    CHECK(ark_tight == test::approx(dp_tight).epsilon(1e-7));
+    CHECK(ark == test::approx(ark_tight).epsilon(1e-5));
+    CHECK(std::abs(rk128 - ark_tight) < std::abs(rk16 - ark_tight));
+    CHECK(rk128 == test::approx(ark_tight).epsilon(1e-4));
+}
