@@ -46,6 +46,17 @@ End end_state(const RunSpec& s, double dt) {
     return e;
 }
 
+// The run's peak normal force with the scheme, step (the largest, for an adaptive one) and rtol.
+double peak_Fn(const RunSpec& s, Scheme scheme, double dt, double rtol) {
+    RunSpec a = s;
+    a.integration.scheme = scheme;
+    a.integration.dt_s = dt;
+    a.integration.rtol = rtol;
+    const RunResult r = run_single(a);
+    REQUIRE(r.ok());
+    return r.metrics.max_normal_force_N;
+}
+
 }  // namespace
 
 TEST_CASE("ark4_imex_events: the tube and its film-deflected wall converge together, at fourth order without the film's inertia") {
@@ -94,14 +105,7 @@ TEST_CASE("ark4_imex_events: a diametral orbit through the centre of a wet hole 
     RunSpec s = wet_orbit();
     s.initial << 0.12e-3, 0.0, -0.3, 0.0;
     s.integration.duration_s = 4e-3;
-    auto peak = [&](Scheme scheme, double rtol) {
-        RunSpec a = s;
-        a.integration.scheme = scheme;
-        a.integration.rtol = rtol;
-        const RunResult r = run_single(a);
-        REQUIRE(r.ok());
-        return r.metrics.max_normal_force_N;
-    };
+    auto peak = [&](Scheme scheme, double rtol) { return peak_Fn(s, scheme, s.integration.dt_s, rtol); };
     const double dp = peak(Scheme::dopri5_events, 1e-10), ark = peak(Scheme::ark4_imex_events, 1e-10);
     const double ark_default = peak(Scheme::ark4_imex_events, 1e-7);
     MESSAGE(std::setprecision(10) << "peak Fn: dopri5_events at 1e-10 " << dp << " N, ark4_imex_events at 1e-10 " << ark << " N, at 1e-7 "
@@ -126,15 +130,7 @@ TEST_CASE("ark4_imex_events: issue 12's film-inertia point, where every scheme c
     // The first impact. Over 2 ms the later impacts' peaks spread by 1 % between the schemes
     // and tolerances, with either convective inertia (measured, not resolved here).
     s.integration.duration_s = 6e-4;
-    auto peak = [&](Scheme scheme, double dt, double rtol) {
-        RunSpec a = s;
-        a.integration.scheme = scheme;
-        a.integration.dt_s = dt;
-        a.integration.rtol = rtol;
-        const RunResult r = run_single(a);
-        REQUIRE(r.ok());
-        return r.metrics.max_normal_force_N;
-    };
+    auto peak = [&](Scheme scheme, double dt, double rtol) { return peak_Fn(s, scheme, dt, rtol); };
     const double ark = peak(Scheme::ark4_imex_events, 8e-6, 1e-7), ark_tight = peak(Scheme::ark4_imex_events, 1e-6, 1e-10);
     const double dp_tight = peak(Scheme::dopri5_events, 1e-6, 1e-10);
     const double rk16 = peak(Scheme::rk4_added_mass, 1e-6 / 16, 1e-7), rk128 = peak(Scheme::rk4_added_mass, 1e-6 / 128, 1e-7);

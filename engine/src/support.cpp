@@ -185,6 +185,9 @@ Support::FilmBalance Support::film_balance(const Kinematics& k, const TubeRespon
         return forces(Xw, Xw_dot, h > 0 ? (Xw_dot - mem.Xw_film_dot) / h : 0.0);
     };
 
+    // The wall's own force in eq. (9), K Xw (1 + 1.5 beta |Xw| Xw'/Xw), which the film's balances.
+    auto wall_force = [&](double Xw, double Xw_dot) { return K * Xw + 1.5 * beta * K * std::abs(Xw) * Xw_dot; };
+
     // Without a film nothing deflects the wall: the balance K Xw (1 + 1.5 beta Xw') = 0 has the
     // root Xw = 0, which the iteration would find to 1e-9 N / K.
     out.solve = WallSolve{0.0, 0, true};
@@ -197,7 +200,7 @@ Support::FilmBalance Support::film_balance(const Kinematics& k, const TubeRespon
         out.solve.Xw = X;
         out.forces = forces(X, V, mem.given_ddot);
         if (out.forces.dFn_dXw_ddot > 0) {
-            const double balanced = -(K * X + 1.5 * beta * K * std::abs(X) * V);
+            const double balanced = -wall_force(X, V);
             const FilmTrial t = forces(X, V, mem.given_ddot + (balanced - out.forces.Fn) / out.forces.dFn_dXw_ddot);
             if (t.dFn_dXw_ddot > 0) out.forces = t;
         }
@@ -209,7 +212,7 @@ Support::FilmBalance Support::film_balance(const Kinematics& k, const TubeRespon
         auto residual = [&](double Xw) {
             last = fluid_trial(Xw);
             last_Xw = Xw;
-            return K * Xw + 1.5 * beta * K * std::abs(Xw) * last.Xw_dot + last.Fn;
+            return wall_force(Xw, last.Xw_dot) + last.Fn;
         };
         const double lo = e - Cr * (1.0 - numerics::kClosure), hi = e + Cr * (1.0 - numerics::kClosure);
         double guess = h > 0 ? mem.Xw_film + mem.Xw_film_dot * h : mem.Xw_film;
