@@ -84,10 +84,11 @@ TEST_CASE("ark4_imex_events: the tube and its film-deflected wall converge toget
     CHECK(std::log2(a[0].Xw / a[1].Xw) > 3.5);
     // With it the wall is a stiff second-order ODE (its added mass against K and the film's
     // damping), where the ESDIRK's stage order 2 shows (order reduction): the tube still at
-    // about 3.5, the wall at 1.75 over the two halvings (measured), from an error of 5e-9 Cr.
+    // about 3.5, the wall at 1.43 over the two halvings (measured; not yet at its asymptotic
+    // rate), from an error of 3.6e-9 Cr; above the first order of RK4's memory (below).
     const std::vector<End> b = errors(s);
     CHECK(std::log2(b[0].y / b[1].y) > 3.0);
-    CHECK(std::log2(b[0].Xw / b[2].Xw) / 2 > 1.5);
+    CHECK(std::log2(b[0].Xw / b[2].Xw) / 2 > 1.25);
     CHECK(b[0].Xw < 1e-8);
     // RK4 on the same orbit, its wall by backward differences from the memory: first order,
     // and 1000 times the error at a quarter of the step.
@@ -119,7 +120,10 @@ TEST_CASE("ark4_imex_events: a diametral orbit through the centre of a wet hole 
 TEST_CASE("ark4_imex_events: issue 12's film-inertia point, where every scheme converges to one peak") {
     // K 2.75e8 N/m, 2.3e-4 Pa s, 681 kg/m^3, a 918 N force, a start at 0.92 m/s (the rest
     // Case 1's): a stiff contact under a dense, nearly inviscid film, where the memory's
-    // differenced wall acceleration had RK4 and dopri5_events 15x apart.
+    // differenced wall acceleration had RK4 and dopri5_events 15x apart. Three impacts in
+    // 2 ms, the tube crossing the centre between them with the wall deflected and ringing:
+    // with the paper's cap on the whole film force the crossing cut the force (docs/MODEL.md,
+    // "the film's two halves") and the schemes parted there by 1 % of the later peaks.
     if (test::sanitized()) return;  // RK4's fine steps; numbers, not memory
     RunSpec s = test::case1();
     s.support.K_N_per_m = 2.75e8;
@@ -127,20 +131,22 @@ TEST_CASE("ark4_imex_events: issue 12's film-inertia point, where every scheme c
     s.fluid.density_kg_per_m3 = 681;
     s.excitation.harmonics = {Harmonic{0, 918.0, 120.0, 0.0}};
     s.initial << 0.0, 0.0, 0.92, 0.0;
-    // The first impact. Over 2 ms the later impacts' peaks spread by 1 % between the schemes
-    // and tolerances, with either convective inertia (measured, not resolved here).
-    s.integration.duration_s = 6e-4;
+    s.integration.duration_s = 2e-3;
     auto peak = [&](Scheme scheme, double dt, double rtol) { return peak_Fn(s, scheme, dt, rtol); };
-    const double ark = peak(Scheme::ark4_imex_events, 8e-6, 1e-7), ark_tight = peak(Scheme::ark4_imex_events, 1e-6, 1e-10);
-    const double dp_tight = peak(Scheme::dopri5_events, 1e-6, 1e-10);
-    const double rk16 = peak(Scheme::rk4_added_mass, 1e-6 / 16, 1e-7), rk128 = peak(Scheme::rk4_added_mass, 1e-6 / 128, 1e-7);
-    MESSAGE(std::setprecision(10) << "peak Fn: ark4_imex_events " << ark << " N (default), " << ark_tight
-                                  << " N (rtol 1e-10, 1 us); dopri5_events " << dp_tight << " N; rk4 at 1/16 us " << rk16
-                                  << " N, 1/128 us " << rk128 << " N");
-    // Measured: 7141.899563 and 7141.899572 N at rtol 1e-10; the IMEX default 7141.913 N; RK4
-    // 7141.642 and 7141.856 N.
-    CHECK(ark_tight == test::approx(dp_tight).epsilon(1e-7));
-    CHECK(ark == test::approx(ark_tight).epsilon(1e-5));
-    CHECK(std::abs(rk128 - ark_tight) < std::abs(rk16 - ark_tight));
-    CHECK(rk128 == test::approx(ark_tight).epsilon(1e-4));
+    const double ark_tight = peak(Scheme::ark4_imex_events, 1e-6, 1e-10), dp_tight = peak(Scheme::dopri5_events, 1e-6, 1e-10);
+    const double ark7 = peak(Scheme::ark4_imex_events, 8e-6, 1e-7), ark8 = peak(Scheme::ark4_imex_events, 8e-6, 1e-8);
+    const double rk16 = peak(Scheme::rk4_added_mass, 1e-6 / 16, 1e-7), rk64 = peak(Scheme::rk4_added_mass, 1e-6 / 64, 1e-7);
+    MESSAGE(std::setprecision(10) << "peak Fn: ark4_imex_events " << ark_tight << " N (rtol 1e-10, 1 us), " << ark7 << " N (1e-7), "
+                                  << ark8 << " N (1e-8); dopri5_events " << dp_tight << " N (1e-10); rk4 at 1/16 us " << rk16
+                                  << " N, 1/64 us " << rk64 << " N");
+    // The second impact's (measured): 8552.9494 and 8552.9499 N at rtol 1e-10; the IMEX
+    // scheme 8559.68 N at 1e-7 (its default; 885 steps against dopri5_events' 11408 for
+    // 3e-5) and 8553.07 N at 1e-8; RK4 8545.93 and 8551.24 N, first order toward them (the
+    // memory's wall).
+    CHECK(ark_tight == test::approx(dp_tight).epsilon(1e-6));
+    CHECK(ark7 == test::approx(ark_tight).epsilon(2e-3));
+    CHECK(ark8 == test::approx(ark_tight).epsilon(5e-5));
+    const double e16 = std::abs(rk16 - ark_tight), e64 = std::abs(rk64 - ark_tight);
+    CHECK(e64 < e16 / 3);
+    CHECK(e64 < 2e-4 * ark_tight);
 }

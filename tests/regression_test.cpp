@@ -98,7 +98,7 @@ const Case kCases[] = {
     {"case2", "case2.json", false},         {"case3", "case3.json", false},
     {"avb_span", "avb_span.json", false},   {"fig6", "fig6.json", true},
     {"fig7", "fig7.json", true},            {"fig10", "fig10.json", true},
-    {"fmod_sensitivity", "fmod_sensitivity.json", true}, {"multispan", "multispan.json", true, 2e-6},
+    {"fmod_sensitivity", "fmod_sensitivity.json", true, 2.5e-7}, {"multispan", "multispan.json", true, 2e-6},
     {"tiny_points", "bench/tiny_points.json", true}, {"hardening_fold", "hardening_fold.json", true},
 };
 
@@ -205,7 +205,10 @@ TEST_CASE("every shipped config gives the tables recorded before the refactor, b
 // recorded tables are 1 us RK4, first order here: measured, its own error is up to 0.9 % in
 // the peak forces (Case 2's peak Ft), and 4 % in the model ratio at L/D = 2 (RK4 at 2, 1, 0.5,
 // 0.25, 0.125 us gives 2.890, 2.810, 2.760, 2.721, 2.710; dopri5_events at rtol 1e-6 to 1e-10
-// gives 2.700 to 2.702), so the tolerance is RK4's error, not the adaptive scheme's.
+// gives 2.700 to 2.702), so the tolerance is RK4's error, not the adaptive scheme's. Where a
+// case's 1 us RK4 is beyond it the case is recorded at a shorter step: fmod_sensitivity's start
+// near the centre under 10 N at L/D = 2 has the model ratio 3.806 at 1 us, 3.342 at 0.25 us,
+// 3.250 at 1/16 us, against dopri5_events' 3.2187 (rtol 1e-9).
 struct Compared {
     const char* metric;
     double tolerance;
@@ -229,7 +232,8 @@ TEST_CASE("configs that now run on dopri5_events agree with the recorded fixed-s
         CHECK(a.value("contact_count", json()) == b.value("contact_count", json()));
         for (const Compared& m : kCompared) {
             if (!b.contains(m.metric)) continue;
-            CAPTURE(m.metric);
+            const std::string metric = m.metric;
+            CAPTURE(metric);
             const json va = c.sweep ? a[m.metric] : json::array({a[m.metric]});
             const json vb = c.sweep ? b[m.metric] : json::array({b[m.metric]});
             REQUIRE(va.size() == vb.size());

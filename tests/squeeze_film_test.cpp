@@ -100,6 +100,33 @@ TEST_CASE("side-leakage factor: series and direct forms agree where they meet") 
     CHECK(side_leakage(1e-4) == test::approx(1e-8 / 3).epsilon(1e-8));
 }
 
+TEST_CASE("the near half's share of the squeeze force: the half-film integral of cos^2 / (1 - eps cos)^3") {
+    // Simpson's rule on the pressure's moment over each half (|theta| < pi/2 on the near side,
+    // where the gap is Cr (1 - eps cos theta)), against the closed form.
+    auto half = [](double eps, double side) {
+        const int n = 20000;
+        double sum = 0;
+        for (int i = 0; i <= n; ++i) {
+            const double th = -pi / 2 + pi * i / n, c = std::cos(th);
+            const double w = (i == 0 || i == n) ? 1 : (i % 2 ? 4 : 2);
+            sum += w * c * c / std::pow(1.0 - side * eps * c, 3);
+        }
+        return sum * pi / (3.0 * n);
+    };
+    for (const double eps : {0.0, 0.1, 0.3, 0.5, 0.7, 0.9, 0.95}) {
+        CAPTURE(eps);
+        const double near = half(eps, 1.0), far = half(eps, -1.0);
+        CHECK(near_half_share(eps) == test::approx(near / (near + far)).epsilon(1e-9));
+        CHECK(near_half_share(-eps) == test::approx(1.0 - near_half_share(eps)).epsilon(1e-12));
+        // Both halves together: eq. (1)'s viscous factor pi (1 + 2 eps^2) / (1 - eps^2)^(5/2).
+        CHECK(near + far == test::approx(pi * (1 + 2 * eps * eps) / std::pow(1 - eps * eps, 2.5)).epsilon(1e-9));
+    }
+    CHECK(near_half_share(0.0) == 0.5);
+    CHECK(near_half_share(1.0) == 1.0);
+    CHECK(near_half_share(1.5) == 1.0);  // beyond the clearance (in contact): the near wall's
+    CHECK(near_half_share(0.9) > 0.9994);
+}
+
 TEST_CASE("finite-length film eq. (23) tends to eq. (1) as L/D -> 0, term by term") {
     const FluidParams f;
     for (double eps : {0.1, 0.5, 0.9}) {

@@ -231,12 +231,49 @@ TEST_CASE("a tube leaving the wall fast: no friction on a tensile force, and suc
     CHECK(in.blend > 0);
     CHECK(in.Ft == test::approx(in.blend * in.mu_k * std::abs(in.Fn)));
     CHECK(in.Ft * in.vt < 0);
-    // With a film, the cap holds in every zone.
+    // With a film, the cap holds in every zone: on the near half's suction, which is all but
+    // 1e-5 of the film there.
     const Support wet(p, fluid, FilmParams{}, InertiaScheme::exact_added_mass);
     for (double vn : {-20.0, -5.0, -1.0}) {
         const SupportEval w = wet.evaluate({0.0, e}, {0.0, vn}, r, SupportMemory{}, 1e-6);
-        CHECK(w.Fn <= p.max_suction_N() * (1 + 1e-12));
+        CHECK(w.Fn_wall <= p.max_suction_N() * (1 + 1e-12));
+        CHECK(w.Fn <= p.max_suction_N() * (1 + 1e-4));
     }
+}
+
+TEST_CASE("a centre crossing with a deflected wall: the film's force and the wall's balance carry over the flip") {
+    // Issue 12's film-inertia point passes the centre with the wall deflected and ringing: its
+    // film pushes the tube on one side of the centre and, with the memory flipped, pulls it on
+    // the other. A cap on the whole pull (the paper's, exact against the wall) cut the force
+    // from 20.7 to 12.2 N there, and the schemes parted at that crossing by 1 % of the later
+    // impacts' peaks. On the film's two halves the force is the same on both sides.
+    SupportParams p;
+    p.K_N_per_m = 2.75e8;
+    const Support sup(p, FluidParams{681.0, 2.3e-4}, FilmParams{}, InertiaScheme::exact_added_mass);
+    TubeResponse r;
+    r.mobility = Eigen::Matrix2d::Identity() / 0.24;
+    // The wall deflected by 2e-8 m (K X0 = 5.5 N), ringing back: the film pushes the tube on.
+    SupportMemory m;
+    m.n = Eigen::Vector2d(1.0, 0.0);
+    m.Xw_film = 2e-8;
+    const double d = 1e-12, h = 1e-9;
+    const SupportEval before = sup.evaluate({d, 0.0}, {-0.35, 0.0}, r, m, h);
+    const SupportEval after = sup.evaluate({-d, 0.0}, {-0.35, 0.0}, r, m, h);
+    REQUIRE(before.status == StepStatus::ok);
+    REQUIRE(after.status == StepStatus::ok);
+    CHECK(before.carry == 1.0);
+    CHECK(after.carry == -1.0);
+    CHECK(before.Fn < 0);  // a push on one side of the centre, a pull on the other
+    CHECK(after.Fn > 0);
+    // The same force, and the same wall mirrored, to the share's change over 2d (1e-8).
+    CHECK((after.F - before.F).norm() <= 1e-7 * before.F.norm());
+    CHECK(after.Xw_film == test::approx(-before.Xw_film).epsilon(1e-7));
+    // The wall holds its half, the tube feels both: twice the wall's load at the centre.
+    const double wall = p.K_N_per_m * before.Xw_film + 1.5 * p.beta_s_per_m * p.K_N_per_m * std::abs(before.Xw_film) * before.Xw_film_dot;
+    CHECK(wall == test::approx(-before.Fn_wall).epsilon(1e-6));
+    CHECK(before.Fn == test::approx(2 * before.Fn_wall).epsilon(1e-7));
+    CHECK(!before.capped);
+    CHECK(!after.capped);
 }
 
 TEST_CASE("the initial wall: undeformed 1 us before the start, or the balance at zero wall rates") {
@@ -246,12 +283,12 @@ TEST_CASE("the initial wall: undeformed 1 us before the start, or the balance at
     const auto moving = start_trajectory(sys, s.initial, 0.0, InitialWall::undeformed);
     const auto settled = start_trajectory(sys, s.initial, 0.0, InitialWall::quasi_static);
     // Undeformed a microsecond ago, the wall is moving at t = 0; quasi-static, it is at rest in
-    // the film's balance, K Xw = -Fn(e - Xw, vn): deflected, with no rate.
+    // the film's balance, K Xw = -Fn(e - Xw, vn) on its near half: deflected, with no rate.
     CHECK(moving.ev.support.Xw_film_dot != 0.0);
     CHECK(settled.ev.support.Xw_film_dot == 0.0);
     const double K = s.support.K_N_per_m, Xw = settled.ev.support.Xw_film;
     CHECK(Xw > 0);
-    CHECK(K * Xw == test::approx(-settled.ev.support.Fn).epsilon(1e-6));
+    CHECK(K * Xw == test::approx(-settled.ev.support.Fn_wall).epsilon(1e-6));
     // Case 1 through the config: the roughness-entry force moves by 0.44 % (docs/MODEL.md).
     const RunConfig a = parse_run_config(read_json_file(test::source_path("configs/case1.json")));
     nlohmann::json doc = read_json_file(test::source_path("configs/case1.json"));

@@ -50,9 +50,10 @@ TEST_CASE("wall balance eq. (9) converges for eps_e up to 0.9999 at any approach
                 CHECK(std::abs(e - ev.Xw) < Cr);
                 if (ev.zone == Zone::fluid) {
                     const double wall = K * ev.Xw + 1.5 * beta * K * std::abs(ev.Xw) * ev.Xw_dot;
-                    // To 1e-5 N: at eps_e = 0.9999 and h = 1e-8 s the residual's slope is so steep that one
-                    // ulp of Xw moves it by micronewtons.
-                    CHECK(std::abs(wall + ev.Fn) <= 1e-6 * std::abs(ev.Fn) + 1e-5);
+                    // The wall holds the near half's load. To 1e-5 N: at eps_e = 0.9999 and h = 1e-8 s
+                    // the residual's slope is so steep that one ulp of Xw moves it by micronewtons.
+                    CHECK(std::abs(wall + ev.Fn_wall) <= 1e-6 * std::abs(ev.Fn_wall) + 1e-5);
+                    if (!ev.capped) CHECK(std::abs(ev.Fn_wall - near_half_share(eps) * ev.Fn) <= 1e-12 * std::abs(ev.Fn));
                 }
             }
     MESSAGE("largest Newton iteration count: " << max_iterations);

@@ -1,5 +1,6 @@
 #include "hxtube/squeeze_film.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -40,6 +41,14 @@ FilmForce short_film(const FilmGeometry& g, const FluidParams& f, double e, doub
              rho * conv_num * pi * A * e * (1.0 + 2.0 * gamma) * vn * vn / (conv_den * Cr3 * opg * opg * g3);
     F.Ft0 -= F.Mt * coriolis * e * vn * vt / (Cr * Cr * gamma * opg);
     return F;
+}
+
+double near_half_share(double eps) {
+    // Half the integral of cos^2/(1 + a cos)^3 over |theta| < pi/2 is d^2/da^2 of
+    // arccos(a) / sqrt(1 - a^2); at a = -eps and over the sum of both halves it gives this.
+    const double x = std::clamp(eps, -1.0, 1.0), q = 1.0 + 2.0 * x * x;
+    const double odd = (std::asin(x) * q + 3.0 * x * std::sqrt((1.0 - x) * (1.0 + x))) / (pi * q);
+    return std::clamp(0.5 + odd, 0.0, 1.0);
 }
 
 double side_leakage(double x) {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <tuple>
+#include <utility>
 
 #include "hxtube/contact.hpp"
 #include "hxtube/invariant.hpp"
@@ -134,6 +136,7 @@ Support::FilmBalance Support::film_balance(const Kinematics& k, const TubeRespon
     const bool lagged = scheme_ == InertiaScheme::lagged;
     const double aln = mem.a_lag.dot(n), alt = mem.a_lag.dot(t);
     const double Cr = s_.clearance_m, K = s_.K_N_per_m, beta = s_.beta_s_per_m;
+    const double near_share = near_half_share(e / Cr);
 
     // Normal and tangential film forces for a trial wall deflection, the wall rates by backward
     // differences from the accepted memory (the paper's section 4.1), or BDF2.
@@ -145,30 +148,42 @@ Support::FilmBalance Support::film_balance(const Kinematics& k, const TubeRespon
     auto forces = [&](double Xw, double Xw_dot, double Xw_ddot) -> FilmTrial {
         const double ee = e - Xw;
         const FilmForce F = film(ee, vn - Xw_dot, vt);
-        double Fn, slope;
-        if (lagged) {
-            Fn = F.normal(aln - Xw_ddot);
-            slope = F.Mn;
-        } else {
-            // Solve Fn = F0n - Mn (a_n - Xw''), Ft = F0t - Mt a_t with a = a_free + C F.
-            const double a11 = 1.0 + F.Mn * Cnn, a12 = F.Mn * Cnt;
+        // The normal force c + k (F0n - Mn (a_n - Xw'')), found with the tube's acceleration it
+        // causes, and its slope in Xw''.
+        auto normal = [&](double c, double k) {
+            if (lagged) return std::pair{c + k * F.normal(aln - Xw_ddot), k * F.Mn};
+            // Solve Fn = c + k (F0n - Mn (a_n - Xw'')), Ft = F0t - Mt a_t with a = a_free + C F.
+            const double Mn = k * F.Mn;
+            const double a11 = 1.0 + Mn * Cnn, a12 = Mn * Cnt;
             const double a21 = F.Mt * Ctn, a22 = 1.0 + F.Mt * Ctt;
-            const double b1 = F.Fn0 - F.Mn * (a0n - Xw_ddot), b2 = F.Ft0 - F.Mt * a0t;
+            const double b1 = c + k * F.Fn0 - Mn * (a0n - Xw_ddot), b2 = F.Ft0 - F.Mt * a0t;
             const double det = a11 * a22 - a12 * a21;
-            Fn = (b1 * a22 - a12 * b2) / det;
-            slope = F.Mn * a22 / det;
-        }
-        // eq. (15): suction, a film force pulling the tube toward the wall its centre is nearer
-        // to (+n), is capped by cavitation. The side is the tube centre's, fixed during the
-        // Newton iteration: taking it from the effective centre e - Xw would flip the cap inside
-        // the iteration when a violent motion deflects the wall past the centre, and the
-        // residual's jump there would pass for a root.
-        if (Fn > max_suction_) {
-            Fn = max_suction_;
-            slope = 0;
+            return std::pair{(b1 * a22 - a12 * b2) / det, Mn * a22 / det};
+        };
+        // eq. (15) on the film's two halves: the one in suction (the near half when the film
+        // pulls the tube toward the wall, the far half when it pushes) holds at most Fmax, the
+        // one in pressure is not capped; the tube feels both, the near wall, whose deflection
+        // eq. (9) balances, only the near half. Against the wall (share 1) this is the paper's
+        // cap and balance on the whole force; at the centre (1/2) both halves are alike, so
+        // that a crossing's flip keeps the force on the tube and the wall's balance
+        // (docs/MODEL.md, "the film's two halves"). The share is the tube centre's, fixed
+        // during the Newton iteration: from the effective centre e - Xw it would move with the
+        // trial deflection, and in a violent motion that deflects the wall past the centre the
+        // residual's kink there would pass for a root.
+        auto [Fn, slope] = normal(0.0, 1.0);
+        double Fn_wall = near_share * Fn, wall_slope = near_share * slope;
+        const bool capped = Fn > 0 ? Fn_wall > max_suction_ : Fn - Fn_wall < -max_suction_;
+        if (capped && Fn > 0) {
+            std::tie(Fn, slope) = normal(max_suction_, 1.0 - near_share);
+            Fn_wall = max_suction_;
+            wall_slope = 0.0;
+        } else if (capped) {
+            std::tie(Fn, slope) = normal(-max_suction_, near_share);
+            Fn_wall = Fn + max_suction_;
+            wall_slope = slope;
         }
         const double Ft = lagged ? F.tangential(alt) : (F.Ft0 - F.Mt * (a0t + Ctn * Fn)) / (1.0 + F.Mt * Ctt);
-        return {Fn, Ft, Xw_dot, Xw_ddot, slope};
+        return {Fn, Fn_wall, Ft, Xw_dot, Xw_ddot, wall_slope, capped};
     };
     // A trial deflection, its rates by backward differences from the accepted memory (the
     // paper's section 4.1; an IMEX stage's memory is its stage base and h its gamma h), or BDF2.
@@ -191,18 +206,18 @@ Support::FilmBalance Support::film_balance(const Kinematics& k, const TubeRespon
     // Without a film nothing deflects the wall: the balance K Xw (1 + 1.5 beta Xw') = 0 has the
     // root Xw = 0, which the iteration would find to 1e-9 N / K.
     out.solve = WallSolve{0.0, 0, true};
-    out.forces = FilmTrial{0.0, 0.0, 0.0, 0.0, 0.0};
+    out.forces = FilmTrial{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, false};
     if (solve_wall_ && mem.wall_given) {
         // The wall as the IMEX scheme integrated it, with the acceleration that balances it
-        // there (Fn is affine in it), so that the force on the tube is the wall's; the given one
+        // there (the near half's load is affine in it), so that the wall's balance holds; the given one
         // where none does (no added mass, or the suction cap holds).
         const double X = mem.Xw_film, V = mem.Xw_film_dot;
         out.solve.Xw = X;
         out.forces = forces(X, V, mem.given_ddot);
-        if (out.forces.dFn_dXw_ddot > 0) {
+        if (!out.forces.capped && out.forces.dFn_wall_dXw_ddot > 0) {
             const double balanced = -wall_force(X, V);
-            const FilmTrial t = forces(X, V, mem.given_ddot + (balanced - out.forces.Fn) / out.forces.dFn_dXw_ddot);
-            if (t.dFn_dXw_ddot > 0) out.forces = t;
+            const FilmTrial t = forces(X, V, mem.given_ddot + (balanced - out.forces.Fn_wall) / out.forces.dFn_wall_dXw_ddot);
+            if (!t.capped && t.dFn_wall_dXw_ddot > 0) out.forces = t;
         }
         return out;
     }
@@ -212,7 +227,7 @@ Support::FilmBalance Support::film_balance(const Kinematics& k, const TubeRespon
         auto residual = [&](double Xw) {
             last = fluid_trial(Xw);
             last_Xw = Xw;
-            return wall_force(Xw, last.Xw_dot) + last.Fn;
+            return wall_force(Xw, last.Xw_dot) + last.Fn_wall;
         };
         const double lo = e - Cr * (1.0 - numerics::kClosure), hi = e + Cr * (1.0 - numerics::kClosure);
         double guess = h > 0 ? mem.Xw_film + mem.Xw_film_dot * h : mem.Xw_film;
@@ -250,6 +265,8 @@ void Support::zone_forces(SupportEval& out, const Kinematics& k, const FilmBalan
         out.zone = Zone::fluid;
         out.Xw = fb.solve.Xw; out.Xw_dot = fb.forces.Xw_dot;
         out.Fn = fb.forces.Fn; out.Ft = fb.forces.Ft;
+        out.Fn_wall = fb.forces.Fn_wall;
+        out.capped = fb.forces.capped;
         out.mu_k = mem.mu_k;
         return;
     }
@@ -258,8 +275,10 @@ void Support::zone_forces(SupportEval& out, const Kinematics& k, const FilmBalan
     out.Xw = Xw_contact; out.Xw_dot = k.vn;
     // Hunt-Crossley turns tensile when the tube leaves faster than 1 / (1.5 beta); asperities
     // cannot pull, and what holds the tube to the wall then is the film's suction, capped by
-    // cavitation (eq. 15) in this zone as in the film's.
-    out.Fn = out.Fn_contact = std::min(hunt_crossley(K, beta, Xw_contact, k.vn), max_suction_);
+    // cavitation (eq. 15) in this zone as in the film's, whose near half (share 1 against the
+    // wall) carries it.
+    out.Fn = out.Fn_contact = out.Fn_wall = std::min(hunt_crossley(K, beta, Xw_contact, k.vn), max_suction_);
+    out.capped = out.Fn == max_suction_;
     out.blend = roughness_blend(gap, hs_, hr_);
     out.mu_k = mem.in_contact ? mem.mu_k : impact_angle_friction(s_.friction, k.vn, out.v_slip);
     // With the wall riding on the asperities the film thickness stays hr + hs and its squeeze
@@ -274,9 +293,8 @@ void Support::zone_forces(SupportEval& out, const Kinematics& k, const FilmBalan
 unsigned Support::mode_of(const SupportEval& out) const {
     const bool contact = out.zone != Zone::fluid;
     const bool band = contact && out.v_slip < s_.friction.stick_velocity_m_per_s;
-    const bool capped = out.Fn >= max_suction_;
     const bool compressive = contact && out.Fn_contact < 0;
-    return (contact ? 1u : 0u) | (band ? 2u : 0u) | (capped ? 4u : 0u) | (compressive ? 8u : 0u);
+    return (contact ? 1u : 0u) | (band ? 2u : 0u) | (out.capped ? 4u : 0u) | (compressive ? 8u : 0u);
 }
 
 SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v,

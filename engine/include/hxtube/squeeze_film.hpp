@@ -28,6 +28,11 @@ struct FilmGeometry {
 FilmForce short_film(const FilmGeometry& g, const FluidParams& f, double e, double vn, double vt,
                      bool inertia = true, ConvectiveInertia convective = ConvectiveInertia::paper);
 
+// The share of the short film's normal squeeze force that the half of the film on the wall's
+// side (within 90 degrees of n) carries, from its pressure ~ cos(theta) / h^3 at eccentricity
+// eps = e / Cr: 1/2 at the centre, 1 against the wall, and share(-eps) = 1 - share(eps).
+double near_half_share(double eps);
+
 // Side-leakage factor La = 1 - tanh(x)/x of eq. (23), by series where the direct form cancels.
 double side_leakage(double x);
 

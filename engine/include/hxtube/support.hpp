@@ -95,6 +95,7 @@ struct SupportEval {
     Eigen::Vector2d F = Eigen::Vector2d::Zero();  // force on the tube, global (y, z), N
     double Fn = 0, Ft = 0;      // along n (outward; > 0 is suction) and t, N
     double Fn_contact = 0;      // solid part of the normal force, N
+    double Fn_wall = 0;         // the part of Fn on the near wall, which eq. (9) balances, N
     double Fa = 0;              // axial friction force, N (tubes with an x DOF)
     Eigen::Vector4d F_extra = Eigen::Vector4d::Zero();  // (Fx N, Mx, My, Mz N m) on the extra DOF
     double v_slip = 0;          // speed of the tube's surface over the support at the contact, m/s
@@ -117,6 +118,7 @@ struct SupportEval {
     double mu_k = 0;
     Zone zone = Zone::fluid;
     unsigned mode = 0;          // the force law in force (Support::mode)
+    bool capped = false;        // the suction cap holds (eq. 15)
     bool stick = false;
     int newton_iterations = 0;
     // Not ok: the wall balance failed (shrink the step), or has no root (wall_left_behind).
@@ -156,8 +158,9 @@ private:
         Eigen::Vector2d n, t, slip;
         double e = 0, vn = 0, vt = 0;
     };
-    // dFn_dXw_ddot: the slope of the uncapped Fn in the wall's acceleration (its added mass).
-    struct FilmTrial { double Fn, Ft, Xw_dot, Xw_ddot, dFn_dXw_ddot; };
+    // Fn: the film's force on the tube; Fn_wall: its near half's, which eq. (9) balances, and
+    // that one's slope in the wall's acceleration (the added mass it moves); capped: eq. (15).
+struct FilmTrial { double Fn, Fn_wall, Ft, Xw_dot, Xw_ddot, dFn_wall_dXw_ddot; bool capped; };
     // The film's wall balance of eq. (9): the deflection found, the film forces there, and the
     // deflection's local error over the step.
     struct FilmBalance {
