@@ -139,9 +139,9 @@ TEST_CASE("ark4_imex_events: issue 12's film-inertia point, where every scheme c
     MESSAGE(std::setprecision(10) << "peak Fn: ark4_imex_events " << ark_tight << " N (rtol 1e-10, 1 us), " << ark7 << " N (1e-7), "
                                   << ark8 << " N (1e-8); dopri5_events " << dp_tight << " N (1e-10); rk4 at 1/16 us " << rk16
                                   << " N, 1/64 us " << rk64 << " N");
-    // The second impact's (measured): 8552.9494 and 8552.9499 N at rtol 1e-10; the IMEX
-    // scheme 8559.68 N at 1e-7 (its default; 885 steps against dopri5_events' 11408 for
-    // 3e-5) and 8553.07 N at 1e-8; RK4 8545.93 and 8551.24 N, first order toward them (the
+    // The second impact's (measured): 8553.4403 and 8553.4411 N at rtol 1e-10; the IMEX
+    // scheme 8556.76 N at 1e-7 (its default; 908 steps against dopri5_events' 11409 for
+    // 2.6e-5) and 8553.50 N at 1e-8; RK4 8546.84 and 8551.83 N, first order toward them (the
     // memory's wall).
     CHECK(ark_tight == test::approx(dp_tight).epsilon(1e-6));
     CHECK(ark7 == test::approx(ark_tight).epsilon(2e-3));

@@ -148,15 +148,15 @@ Support::FilmBalance Support::film_balance(const Kinematics& k, const TubeRespon
     auto forces = [&](double Xw, double Xw_dot, double Xw_ddot) -> FilmTrial {
         const double ee = e - Xw;
         const FilmForce F = film(ee, vn - Xw_dot, vt);
-        // The normal force c + k (F0n - Mn (a_n - Xw'')), found with the tube's acceleration it
-        // causes, and its slope in Xw''.
-        auto normal = [&](double c, double k) {
-            if (lagged) return std::pair{c + k * F.normal(aln - Xw_ddot), k * F.Mn};
-            // Solve Fn = c + k (F0n - Mn (a_n - Xw'')), Ft = F0t - Mt a_t with a = a_free + C F.
+        // The normal force c + k (F0n - Mn (a_n - wall_ddot)), found with the tube's
+        // acceleration it causes, and its slope in wall_ddot.
+        auto normal = [&](double c, double k, double wall_ddot) {
+            if (lagged) return std::pair{c + k * F.normal(aln - wall_ddot), k * F.Mn};
+            // Solve Fn = c + k (F0n - Mn (a_n - wall_ddot)), Ft = F0t - Mt a_t with a = a_free + C F.
             const double Mn = k * F.Mn;
             const double a11 = 1.0 + Mn * Cnn, a12 = Mn * Cnt;
             const double a21 = F.Mt * Ctn, a22 = 1.0 + F.Mt * Ctt;
-            const double b1 = c + k * F.Fn0 - Mn * (a0n - Xw_ddot), b2 = F.Ft0 - F.Mt * a0t;
+            const double b1 = c + k * F.Fn0 - Mn * (a0n - wall_ddot), b2 = F.Ft0 - F.Mt * a0t;
             const double det = a11 * a22 - a12 * a21;
             return std::pair{(b1 * a22 - a12 * b2) / det, Mn * a22 / det};
         };
@@ -170,15 +170,16 @@ Support::FilmBalance Support::film_balance(const Kinematics& k, const TubeRespon
         // during the Newton iteration: from the effective centre e - Xw it would move with the
         // trial deflection, and in a violent motion that deflects the wall past the centre the
         // residual's kink there would pass for a root.
-        auto [Fn, slope] = normal(0.0, 1.0);
+        auto [Fn, slope] = normal(0.0, 1.0, Xw_ddot);
         double Fn_wall = near_share * Fn, wall_slope = near_share * slope;
         const bool capped = Fn > 0 ? Fn_wall > max_suction_ : Fn - Fn_wall < -max_suction_;
         if (capped && Fn > 0) {
-            std::tie(Fn, slope) = normal(max_suction_, 1.0 - near_share);
-            Fn_wall = max_suction_;
-            wall_slope = 0.0;
+            // The cap alone holds the near wall, a massless spring then, whose acceleration
+            // is no longer the film's: the far half's inertia is the tube's against the hole.
+            std::tie(Fn, slope) = normal(max_suction_, 1.0 - near_share, 0.0);
+            Fn_wall = max_suction_;  // flat in Xw'': wall_slope stays the uncapped law's
         } else if (capped) {
-            std::tie(Fn, slope) = normal(-max_suction_, near_share);
+            std::tie(Fn, slope) = normal(-max_suction_, near_share, Xw_ddot);
             Fn_wall = Fn + max_suction_;
             wall_slope = slope;
         }
@@ -209,15 +210,24 @@ Support::FilmBalance Support::film_balance(const Kinematics& k, const TubeRespon
     out.forces = FilmTrial{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, false};
     if (solve_wall_ && mem.wall_given) {
         // The wall as the IMEX scheme integrated it, with the acceleration that balances it
-        // there (the near half's load is affine in it), so that the wall's balance holds; the given one
-        // where none does (no added mass, or the suction cap holds).
-        const double X = mem.Xw_film, V = mem.Xw_film_dot;
+        // there, so that the wall's balance holds: the near half's load is piecewise affine and
+        // increasing in it (Newton ends on the piece that holds the root, at most one kink per
+        // half away). Where the suction cap holds the load below what the wall asks, no
+        // acceleration balances it: the given one, or the least change from it that reaches
+        // the cap (the far half's inertia on the tube then follows that acceleration).
+        const double X = mem.Xw_film, V = mem.Xw_film_dot, balanced = -wall_force(X, V);
+        auto held = [&](const FilmTrial& t) { return t.capped && t.Fn_wall == max_suction_ && balanced >= max_suction_; };
         out.solve.Xw = X;
-        out.forces = forces(X, V, mem.given_ddot);
-        if (!out.forces.capped && out.forces.dFn_wall_dXw_ddot > 0) {
-            const double balanced = -wall_force(X, V);
-            const FilmTrial t = forces(X, V, mem.given_ddot + (balanced - out.forces.Fn_wall) / out.forces.dFn_wall_dXw_ddot);
-            if (!t.capped && t.dFn_wall_dXw_ddot > 0) out.forces = t;
+        double ddot = mem.given_ddot;
+        out.forces = forces(X, V, ddot);
+        for (int i = 0; i < 4 && out.forces.wall_mass > 0 && !held(out.forces); ++i) {
+            const double gap = balanced - out.forces.Fn_wall;
+            if (std::abs(gap) <= numerics::kWallResidualTol_N) break;
+            const double to_cap = (max_suction_ - out.forces.Fn_wall) / out.forces.wall_mass;
+            const bool reaches_cap = !out.forces.capped && balanced >= max_suction_ && gap / out.forces.wall_mass >= to_cap;
+            ddot += reaches_cap ? to_cap : gap / out.forces.wall_mass;
+            out.forces = forces(X, V, ddot);
+            if (reaches_cap) break;
         }
         return out;
     }

@@ -158,9 +158,11 @@ private:
         Eigen::Vector2d n, t, slip;
         double e = 0, vn = 0, vt = 0;
     };
-    // Fn: the film's force on the tube; Fn_wall: its near half's, which eq. (9) balances, and
-    // that one's slope in the wall's acceleration (the added mass it moves); capped: eq. (15).
-struct FilmTrial { double Fn, Fn_wall, Ft, Xw_dot, Xw_ddot, dFn_wall_dXw_ddot; bool capped; };
+    // Fn: the film's force on the tube; Fn_wall: its near half's, which eq. (9) balances;
+    // wall_mass: that one's slope in the wall's acceleration (the added mass the wall moves;
+    // where the suction cap holds the load flat, the uncapped law's, so that a Newton step on
+    // the acceleration can leave the cap); capped: eq. (15).
+    struct FilmTrial { double Fn, Fn_wall, Ft, Xw_dot, Xw_ddot, wall_mass; bool capped; };
     // The film's wall balance of eq. (9): the deflection found, the film forces there, and the
     // deflection's local error over the step.
     struct FilmBalance {
