@@ -36,7 +36,8 @@ def main():
         fe = "supports" in f
         group = f"supports/{a.support}/history" if fe else "history"
         h = {k: f[group][k][()] for k in f[group]}
-    s = cfg["supports"][a.support] if fe else cfg["support"]
+    # A support of a list takes the keys it does not set from `support` (docs/CONFIG.md).
+    s = {**cfg["support"], **cfg["supports"][a.support]} if fe else cfg["support"]
     Cr = s["clearance_m"]
     hs = 0.5 * s["length_over_diameter"] * s["hole_diameter_m"] * math.tan(math.radians(s["inclination_deg"]))
     hr = s["roughness_m"]
