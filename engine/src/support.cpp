@@ -176,7 +176,7 @@ Support::FilmBalance Support::film_balance(const Kinematics& k, const TubeRespon
         if (capped && Fn > 0) {
             // The cap alone holds the near wall, a massless spring then, whose acceleration
             // is no longer the film's: the far half's inertia is the tube's against the hole.
-            std::tie(Fn, slope) = normal(max_suction_, 1.0 - near_share, 0.0);
+            Fn = normal(max_suction_, 1.0 - near_share, 0.0).first;
             Fn_wall = max_suction_;  // flat in Xw'': wall_slope stays the uncapped law's
         } else if (capped) {
             std::tie(Fn, slope) = normal(-max_suction_, near_share, Xw_ddot);
