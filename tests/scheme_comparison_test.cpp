@@ -101,13 +101,17 @@ TEST_CASE("randomised stress, the schemes against each other: RK4 and dopri5_eve
 }
 
 TEST_CASE("a stress set's refinement ladder: RK4 and dopri5_events converge to one peak (set 989, a centre pass with the wall deflected)") {
-    // HXTUBE_STRESS_SET picks another set to print (docs/STABILITY.md); set 989's limits are asserted.
+    // HXTUBE_STRESS_SET picks another set to print (docs/STABILITY.md), HXTUBE_STRESS_INERTIA=
+    // lagrangian runs it with the Lagrangian convective inertia; set 989's limits are asserted.
     const char* env = std::getenv("HXTUBE_STRESS_SET");
     const long set = env ? std::atol(env) : 989;
     if (!env && test::sanitized()) return;  // 1.4 M steps; the sanitized pass looks for memory errors
     const Draw d = test::draw_set(set);
+    const char* inertia = std::getenv("HXTUBE_STRESS_INERTIA");
+    const bool lagrangian = env && inertia && std::string(inertia) == "lagrangian";
     auto run = [&](Scheme scheme, double dt_factor, double rtol) {
         RunSpec s = d.spec;
+        if (lagrangian) s.film.convective_inertia = ConvectiveInertia::lagrangian;
         s.integration.scheme = scheme;
         s.integration.dt_s *= dt_factor;
         s.integration.rtol = rtol;
@@ -132,7 +136,12 @@ TEST_CASE("a stress set's refinement ladder: RK4 and dopri5_events converge to o
         MESSAGE("set " << set << ": dopri5_events at rtol " << rtol << " " << std::setprecision(8) << dp.back()
                        << " N, centre_pass_deflection " << dp_crossing.back() << " Cr");
     }
-    if (env) return;
+    if (env) {
+        for (const double rtol : {1e-6, 1e-7, 1e-8, 1e-10})
+            MESSAGE("set " << set << ": ark4_imex_events at rtol " << rtol << " " << std::setprecision(8)
+                           << run(Scheme::ark4_imex_events, 1.0, rtol).max_normal_force_N << " N");
+        return;
+    }
     // Measured: RK4 20.47 N at its step, which passes the centre with the wall deflected 0.76 Cr,
     // 8.5178 N at dt/1024, whose steps resolve the pass; dopri5_events 8.5177 N at every rtol.
     CHECK(rk_crossing.front() > 0.5);
