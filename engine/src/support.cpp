@@ -188,17 +188,24 @@ Support::FilmBalance Support::film_balance(const Kinematics& k, const TubeRespon
     };
     // A trial deflection, its rates by backward differences from the accepted memory (the
     // paper's section 4.1; an IMEX stage's memory is its stage base and h its gamma h), or BDF2.
-    auto fluid_trial = [&](double Xw) -> FilmTrial {
+    // The unknown is the trial's departure q from the memory's linear predictor X0 + h X0': the
+    // rates come from q without cancellation (X'' = q / h^2 for backward differences), where
+    // differencing the deflection itself leaves X'' no finer than X's last bit over h^2, 1e8
+    // m/s^2 at h = 1e-14 s, meganewtons of film inertia (the noise that stopped the adaptive
+    // schemes at their tightest tolerance, docs/STABILITY.md).
+    const double predicted = mem.Xw_film + mem.Xw_film_dot * h;
+    auto fluid_trial = [&](double q) -> FilmTrial {
+        const double Xw = predicted + q;
         if (bdf2) {
             // BDF2 on the wall's deflection and on its rate, as a first-order system (X, X'):
             // the slope at the end of the quadratic through the last two accepted values and
-            // this one, for each.
-            const double w = ratio, c0 = (1 + 2 * w) / (1 + w), c1 = -(1 + w), c2 = w * w / (1 + w);
-            const double Xw_dot = (c0 * Xw + c1 * mem.Xw_film + c2 * mem.Xw_film_before) / h;
-            return forces(Xw, Xw_dot, (c0 * Xw_dot + c1 * mem.Xw_film_dot + c2 * mem.Xw_film_dot_before) / h);
+            // this one, for each, written in increments from the last (c0 + c1 + c2 = 0).
+            const double w = ratio, c0 = (1 + 2 * w) / (1 + w), c2 = w * w / (1 + w);
+            const double dV = w / (1 + w) * mem.Xw_film_dot + (c0 * q + c2 * (mem.Xw_film_before - mem.Xw_film)) / h;
+            return forces(Xw, mem.Xw_film_dot + dV, (c0 * dV + c2 * (mem.Xw_film_dot_before - mem.Xw_film_dot)) / h);
         }
-        const double Xw_dot = h > 0 ? (Xw - mem.Xw_film) / h : mem.Xw_film_dot;
-        return forces(Xw, Xw_dot, h > 0 ? (Xw_dot - mem.Xw_film_dot) / h : 0.0);
+        if (!(h > 0)) return forces(Xw, mem.Xw_film_dot, 0.0);
+        return forces(Xw, mem.Xw_film_dot + q / h, q / (h * h));
     };
 
     // The wall's own force in eq. (9), K Xw (1 + 1.5 beta |Xw| Xw'/Xw), which the film's balances.
@@ -233,17 +240,18 @@ Support::FilmBalance Support::film_balance(const Kinematics& k, const TubeRespon
     }
     if (solve_wall_) {
         FilmTrial last{};
-        double last_Xw = std::numeric_limits<double>::quiet_NaN();
-        auto residual = [&](double Xw) {
-            last = fluid_trial(Xw);
-            last_Xw = Xw;
-            return wall_force(Xw, last.Xw_dot) + last.Fn_wall;
+        double last_q = std::numeric_limits<double>::quiet_NaN();
+        auto residual = [&](double q) {
+            last = fluid_trial(q);
+            last_q = q;
+            return wall_force(predicted + q, last.Xw_dot) + last.Fn_wall;
         };
         const double lo = e - Cr * (1.0 - numerics::kClosure), hi = e + Cr * (1.0 - numerics::kClosure);
-        double guess = h > 0 ? mem.Xw_film + mem.Xw_film_dot * h : mem.Xw_film;
-        if (!(guess > lo && guess < hi)) guess = e;  // effective centre at the hole centre
-        out.solve = solve_wall_deflection(residual, guess, lo, hi, newton_);
-        out.forces = last_Xw == out.solve.Xw ? last : fluid_trial(out.solve.Xw);
+        // From the predictor, or with the effective centre at the hole centre.
+        const double guess = predicted > lo && predicted < hi ? 0.0 : e - predicted;
+        out.solve = solve_wall_deflection(residual, guess, lo - predicted, hi - predicted, newton_);
+        out.forces = last_q == out.solve.Xw ? last : fluid_trial(out.solve.Xw);
+        out.solve.Xw += predicted;
     }
     if (solve_wall_ && h > 0) out.local_error = wall_local_error(out.solve.Xw, mem, h, bdf2);
     return out;
