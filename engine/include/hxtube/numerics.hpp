@@ -30,12 +30,9 @@ inline constexpr double kBdf2MaxRatio = 2.0;
 inline constexpr double kSingularMobility = 1e-12;
 
 // --- Time loops (integrate.hpp) ---
-// The tightest relative tolerance the adaptive scheme accepts. The wall rates are differenced
-// over the step, the fluid-inertia acceleration over two: where the discrete wall balance has a
-// second root nearby (the suction-capped branch just before contact), a trial picoseconds long
-// can land on it, and its differenced acceleration grows as 1/h^2, so the error estimate grows
-// as the step shrinks. Case 3 at 1e-11 shrank to 4e-16 s this way at its first contact (Case 1
-// at 1e-12 likewise); at 1e-10 Cases 1-3 complete.
+// The tightest relative tolerance the adaptive scheme accepts. Below it some runs' step counts
+// grow as 1/rtol (a first-order error source, docs/STABILITY.md "The tightest tolerance"); the
+// wall rates' rounding that first set the floor is gone (Support::film_balance's increments).
 inline constexpr double kMinRtol = 1e-10;
 // The end of an interval is reached when within this relative distance (rounding of t).
 inline constexpr double kEndTimeRelTol = 1e-12;
