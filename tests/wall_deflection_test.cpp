@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <initializer_list>
+#include <vector>
 
 #include "hxtube/support.hpp"
 #include "hxtube/wall_deflection.hpp"
@@ -58,4 +59,37 @@ TEST_CASE("wall balance eq. (9) converges for eps_e up to 0.9999 at any approach
             }
     MESSAGE("largest Newton iteration count: " << max_iterations);
     CHECK(max_iterations < 80);
+}
+
+TEST_CASE("the wall balance resolves the film's inertia at femtosecond steps: its rates carry no cancellation") {
+    // The balance solves for the trial's departure q from the memory's predictor X0 + h X0',
+    // with X'' = q / h^2. Differencing the deflection itself left X'' no finer than X0's last
+    // bit over h^2 (measured so: 15377, 15385, 1.1e5, 6.2e8 m/s^2 at h = 1e-10 .. 1e-16 s), and
+    // the film's inertia force as noisy; at rtol 1e-10 that stopped the adaptive schemes near
+    // the suction cap and contact entry (docs/STABILITY.md, "The tightest tolerance").
+    SupportParams s;
+    FluidParams f;
+    FilmParams film;
+    const Support sup(s, f, film, InertiaScheme::exact_added_mass);
+    TubeResponse r;
+    r.mobility = Eigen::Matrix2d::Identity() / 0.24;
+    const double Cr = s.clearance_m;
+    const Eigen::Vector2d v{0.5, 0.2};
+    // A deflected, moving wall: the balance 1 us after the undeformed one, on a squeeze.
+    const Eigen::Vector2d x = Eigen::Vector2d{0.9 * Cr, 0.0};
+    const SupportEval before = sup.evaluate(x - 1e-6 * v, v, r, SupportMemory{}, 1e-6);
+    REQUIRE(before.status == StepStatus::ok);
+    const SupportMemory mem = Support::commit(before, Eigen::Vector2d::Zero());
+    REQUIRE(std::abs(mem.Xw_film) > 1e-8);
+    // The same motion a step h later: as h -> 0 the wall's acceleration tends to the one that
+    // balances the film at the memory's state.
+    std::vector<double> ddot;
+    for (const double h : {1e-10, 1e-12, 1e-14, 1e-16}) {
+        const SupportEval ev = sup.evaluate(x + h * v, v, r, mem, h);
+        CAPTURE(h);
+        REQUIRE(ev.status == StepStatus::ok);
+        ddot.push_back(ev.Xw_film_ddot);
+    }
+    MESSAGE("X'' at h = 1e-10 .. 1e-16 s: " << ddot[0] << ", " << ddot[1] << ", " << ddot[2] << ", " << ddot[3] << " m/s^2");
+    for (std::size_t i = 1; i < ddot.size(); ++i) CHECK(std::abs(ddot[i] - ddot[1]) <= 1e-6 * std::abs(ddot[1]) + 1e-3);
 }
