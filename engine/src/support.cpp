@@ -190,9 +190,9 @@ Support::FilmBalance Support::film_balance(const Kinematics& k, const TubeRespon
     // paper's section 4.1; an IMEX stage's memory is its stage base and h its gamma h), or BDF2.
     // The unknown is the trial's departure q from the memory's linear predictor X0 + h X0': the
     // rates come from q without cancellation (X'' = q / h^2 for backward differences), where
-    // differencing the deflection itself leaves X'' no finer than X's last bit over h^2, 1e8
-    // m/s^2 at h = 1e-14 s, meganewtons of film inertia (the noise that stopped the adaptive
-    // schemes at their tightest tolerance, docs/STABILITY.md).
+    // differencing the deflection itself leaves X'' no finer than X's last bit over h^2 (2e7
+    // m/s^2 for 10 um at h = 1e-14 s; times the film's added mass, up to meganewtons: the noise
+    // that stopped the adaptive schemes at their tightest tolerance, docs/STABILITY.md).
     const double predicted = mem.Xw_film + mem.Xw_film_dot * h;
     auto fluid_trial = [&](double q) -> FilmTrial {
         const double Xw = predicted + q;
