@@ -140,7 +140,7 @@ TEST_CASE("ark4_imex_events: issue 12's film-inertia point, where every scheme c
                                   << ark8 << " N (1e-8); dopri5_events " << dp_tight << " N (1e-10); rk4 at 1/16 us " << rk16
                                   << " N, 1/64 us " << rk64 << " N");
     // The second impact's (measured): 8553.4397 and 8553.4409 N at rtol 1e-10; the IMEX
-    // scheme 8557.52 N at 1e-7 (its default; 895 steps against dopri5_events' 11409 for
+    // scheme 8557.52 N at 1e-7 (its default; 895 steps against dopri5_events' 11404 for
     // 2.6e-5) and 8553.97 N at 1e-8, converging (8555.82 N at 3e-8, 8553.44 N at 3e-9); RK4
     // 8546.84 and 8551.83 N, first order toward them (the memory's wall).
     CHECK(ark_tight == test::approx(dp_tight).epsilon(1e-6));
