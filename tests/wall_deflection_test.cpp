@@ -91,5 +91,5 @@ TEST_CASE("the wall balance resolves the film's inertia at femtosecond steps: it
         ddot.push_back(ev.Xw_film_ddot);
     }
     MESSAGE("X'' at h = 1e-10 .. 1e-16 s: " << ddot[0] << ", " << ddot[1] << ", " << ddot[2] << ", " << ddot[3] << " m/s^2");
-    for (std::size_t i = 1; i < ddot.size(); ++i) CHECK(std::abs(ddot[i] - ddot[1]) <= 1e-6 * std::abs(ddot[1]) + 1e-3);
+    for (const std::size_t i : {0, 2, 3}) CHECK(std::abs(ddot[i] - ddot[1]) <= 1e-6 * std::abs(ddot[1]) + 1e-3);
 }
