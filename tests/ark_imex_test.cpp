@@ -139,15 +139,36 @@ TEST_CASE("ark4_imex_events: issue 12's film-inertia point, where every scheme c
     MESSAGE(std::setprecision(10) << "peak Fn: ark4_imex_events " << ark_tight << " N (rtol 1e-10, 1 us), " << ark7 << " N (1e-7), "
                                   << ark8 << " N (1e-8); dopri5_events " << dp_tight << " N (1e-10); rk4 at 1/16 us " << rk16
                                   << " N, 1/64 us " << rk64 << " N");
-    // The second impact's (measured): 8553.4397 and 8553.4409 N at rtol 1e-10; the IMEX
-    // scheme 8557.52 N at 1e-7 (its default; 895 steps against dopri5_events' 11404 for
-    // 2.6e-5) and 8553.97 N at 1e-8, converging (8555.82 N at 3e-8, 8553.44 N at 3e-9); RK4
-    // 8546.84 and 8551.83 N, first order toward them (the memory's wall).
+    // The second impact's (measured): 8553.4384 and 8553.4416 N at rtol 1e-10; the IMEX
+    // scheme 8553.4575 N at 1e-7 (its default; 1027 steps against dopri5_events' 11402 for
+    // 8553.69 N) and 8553.4240 N at 1e-8; RK4 8546.84 and 8551.83 N, first order toward
+    // them (the memory's wall). Before the carried cap was an event the IMEX scheme gave
+    // 8557.52 N at 1e-7, 4.1 N off (the test below).
     CHECK(ark_tight == test::approx(dp_tight).epsilon(1e-6));
-    CHECK(ark7 == test::approx(ark_tight).epsilon(2e-3));
-    CHECK(ark8 == test::approx(ark_tight).epsilon(1e-4));
-    CHECK(std::abs(ark8 - ark_tight) < std::abs(ark7 - ark_tight) / 3);
+    CHECK(ark7 == test::approx(ark_tight).epsilon(1e-5));
+    CHECK(ark8 == test::approx(ark_tight).epsilon(1e-5));
     const double e16 = std::abs(rk16 - ark_tight), e64 = std::abs(rk64 - ark_tight);
     CHECK(e64 < e16 / 3);
     CHECK(e64 < 2e-4 * ark_tight);
+}
+
+TEST_CASE("ark4_imex_events: a carried wall that reaches its suction cap and leaves it within one step (stress set 1636)") {
+    // Stress set 1636 with the Lagrangian inertia (K 6.6e8 N/m, 1.4e-4 Pa s, 1675 kg/m^3):
+    // while the tube leaves its second contact, the film balance carried through the contact
+    // reaches its suction cap at 0.23 m/s, stops there (under the cap the wall is a massless
+    // spring) and leaves it 20 ns later. A 9 ns step whose ends both lie off the cap stepped
+    // over the stop, left the wall at 6 mm/s instead of at rest, and the later impacts gained
+    // energy: 18523 N at the default rtol against 9707.2 N converged. The cap of the carried
+    // balance is a mode, and a mode that only a stage sees is an event (docs/MODEL.md).
+    if (test::sanitized()) return;  // numbers, not memory
+    RunSpec s = test::draw_set(1636).spec;
+    s.film.convective_inertia = ConvectiveInertia::lagrangian;
+    auto peak = [&](double rtol) { return peak_Fn(s, Scheme::ark4_imex_events, s.integration.dt_s, rtol); };
+    const double p6 = peak(1e-6), p7 = peak(1e-7), p8 = peak(1e-8), p10 = peak(1e-10);
+    MESSAGE(std::setprecision(10) << "peak Fn at rtol 1e-6, 1e-7, 1e-8, 1e-10: " << p6 << ", " << p7 << ", " << p8 << ", " << p10 << " N");
+    // Measured: 9705.41, 9706.52, 9706.88, 9707.15 N, rising to dopri5_events' 9707.29 N at 1e-10.
+    CHECK(p7 == test::approx(p10).epsilon(2e-4));
+    CHECK(p6 < p7);
+    CHECK(p7 < p8);
+    CHECK(p8 < p10);
 }

@@ -312,7 +312,9 @@ unsigned Support::mode_of(const SupportEval& out) const {
     const bool contact = out.zone != Zone::fluid;
     const bool band = contact && out.v_slip < s_.friction.stick_velocity_m_per_s;
     const bool compressive = contact && out.Fn_contact < 0;
-    return (contact ? 1u : 0u) | (band ? 2u : 0u) | (out.capped ? 4u : 0u) | (compressive ? 8u : 0u);
+    const bool carried_cap = contact && out.film_capped;
+    return (contact ? 1u : 0u) | (band ? 2u : 0u) | (out.capped ? 4u : 0u) | (compressive ? 8u : 0u) |
+           (carried_cap ? 16u : 0u);
 }
 
 SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v,
@@ -361,6 +363,7 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
     out.memory_Xw_film = wall.Xw_film; out.memory_age = h;
     out.memory_Xw_film_dot = wall.Xw_film_dot;
     out.Xw_film_error = fb.local_error;
+    out.film_capped = fb.forces.capped;
     out.hx = s_.clearance_m - k.e + fb.solve.Xw;
     zone_forces(out, k, fb, r, mem, unloaded);
     out.F = out.Fn * k.n + out.Ft * k.t;

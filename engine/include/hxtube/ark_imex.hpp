@@ -11,7 +11,10 @@
 // Newton iteration, on a stage memory shifted by the earlier stages' increments), while the
 // tube takes the explicit half with the stage forces. Both halves share the weights b and the
 // embedded weights d, so the tube's and the walls' local errors come from the same stages, and
-// the controller sees the wall's real error, not an estimate from the memory.
+// the controller sees the wall's real error, not an estimate from the memory. The step reports
+// a mode that only its stages saw (StepTrial::stage_switch): a wall that reaches its suction
+// cap and leaves it within one step loses its inertia and stops there, which the error
+// estimate does not see (docs/MODEL.md, "a switch inside a step").
 //
 // The first stage is the evaluation at the step's start (ESDIRK: explicit). That evaluation
 // takes the walls as integrated (the last stage's X and X', no balance solved) with the
@@ -85,6 +88,7 @@ public:
                 return out;
             }
             record(i, e);
+            out.stage_switch = out.stage_switch || sys.mode(e) != sys.mode(ev);
         }
         out.x = x;
         State err = State::Zero(x.size());

@@ -144,8 +144,9 @@ private:
 };
 
 // Where the discrete mode (System::mode) changes inside a trial step of length h from tr:
-// bisection for the last step that keeps the mode, until the switch lies in an interval of
-// at most `tol`. A trial that fails or misses the tolerance counts as changed.
+// bisection for the last step that keeps the mode (at its end and in every stage, where the
+// stepper reports its stages' modes), until the switch lies in an interval of at most `tol`.
+// A trial that fails or misses the tolerance counts as changed.
 template <class System>
 struct SwitchLocation {
     double lo = 0, hi = 0;          // the mode holds up to lo and has changed by hi
@@ -155,13 +156,14 @@ struct SwitchLocation {
 template <class System, class Attempt, class Accept>
 SwitchLocation<System> locate_switch(const System& sys, const Trajectory<System>& tr, double h, double tol,
                                      Attempt&& attempt, Accept&& acceptable) {
+    auto kept = [&](const StepTrial<System>& m) { return !m.stage_switch && sys.mode(m.ev) == sys.mode(tr.ev); };
     SwitchLocation<System> out;
     out.hi = h;
     while (out.hi - out.lo > tol) {
         const double mid = 0.5 * (out.lo + out.hi);
         if (mid <= out.lo || mid >= out.hi) break;  // no double between: as close as time resolves
         const StepTrial<System> m = attempt(mid);
-        if (acceptable(m) && sys.mode(m.ev) == sys.mode(tr.ev)) { out.lo = mid; out.before = m; }
+        if (acceptable(m) && kept(m)) { out.lo = mid; out.before = m; }
         else out.hi = mid;
     }
     return out;
@@ -171,9 +173,9 @@ SwitchLocation<System> locate_switch(const System& sys, const Trajectory<System>
 // trajectory, keeping the step, the controller and the error scales from one call to the next
 // (a stepped sine runs one block of cycles a call). A step that fails (wall Newton, non-finite
 // state) or misses the tolerance is retried shorter; a step whose end is in another discrete
-// mode (System::mode) is cut back (locate_switch) until the switch lies in a step of at most
-// event_time_tol_s, which is then taken if it meets the tolerance (else shortened). The
-// observer sees every accepted step.
+// mode (System::mode), or whose stages saw one, is cut back (locate_switch) until the switch
+// lies in a step of at most event_time_tol_s, which is then taken if it meets the tolerance
+// (else shortened). The observer sees every accepted step.
 template <class System, class Stepper = Dopri5<System>, class Controller = PiController>
 class AdaptiveIntegrator {
     static_assert(Stepper::has_error_estimate, "an adaptive integrator needs a stepper with an error estimate");
@@ -249,7 +251,7 @@ public:
             }
             rejections = 0;
             shrunk_by = StepStatus::step_limit;
-            if (sys.mode(s.ev) != sys.mode(tr.ev) && h > o_.event_time_tol_s) {
+            if ((s.stage_switch || sys.mode(s.ev) != sys.mode(tr.ev)) && h > o_.event_time_tol_s) {
                 const auto at = locate_switch(sys, tr, h, o_.event_time_tol_s, try_step, good);
                 ++n_.events;
                 if (at.lo > 0) accept(at.before, at.lo);
