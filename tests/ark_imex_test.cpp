@@ -140,10 +140,10 @@ TEST_CASE("ark4_imex_events: issue 12's film-inertia point, where every scheme c
                                   << ark8 << " N (1e-8); dopri5_events " << dp_tight << " N (1e-10); rk4 at 1/16 us " << rk16
                                   << " N, 1/64 us " << rk64 << " N");
     // The second impact's (measured): 8553.4384 and 8553.4416 N at rtol 1e-10; the IMEX
-    // scheme 8553.4575 N at 1e-7 (its default; 1027 steps against dopri5_events' 11402 for
-    // 8553.69 N) and 8553.4240 N at 1e-8; RK4 8546.84 and 8551.83 N, first order toward
-    // them (the memory's wall). Before the carried cap was an event the IMEX scheme gave
-    // 8557.52 N at 1e-7, 4.1 N off (the test below).
+    // scheme 8553.4575 N at 1e-7 (its default; 1027 steps against dopri5_events' 11404 for
+    // 8553.66 N) and 8553.4240 N at 1e-8; RK4 8546.84 and 8551.83 N, first order toward
+    // them (the memory's wall). Before the carried cap's switches were events the IMEX scheme
+    // gave 8557.52 N at 1e-7, 4.1 N off (the test below).
     CHECK(ark_tight == test::approx(dp_tight).epsilon(1e-6));
     CHECK(ark7 == test::approx(ark_tight).epsilon(1e-5));
     CHECK(ark8 == test::approx(ark_tight).epsilon(1e-5));
@@ -158,8 +158,9 @@ TEST_CASE("ark4_imex_events: a carried wall that reaches its suction cap and lea
     // reaches its suction cap at 0.23 m/s, stops there (under the cap the wall is a massless
     // spring) and leaves it 20 ns later. A 9 ns step whose ends both lie off the cap stepped
     // over the stop, left the wall at 6 mm/s instead of at rest, and the later impacts gained
-    // energy: 18523 N at the default rtol against 9707.2 N converged. The cap of the carried
-    // balance is a mode, and a mode that only a stage sees is an event (docs/MODEL.md).
+    // energy: 18523 N at the default rtol against 9707.2 N converged. The IMEX step now
+    // reports the walls' cap turning on or off, and a mode only a stage sees, as a switch,
+    // which the integrator locates (docs/MODEL.md, "A switch inside a step").
     if (test::sanitized()) return;  // numbers, not memory
     RunSpec s = test::draw_set(1636).spec;
     s.film.convective_inertia = ConvectiveInertia::lagrangian;

@@ -88,11 +88,10 @@ FeTube::Memory FeTube::commit(const Evaluation& ev) const {
     return m;
 }
 
-std::uint64_t FeTube::mode(const Evaluation& ev) const {
-    static_assert(Support::kModeBits * kMaxSupports <= 64, "Support::mode's bits for every support");
-    std::uint64_t m = 0;
-    for (std::size_t s = 0; s < supports_.size(); ++s)
-        m |= std::uint64_t{supports_[s].mode(ev.support[s])} << (Support::kModeBits * s);
+unsigned FeTube::mode(const Evaluation& ev) const {
+    static_assert(Support::kModeBits * kMaxSupports <= 32, "Support::mode's bits for every support");
+    unsigned m = 0;
+    for (std::size_t s = 0; s < supports_.size(); ++s) m |= supports_[s].mode(ev.support[s]) << (Support::kModeBits * s);
     return m;
 }
 

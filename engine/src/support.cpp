@@ -312,9 +312,7 @@ unsigned Support::mode_of(const SupportEval& out) const {
     const bool contact = out.zone != Zone::fluid;
     const bool band = contact && out.v_slip < s_.friction.stick_velocity_m_per_s;
     const bool compressive = contact && out.Fn_contact < 0;
-    const bool carried_cap = contact && out.film_capped;
-    return (contact ? 1u : 0u) | (band ? 2u : 0u) | (out.capped ? 4u : 0u) | (compressive ? 8u : 0u) |
-           (carried_cap ? 16u : 0u);
+    return (contact ? 1u : 0u) | (band ? 2u : 0u) | (out.capped ? 4u : 0u) | (compressive ? 8u : 0u);
 }
 
 SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v,

@@ -12,9 +12,10 @@
 // tube takes the explicit half with the stage forces. Both halves share the weights b and the
 // embedded weights d, so the tube's and the walls' local errors come from the same stages, and
 // the controller sees the wall's real error, not an estimate from the memory. The step reports
-// a mode that only its stages saw (StepTrial::stage_switch): a wall that reaches its suction
-// cap and leaves it within one step loses its inertia and stops there, which the error
-// estimate does not see (docs/MODEL.md, "a switch inside a step").
+// a wall's suction cap turning on or off in any stage (StepTrial::stage_switch), which the
+// integrator locates: a wall that reaches its cap and leaves it within one step loses its
+// inertia and stops there, which the error estimate does not see (docs/MODEL.md, "A switch
+// inside a step").
 //
 // The first stage is the evaluation at the step's start (ESDIRK: explicit). That evaluation
 // takes the walls as integrated (the last stage's X and X', no balance solved) with the
@@ -60,6 +61,15 @@ public:
             }
         };
         record(0, ev);
+        // A wall whose suction cap turned on or off since the step's start: the walls' law is
+        // this stepper's to integrate, in contact too (the balance carried through it), where
+        // System::mode does not follow it.
+        auto cap_switched = [&](const Evaluation& e) {
+            const auto s = sys.supports(e), s0 = sys.supports(ev);
+            for (int j = 0; j < walls; ++j)
+                if (s[j].film_capped != s0[j].film_capped) return true;
+            return false;
+        };
         // The memory with the walls advanced by h sum_j a_ij w_j: the stage's base, or with
         // `given` the step's end.
         auto shifted = [&](const double* a, int stages, bool given) {
@@ -88,7 +98,7 @@ public:
                 return out;
             }
             record(i, e);
-            out.stage_switch = out.stage_switch || sys.mode(e) != sys.mode(ev);
+            out.stage_switch = out.stage_switch || cap_switched(e);
         }
         out.x = x;
         State err = State::Zero(x.size());
@@ -104,6 +114,7 @@ public:
         out.ev = sys.evaluate(t + h, out.x, shifted(kB, kStages, true), 0.0);
         ++out.evaluations;
         out.status = out.ev.status();
+        out.stage_switch = out.stage_switch || cap_switched(out.ev);
         out.err = err;
         auto es = sys.supports(out.ev);
         for (int j = 0; j < walls; ++j) {

@@ -7,7 +7,6 @@
 
 #include <Eigen/Core>
 #include <array>
-#include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
@@ -79,7 +78,7 @@ public:
     static std::span<SupportEval> supports(Evaluation& ev) { return {ev.support.data(), static_cast<std::size_t>(ev.supports)}; }
     std::span<SupportMemory> supports(Memory& m) const { return {m.support.data(), supports_.size()}; }
     // The supports' modes side by side (Support::kModeBits each): an event at any support.
-    std::uint64_t mode(const Evaluation& ev) const;
+    unsigned mode(const Evaluation& ev) const;
     // The largest of the supports' wall errors (Support::wall_error).
     double wall_error(const Evaluation& ev) const;
     // Magnitudes the adaptive scheme's error is relative to: per mode, the modal amplitude that

@@ -144,8 +144,8 @@ private:
 };
 
 // Where the discrete mode (System::mode) changes inside a trial step of length h from tr:
-// bisection for the last step that keeps the mode (at its end and in every stage, where the
-// stepper reports its stages' modes), until the switch lies in an interval of at most `tol`.
+// bisection for the last step that keeps the mode (and has no StepTrial::stage_switch), until
+// the switch lies in an interval of at most `tol`.
 // A trial that fails or misses the tolerance counts as changed.
 template <class System>
 struct SwitchLocation {
@@ -173,9 +173,9 @@ SwitchLocation<System> locate_switch(const System& sys, const Trajectory<System>
 // trajectory, keeping the step, the controller and the error scales from one call to the next
 // (a stepped sine runs one block of cycles a call). A step that fails (wall Newton, non-finite
 // state) or misses the tolerance is retried shorter; a step whose end is in another discrete
-// mode (System::mode), or whose stages saw one, is cut back (locate_switch) until the switch
-// lies in a step of at most event_time_tol_s, which is then taken if it meets the tolerance
-// (else shortened). The observer sees every accepted step.
+// mode (System::mode), or that reports a switch inside (StepTrial::stage_switch), is cut back
+// (locate_switch) until the switch lies in a step of at most event_time_tol_s, which is then
+// taken if it meets the tolerance (else shortened). The observer sees every accepted step.
 template <class System, class Stepper = Dopri5<System>, class Controller = PiController>
 class AdaptiveIntegrator {
     static_assert(Stepper::has_error_estimate, "an adaptive integrator needs a stepper with an error estimate");

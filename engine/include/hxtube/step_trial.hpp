@@ -35,8 +35,8 @@ struct StepTrial {
     // The step times the stiffest rate its stages saw (fixed-step schemes; 0 when unknown):
     // beyond the scheme's stability limit a failure is the step's, not the physics'.
     double h_rate = 0;
-    // A stage saw another discrete mode than the step's start (System::mode): a switch inside
-    // the step even where its end is back in the first mode (steppers that do not look: false).
+    // A switch inside the step that System::mode does not show, in what the stepper itself
+    // integrates (ArkImex: a wall's suction cap, in any stage). Steppers that do not look: false.
     bool stage_switch = false;
     bool ok() const { return status == StepStatus::ok; }
 };

@@ -119,7 +119,9 @@ struct SupportEval {
     Zone zone = Zone::fluid;
     unsigned mode = 0;          // the force law in force (Support::mode)
     bool capped = false;        // the suction cap holds (eq. 15)
-    bool film_capped = false;   // on the eq. (9) balance (in contact, the one carried through it)
+    // The suction cap holds on the eq. (9) balance (in contact, the balance carried through
+    // it, whose wall ArkImex integrates; there `capped` is the contact's).
+    bool film_capped = false;
     bool stick = false;
     int newton_iterations = 0;
     // Not ok: the wall balance failed (shrink the step), or has no root (wall_left_behind).
@@ -146,11 +148,9 @@ public:
     // Where the force law switches (its value or slope jumps), as a number that changes there:
     // contact on or off, the contact point inside or outside the sticking band, the suction
     // cap on or off; and where the solid force changes sign, which is where the metrics' contact
-    // (a compressive solid force) and its wear begin and end. In contact also the cap of the
-    // film balance carried through it: there the wall's rate jumps (a massless spring under
-    // the cap), which a step across it cannot resolve. An event-locating integrator steps onto
-    // these changes. evaluate() records it in SupportEval::mode, in kModeBits bits.
-    static constexpr int kModeBits = 5;
+    // (a compressive solid force) and its wear begin and end. An event-locating integrator
+    // steps onto these changes. evaluate() records it in SupportEval::mode, in kModeBits bits.
+    static constexpr int kModeBits = 4;
     unsigned mode(const SupportEval& ev) const { return ev.mode; }
 
 private:
