@@ -159,8 +159,8 @@ TEST_CASE("ark4_imex_events: a carried wall that reaches its suction cap and lea
     // spring) and leaves it 20 ns later. A 9 ns step whose ends both lie off the cap stepped
     // over the stop, left the wall at 6 mm/s instead of at rest, and the later impacts gained
     // energy: 18523 N at the default rtol against 9707.2 N converged. The IMEX step now
-    // reports the walls' cap turning on or off, and a mode only a stage sees, as a switch,
-    // which the integrator locates (docs/MODEL.md, "A switch inside a step").
+    // reports a wall's cap turning on or off in any stage as a switch, which the integrator
+    // locates (docs/MODEL.md, "A switch inside a step").
     if (test::sanitized()) return;  // numbers, not memory
     RunSpec s = test::draw_set(1636).spec;
     s.film.convective_inertia = ConvectiveInertia::lagrangian;

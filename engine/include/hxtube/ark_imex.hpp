@@ -12,8 +12,8 @@
 // tube takes the explicit half with the stage forces. Both halves share the weights b and the
 // embedded weights d, so the tube's and the walls' local errors come from the same stages, and
 // the controller sees the wall's real error, not an estimate from the memory. The step reports
-// a wall's suction cap turning on or off in any stage (StepTrial::stage_switch), which the
-// integrator locates: a wall that reaches its cap and leaves it within one step loses its
+// a wall's suction cap turning on or off in any stage or at its end (StepTrial::stage_switch),
+// which the integrator locates: a wall that reaches its cap and leaves it within one step loses its
 // inertia and stops there, which the error estimate does not see (docs/MODEL.md, "A switch
 // inside a step").
 //

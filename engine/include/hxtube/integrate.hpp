@@ -145,8 +145,8 @@ private:
 
 // Where the discrete mode (System::mode) changes inside a trial step of length h from tr:
 // bisection for the last step that keeps the mode (and has no StepTrial::stage_switch), until
-// the switch lies in an interval of at most `tol`.
-// A trial that fails or misses the tolerance counts as changed.
+// the switch lies in an interval of at most `tol`. A trial that fails or misses the tolerance
+// counts as changed.
 template <class System>
 struct SwitchLocation {
     double lo = 0, hi = 0;          // the mode holds up to lo and has changed by hi
