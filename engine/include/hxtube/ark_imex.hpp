@@ -13,9 +13,9 @@
 // embedded weights d, so the tube's and the walls' local errors come from the same stages, and
 // the controller sees the wall's real error, not an estimate from the memory. The step reports
 // a wall's suction cap turning on or off in any stage or at its end (StepTrial::stage_switch),
-// which the integrator locates: a wall that reaches its cap and leaves it within one step loses its
-// inertia and stops there, which the error estimate does not see (docs/MODEL.md, "A switch
-// inside a step").
+// which the integrator locates: a wall that reaches its cap and leaves it within one step
+// loses its inertia and stops there, which the error estimate does not see (docs/MODEL.md, "A
+// switch inside a step").
 //
 // The first stage is the evaluation at the step's start (ESDIRK: explicit). That evaluation
 // takes the walls as integrated (the last stage's X and X', no balance solved) with the

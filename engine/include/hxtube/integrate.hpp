@@ -153,17 +153,22 @@ struct SwitchLocation {
     StepTrial<System> before;       // the trial of length lo (when lo > 0)
 };
 
+// Whether trial m from tr keeps the discrete mode: at its end, and inside (StepTrial::stage_switch).
+template <class System>
+bool keeps_mode(const System& sys, const Trajectory<System>& tr, const StepTrial<System>& m) {
+    return !m.stage_switch && sys.mode(m.ev) == sys.mode(tr.ev);
+}
+
 template <class System, class Attempt, class Accept>
 SwitchLocation<System> locate_switch(const System& sys, const Trajectory<System>& tr, double h, double tol,
                                      Attempt&& attempt, Accept&& acceptable) {
-    auto kept = [&](const StepTrial<System>& m) { return !m.stage_switch && sys.mode(m.ev) == sys.mode(tr.ev); };
     SwitchLocation<System> out;
     out.hi = h;
     while (out.hi - out.lo > tol) {
         const double mid = 0.5 * (out.lo + out.hi);
         if (mid <= out.lo || mid >= out.hi) break;  // no double between: as close as time resolves
         const StepTrial<System> m = attempt(mid);
-        if (acceptable(m) && kept(m)) { out.lo = mid; out.before = m; }
+        if (acceptable(m) && keeps_mode(sys, tr, m)) { out.lo = mid; out.before = m; }
         else out.hi = mid;
     }
     return out;
@@ -251,7 +256,7 @@ public:
             }
             rejections = 0;
             shrunk_by = StepStatus::step_limit;
-            if ((s.stage_switch || sys.mode(s.ev) != sys.mode(tr.ev)) && h > o_.event_time_tol_s) {
+            if (!keeps_mode(sys, tr, s) && h > o_.event_time_tol_s) {
                 const auto at = locate_switch(sys, tr, h, o_.event_time_tol_s, try_step, good);
                 ++n_.events;
                 if (at.lo > 0) accept(at.before, at.lo);
