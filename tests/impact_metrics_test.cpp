@@ -159,3 +159,31 @@ TEST_CASE("centre passes: the wall deflection of a step passing the centre off i
     CHECK(deflection(0.03e-6) == 1e-5);    // one step turns the normal by 118 degrees
     CHECK(deflection(0.5e-6) == 0.0);      // every step turns it by under 90 degrees
 }
+
+TEST_CASE("sampled signal: an asymmetric peak refined at fourth order, whatever the samples' phase") {
+    // t e^-t peaks at t = 1 with a cubic term that moves a parabola's vertex by O(h^3); the
+    // cubic through the four samples around the peak errs by O(h^4). Steps alternate h and
+    // 0.3 h; the worst error over 40 phases of the samples against the peak, as h halves.
+    auto worst = [](double h) {
+        double w = 0;
+        for (int k = 0; k < 40; ++k) {
+            SampledSignal s;
+            double t = 1.3 * h * k / 40.0;
+            for (int i = 0; t <= 3.0; ++i) {
+                s.add(t, t * std::exp(-t), i > 0);
+                t += i % 2 ? 0.3 * h : h;
+            }
+            w = std::max(w, std::abs(s.max() - std::exp(-1.0)));
+        }
+        return w;
+    };
+    const double e1 = worst(0.1), e2 = worst(0.05), e3 = worst(0.025);
+    CAPTURE(e1);
+    CAPTURE(e2);
+    CAPTURE(e3);
+    // Measured 1.1e-6, 6.9e-8, 4.0e-9 (ratios 16 and 17); the parabola's were 2.5e-5,
+    // 3.0e-6, 3.8e-7 (ratios 8).
+    CHECK(e1 < 4e-6);
+    CHECK(e2 < e1 / 12);
+    CHECK(e3 < e2 / 12);
+}

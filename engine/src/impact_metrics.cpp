@@ -2,32 +2,80 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "hxtube/numerics.hpp"
 
 namespace hxtube {
 
+namespace {
+
+// The largest value inside [lo, hi] of the cubic through (0, f0), (u1, f1), (u2, f2), (u3, f3),
+// from Newton's divided differences with 0, u1 and u2 first; -inf where it has no interior
+// maximum there.
+double cubic_peak(double f0, double u1, double f1, double u2, double f2, double u3, double f3, double lo, double hi) {
+    const double d01 = (f1 - f0) / u1, d02 = (f2 - f0) / u2, d03 = (f3 - f0) / u3;
+    const double d012 = (d02 - d01) / (u2 - u1), d013 = (d03 - d01) / (u3 - u1);
+    const double d0123 = (d013 - d012) / (u3 - u2);
+    // p(u) = f0 + c1 u + c2 u^2 + c3 u^3
+    const double c1 = d01 - d012 * u1 + d0123 * u1 * u2, c2 = d012 - d0123 * (u1 + u2), c3 = d0123;
+    // p'(u) = A u^2 + B u + C; the maximum is the root where p'' = 2 A u + B = -sqrt(disc) < 0,
+    // written in the form that does not cancel.
+    const double A = 3 * c3, B = 2 * c2, C = c1, disc = B * B - 4 * A * C;
+    if (disc < 0 || (A == 0 && B >= 0)) return -std::numeric_limits<double>::infinity();
+    const double u = B < 0 ? 2 * C / (std::sqrt(disc) - B) : (-B - std::sqrt(disc)) / (2 * A);
+    if (!(u >= lo && u <= hi)) return -std::numeric_limits<double>::infinity();
+    return f0 + u * (c1 + u * (c2 + u * c3));
+}
+
+}  // namespace
+
 void SampledSignal::add(double t, double f, bool same_law) {
+    constexpr double none = -std::numeric_limits<double>::infinity();
     max_ = std::max(max_, f);
-    smooth_ = same_law ? std::min(smooth_ + 1, 2) : 0;
+    smooth_ = same_law ? std::min(smooth_ + 1, 3) : 0;
+    const double h = t - t_[0];
+    const bool resolved = h >= numerics::kMinPeakRefineStep_s && t_[0] - t_[1] >= numerics::kMinPeakRefineStep_s;
+    // The cubic through the last four samples, where they lie in one law and are resolved.
+    auto cubic = [&] {
+        if (smooth_ < 3 || !resolved || t_[1] - t_[2] < numerics::kMinPeakRefineStep_s) return none;
+        return cubic_peak(f_[0], h, f, t_[1] - t_[0], f_[1], t_[2] - t_[0], f_[2], t_[2] - t_[0], h);
+    };
+    // A peak after the sample before: here the middle two of the four are the highest, the
+    // peak between them and centred; else (the law changed) the refinement made then.
+    if (pending_ != none) {
+        const double c = std::min(f_[0], f_[1]) >= std::max(f, f_[2]) ? cubic() : none;
+        max_ = std::max(max_, c != none ? c : pending_);
+        pending_ = none;
+    }
     if (count_ > 0) {
-        const double h = t - t_[0];
         double step = 0.5 * h * (f + f_[0]);  // trapezoid
-        if (smooth_ == 2) {
+        if (smooth_ >= 2) {
             // The parabola p = f1 + b u + a u^2 (u = t - t1) through the last three samples.
             const double t1 = t_[0], f1 = f_[0], t2 = t_[1], f2 = f_[1];
             const double d1 = (f1 - f2) / (t1 - t2), d0 = (f - f1) / h;
             const double a = (d0 - d1) / (t - t2), b = d1 + a * (t1 - t2);
             step -= a * h * h * h / 6.0;  // the trapezoid's error on it, -h^3 p''/12
-            const bool resolvable = h >= numerics::kMinPeakRefineStep_s && t1 - t2 >= numerics::kMinPeakRefineStep_s;
-            if (resolvable && a < 0 && f1 >= f && f1 >= f2) {
-                const double u = -b / (2 * a);  // the vertex, kept only inside the three samples
-                if (t1 + u >= t2 && t1 + u <= t) max_ = std::max(max_, f1 - b * b / (4 * a));
+            if (resolved && f1 >= f && f1 >= f2) {
+                // A sampled maximum at t1. Its parabola errs by O(h^3) (the peak's cubic term
+                // moves the vertex), a cubic through four samples by O(h^4), least when centred
+                // on the peak: the last four now if the peak lies before t1, else the four
+                // after the next sample, or (the law changes first) the last four or the
+                // parabola.
+                double vertex = f1;
+                if (a < 0) {
+                    const double u = -b / (2 * a);
+                    if (t1 + u >= t2 && t1 + u <= t) vertex = f1 - b * b / (4 * a);
+                }
+                const double c = cubic();
+                if (c != none && f2 >= f) max_ = std::max(max_, c);
+                else pending_ = c != none ? c : vertex;
             }
         }
         integral_ += step;
     }
     count_ = std::min(count_ + 1, 2);
+    t_[2] = t_[1]; f_[2] = f_[1];
     t_[1] = t_[0]; f_[1] = f_[0];
     t_[0] = t; f_[0] = f;
 }
@@ -46,8 +94,9 @@ void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
     normal_.add(t, -s.Fn, same_law);
     tangential_.add(t, std::abs(s.Ft), same_law && (s.Ft >= 0) == (prev_Ft_ >= 0));
     wear_.add(t, wear, same_law);
-    m_.max_normal_force_N = std::max(m_.max_normal_force_N, normal_.max());
-    m_.max_tangential_force_N = std::max(m_.max_tangential_force_N, tangential_.max());
+    // Assigned, not accumulated: a signal's maximum may fall when a later sample refines it.
+    m_.max_normal_force_N = std::max(0.0, normal_.max());
+    m_.max_tangential_force_N = tangential_.max();
     if (contact) m_.max_penetration_m = std::max(m_.max_penetration_m, s.Xw);
 
     if (have_prev_) {
@@ -67,7 +116,7 @@ void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
         if (contact && prev_contact_) {
             ImpactRecord& im = m_.impacts.back();
             impact_.add(t, Fc, same_law);
-            im.peak_force_N = std::max(im.peak_force_N, impact_.max());
+            im.peak_force_N = impact_.max();
             im.impulse_N_s = impact_.integral();
             im.duration_s = t - im.start_s;
         }

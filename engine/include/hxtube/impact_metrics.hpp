@@ -2,6 +2,7 @@
 // sliding reversals, wear work rate, per-impact statistics) over a metrics window.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -44,23 +45,27 @@ struct ImpactMetricsOptions {
     double clearance_m = 0;
 };
 
-// A sampled signal's running maximum and time integral. Where three samples lie inside one
-// force law (no change of Support::mode, zone or sticking between them), the parabola through
-// them refines both: its vertex at a sampled local maximum, and its integral over the last step
-// in place of the trapezoid. Both are then exact to O(h^3) per step instead of the samples'
-// O(h^2), which matters for the adaptive scheme's long steps.
+// A sampled signal's running maximum and time integral, refined where samples lie inside one
+// force law (no change of Support::mode, zone or sticking between them): the integral over the
+// last step by the parabola through three samples in place of the trapezoid (O(h^3) instead of
+// O(h^2)), and a sampled local maximum by the cubic through the four samples around it (O(h^4);
+// the parabola's O(h^3) where four do not lie in the law). Both matter for the adaptive
+// schemes' long steps: with 8 us steps the parabola put Case 2's peak tangential force 4e-5
+// below its limit.
 class SampledSignal {
 public:
     // `same_law`: the force law has not changed since the previous sample.
     void add(double t, double f, bool same_law);
     void reset() { *this = SampledSignal{}; }
-    double max() const { return max_; }
+    // A peak awaiting its refinement counts by its parabola; the refinement may lower it.
+    double max() const { return std::max(max_, pending_); }
     double integral() const { return integral_; }
 
 private:
-    double t_[2] = {0, 0}, f_[2] = {0, 0};  // the last sample and the one before
-    int count_ = 0, smooth_ = 0;           // samples so far; in the current law (both capped at 2)
+    double t_[3] = {0, 0, 0}, f_[3] = {0, 0, 0};  // the last three samples, newest first
+    int count_ = 0, smooth_ = 0;  // samples so far (capped at 2); steps in the current law (at 3)
     double max_ = -std::numeric_limits<double>::infinity(), integral_ = 0;
+    double pending_ = -std::numeric_limits<double>::infinity();  // a peak's parabola, awaiting its cubic
 };
 
 class ImpactMetricsObserver {
