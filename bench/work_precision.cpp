@@ -163,6 +163,7 @@ double cpu_at_error(const WorkPrecisionCase& c, const std::string& scheme, doubl
     for (const WorkPrecisionPoint& p : c.points)
         if (p.scheme == scheme && std::isfinite(p.*error) && p.*error > 0) pts.push_back(&p);
     std::sort(pts.begin(), pts.end(), [](auto* a, auto* b) { return a->cpu_s < b->cpu_s; });
+    if (!pts.empty() && pts[0]->*error <= target) return pts[0]->cpu_s;  // there at its cheapest point
     for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
         const double e0 = pts[i]->*error, e1 = pts[i + 1]->*error;
         if ((e0 - target) * (e1 - target) <= 0 && e0 != e1) {

@@ -54,7 +54,8 @@ WorkPrecisionCase work_precision_frequency(const std::string& name, const RunSpe
                                            const FrequencyResponseOptions& o, const WorkPrecisionGrid& g, int repeats);
 
 // CPU time at which `error` of one scheme reaches `target`, by log-log interpolation between
-// the points around it (NaN when the curve does not reach it).
+// the points around it; its cheapest point's (an upper bound) when that is there already; NaN
+// when the curve does not reach it.
 double cpu_at_error(const WorkPrecisionCase& c, const std::string& scheme, double WorkPrecisionPoint::*error,
                     double target);
 

@@ -157,7 +157,8 @@ nlohmann::json work_precision_json(const std::vector<WorkPrecisionCase>& cases) 
     nlohmann::json at = nlohmann::json::object();
     double paper = NAN, best = NAN, paper_wear = NAN, best_wear = NAN;
     for (const std::string& scheme : {paper_scheme, std::string(traits(Scheme::rk4_added_mass).name),
-                                     std::string(traits(Scheme::dopri5_events).name)}) {
+                                     std::string(traits(Scheme::dopri5_events).name),
+                                     std::string(traits(Scheme::ark4_imex_events).name)}) {
         const double fn = cpu_at_error(cases[0], scheme, &WorkPrecisionPoint::peak_normal, 1e-4);
         const double wear = cpu_at_error(cases[0], scheme, &WorkPrecisionPoint::wear, 1e-4);
         at[scheme] = {{"peak_normal", num(fn)}, {"wear", num(wear)}};

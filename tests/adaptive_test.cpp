@@ -68,7 +68,8 @@ TEST_CASE("dopri5_events: peak forces converge monotonically as rtol falls to it
     // it at the tightest tolerances.
     for (const char* name : {"configs/case1.json", "configs/case2.json"}) {
         CAPTURE(name);
-        const RunSpec base = parse_run_config(read_json_file(test::source_path(name))).spec;
+        RunSpec base = parse_run_config(read_json_file(test::source_path(name))).spec;
+        base.integration.scheme = Scheme::dopri5_events;
         std::vector<double> fn, ft;
         for (double rtol = 1e-6; rtol > 0.5 * numerics::kMinRtol; rtol /= 10) {
             RunSpec s = base;

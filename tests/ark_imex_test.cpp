@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "hxtube/integrator.hpp"
+#include "run_config.hpp"
 #include "stress_draws.hpp"
 #include "test_support.hpp"
 
@@ -172,4 +173,41 @@ TEST_CASE("ark4_imex_events: a carried wall that reaches its suction cap and lea
     CHECK(p6 < p7);
     CHECK(p7 < p8);
     CHECK(p8 < p10);
+}
+
+TEST_CASE("ark4_imex_events: Cases 1 and 2's peak forces within their error estimate of the limit at every rtol") {
+    // As shipped (8 us largest step; the default scheme), rtol 1e-6 .. 1e-9, against rtol 1e-10
+    // at a 2 us largest step: the estimate is the one sweeps store (the run again at rtol/10
+    // and half the largest step, which most of this scheme's steps are, so that it also sees
+    // the error of a peak refined from samples 8 us apart).
+    for (const char* name : {"configs/case1.json", "configs/case2.json"}) {
+        CAPTURE(name);
+        RunSpec base = parse_run_config(read_json_file(test::source_path(name))).spec;
+        REQUIRE(base.integration.scheme == Scheme::ark4_imex_events);  // the default
+        auto peaks = [&](const IntegrationParams& p) {
+            RunSpec s = base;
+            s.integration = p;
+            const RunResult r = run_single(s);
+            REQUIRE(r.ok());
+            return std::vector<double>{r.metrics.max_normal_force_N, r.metrics.max_tangential_force_N};
+        };
+        IntegrationParams tight = base.integration;
+        tight.rtol = 1e-10;
+        tight.dt_s = 2e-6;
+        const std::vector<double> ref = peaks(tight);
+        for (double rtol = 1e-6; rtol > 0.5e-9; rtol /= 10) {
+            IntegrationParams p = base.integration;
+            p.rtol = rtol;
+            const std::vector<double> m = peaks(p), mr = peaks(refined(p));
+            for (std::size_t k = 0; k < m.size(); ++k) {
+                CAPTURE(rtol);
+                CAPTURE(k);
+                const double err = std::abs(m[k] - ref[k]), est = estimated_error(p.scheme, m[k], mr[k]);
+                MESSAGE(std::setprecision(12) << m[k] << " against " << ref[k] << ": error " << err << " N, estimate " << est << " N");
+                // An error a tenth of the tolerance's needs no estimate; above, the estimate
+                // (the difference of two runs, small by chance at times) within 2x.
+                CHECK((err <= 2 * est || err <= 0.1 * rtol * std::abs(m[k])));
+            }
+        }
+    }
 }

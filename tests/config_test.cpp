@@ -19,7 +19,7 @@ TEST_CASE("an empty config is the paper's Section 5 tube and support") {
     CHECK(c.spec.support.K_N_per_m == 16e6);
     CHECK(c.spec.tube.mass_kg == 0.24);
     CHECK(c.resolved["support"]["friction"]["mu0"] == 0.4);
-    CHECK(c.resolved["integration"]["scheme"] == "dopri5_events");
+    CHECK(c.resolved["integration"]["scheme"] == "ark4_imex_events");
     CHECK(c.resolved["integration"]["dt_s"] == 8e-6);  // the adaptive scheme's largest step
     // A fixed-step scheme's default step is its own, and it has no tolerance to resolve.
     const RunConfig rk4 = parse_run_config({{"integration", {{"scheme", "rk4_added_mass"}}}});

@@ -10,43 +10,51 @@ namespace hxtube {
 
 namespace {
 
-// The largest value inside [lo, hi] of the cubic through (0, f0), (u1, f1), (u2, f2), (u3, f3),
-// from Newton's divided differences with 0, u1 and u2 first; -inf where it has no interior
-// maximum there.
-double cubic_peak(double f0, double u1, double f1, double u2, double f2, double u3, double f3, double lo, double hi) {
-    const double d01 = (f1 - f0) / u1, d02 = (f2 - f0) / u2, d03 = (f3 - f0) / u3;
-    const double d012 = (d02 - d01) / (u2 - u1), d013 = (d03 - d01) / (u3 - u1);
-    const double d0123 = (d013 - d012) / (u3 - u2);
-    // p(u) = f0 + c1 u + c2 u^2 + c3 u^3
-    const double c1 = d01 - d012 * u1 + d0123 * u1 * u2, c2 = d012 - d0123 * (u1 + u2), c3 = d0123;
+constexpr double kNone = -std::numeric_limits<double>::infinity();
+
+// p(u) = c0 + c1 u + c2 u^2 + c3 u^3 through (0, f0), (u1, f1), (u2, f2), (u3, f3), from
+// Newton's divided differences with 0, u1 and u2 first.
+struct Cubic {
+    double c0, c1, c2, c3;
+    Cubic(double f0, double u1, double f1, double u2, double f2, double u3, double f3) {
+        const double d01 = (f1 - f0) / u1, d02 = (f2 - f0) / u2, d03 = (f3 - f0) / u3;
+        const double d012 = (d02 - d01) / (u2 - u1), d013 = (d03 - d01) / (u3 - u1);
+        const double d0123 = (d013 - d012) / (u3 - u2);
+        c0 = f0;
+        c1 = d01 - d012 * u1 + d0123 * u1 * u2;
+        c2 = d012 - d0123 * (u1 + u2);
+        c3 = d0123;
+    }
+    // The largest value inside [lo, hi]; kNone where p has no interior maximum there.
     // p'(u) = A u^2 + B u + C; the maximum is the root where p'' = 2 A u + B = -sqrt(disc) < 0,
     // written in the form that does not cancel.
-    const double A = 3 * c3, B = 2 * c2, C = c1, disc = B * B - 4 * A * C;
-    if (disc < 0 || (A == 0 && B >= 0)) return -std::numeric_limits<double>::infinity();
-    const double u = B < 0 ? 2 * C / (std::sqrt(disc) - B) : (-B - std::sqrt(disc)) / (2 * A);
-    if (!(u >= lo && u <= hi)) return -std::numeric_limits<double>::infinity();
-    return f0 + u * (c1 + u * (c2 + u * c3));
-}
+    double peak(double lo, double hi) const {
+        const double A = 3 * c3, B = 2 * c2, C = c1, disc = B * B - 4 * A * C;
+        if (disc < 0 || (A == 0 && B >= 0)) return kNone;
+        const double u = B < 0 ? 2 * C / (std::sqrt(disc) - B) : (-B - std::sqrt(disc)) / (2 * A);
+        if (!(u >= lo && u <= hi)) return kNone;
+        return c0 + u * (c1 + u * (c2 + u * c3));
+    }
+};
 
 }  // namespace
 
 void SampledSignal::add(double t, double f, bool same_law) {
-    constexpr double none = -std::numeric_limits<double>::infinity();
     max_ = std::max(max_, f);
     smooth_ = same_law ? std::min(smooth_ + 1, 3) : 0;
     const double h = t - t_[0];
     const bool resolved = h >= numerics::kMinPeakRefineStep_s && t_[0] - t_[1] >= numerics::kMinPeakRefineStep_s;
-    // The cubic through the last four samples, where they lie in one law and are resolved.
-    auto cubic = [&] {
-        if (smooth_ < 3 || !resolved || t_[1] - t_[2] < numerics::kMinPeakRefineStep_s) return none;
-        return cubic_peak(f_[0], h, f, t_[1] - t_[0], f_[1], t_[2] - t_[0], f_[2], t_[2] - t_[0], h);
-    };
+    // The cubic through the last four samples (u = t - t_[0]), where they lie in one law.
+    const bool four = smooth_ == 3;
+    const Cubic cubic = four ? Cubic(f_[0], h, f, t_[1] - t_[0], f_[1], t_[2] - t_[0], f_[2]) : Cubic(0, 1, 0, 2, 0, 3, 0);
+    const bool cubic_resolved = four && resolved && t_[1] - t_[2] >= numerics::kMinPeakRefineStep_s;
+    auto cubic_peak = [&] { return cubic_resolved ? cubic.peak(t_[2] - t_[0], h) : kNone; };
     // A peak after the sample before: here the middle two of the four are the highest, the
     // peak between them and centred; else (the law changed) the refinement made then.
-    if (pending_ != none) {
-        const double c = std::min(f_[0], f_[1]) >= std::max(f, f_[2]) ? cubic() : none;
-        max_ = std::max(max_, c != none ? c : pending_);
-        pending_ = none;
+    if (pending_ != kNone) {
+        const double c = std::min(f_[0], f_[1]) >= std::max(f, f_[2]) ? cubic_peak() : kNone;
+        max_ = std::max(max_, c != kNone ? c : pending_);
+        pending_ = kNone;
     }
     if (count_ > 0) {
         double step = 0.5 * h * (f + f_[0]);  // trapezoid
@@ -67,9 +75,9 @@ void SampledSignal::add(double t, double f, bool same_law) {
                     const double u = -b / (2 * a);
                     if (t1 + u >= t2 && t1 + u <= t) vertex = f1 - b * b / (4 * a);
                 }
-                const double c = cubic();
-                if (c != none && f2 >= f) max_ = std::max(max_, c);
-                else pending_ = c != none ? c : vertex;
+                const double c = cubic_peak();
+                if (c != kNone && f2 >= f) max_ = std::max(max_, c);
+                else pending_ = c != kNone ? c : vertex;
             }
         }
         integral_ += step;

@@ -24,7 +24,7 @@ enum class Scheme {
 // The default: the adaptive scheme, the cheapest for a given accuracy in every transient case
 // measured (docs/PERFORMANCE.md, "Work against precision").
 struct IntegrationParams {
-    Scheme scheme = Scheme::dopri5_events;
+    Scheme scheme = Scheme::ark4_imex_events;
     double dt_s = 8e-6;          // the step; the largest step of the adaptive scheme
     double duration_s = 0.03;
     double rtol = 1e-7;          // adaptive scheme: local error per step, relative
