@@ -140,9 +140,9 @@ TEST_CASE("ark4_imex_events: issue 12's film-inertia point, where every scheme c
     MESSAGE(std::setprecision(10) << "peak Fn: ark4_imex_events " << ark_tight << " N (rtol 1e-10, 1 us), " << ark7 << " N (1e-7), "
                                   << ark8 << " N (1e-8); dopri5_events " << dp_tight << " N (1e-10); rk4 at 1/16 us " << rk16
                                   << " N, 1/64 us " << rk64 << " N");
-    // The second impact's (measured): 8553.4384 and 8553.4416 N at rtol 1e-10; the IMEX
-    // scheme 8553.4575 N at 1e-7 (its default; 1027 steps against dopri5_events' 11404 for
-    // 8553.66 N) and 8553.4240 N at 1e-8; RK4 8546.84 and 8551.83 N, first order toward
+    // The second impact's (measured): 8553.4386 and 8553.4409 N at rtol 1e-10; the IMEX
+    // scheme 8553.3818 N at 1e-7 (the default; 1027 steps against dopri5_events' 11404 for
+    // 8553.66 N) and 8553.4191 N at 1e-8; RK4 8546.84 and 8551.83 N, first order toward
     // them (the memory's wall). Before the carried cap's switches were events the IMEX scheme
     // gave 8557.52 N at 1e-7, 4.1 N off (the test below).
     CHECK(ark_tight == test::approx(dp_tight).epsilon(1e-6));
@@ -168,7 +168,7 @@ TEST_CASE("ark4_imex_events: a carried wall that reaches its suction cap and lea
     auto peak = [&](double rtol) { return peak_Fn(s, Scheme::ark4_imex_events, s.integration.dt_s, rtol); };
     const double p6 = peak(1e-6), p7 = peak(1e-7), p8 = peak(1e-8), p10 = peak(1e-10);
     MESSAGE(std::setprecision(10) << "peak Fn at rtol 1e-6, 1e-7, 1e-8, 1e-10: " << p6 << ", " << p7 << ", " << p8 << ", " << p10 << " N");
-    // Measured: 9705.41, 9706.52, 9706.88, 9707.15 N, rising to dopri5_events' 9707.29 N at 1e-10.
+    // Measured: 9705.40, 9706.52, 9706.87, 9707.15 N, rising to dopri5_events' 9707.29 N at 1e-10.
     CHECK(p7 == test::approx(p10).epsilon(2e-4));
     CHECK(p6 < p7);
     CHECK(p7 < p8);
