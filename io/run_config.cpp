@@ -418,8 +418,12 @@ RunConfig parse_run_config(const nlohmann::json& doc) {
     else if (root.has("supports")) root.fail("supports", "no \"supports\" list: the 2-DOF tube has one \"support\"");
 
     ConfigNode init = root.object("initial");
-    s.initial << init.number("y_m", "m", 0.0, any_number()), init.number("z_m", "m", 0.0, any_number()),
-        init.number("vy_m_per_s", "m/s", 0.0, any_number()), init.number("vz_m_per_s", "m/s", 0.0, any_number());
+    // Read before assigning: a bad key throws, and a throw inside Eigen's comma initializer
+    // trips its "too few coefficients" assertion while unwinding (found by the fuzzer).
+    const double y0 = init.number("y_m", "m", 0.0, any_number()), z0 = init.number("z_m", "m", 0.0, any_number());
+    const double vy0 = init.number("vy_m_per_s", "m/s", 0.0, any_number());
+    const double vz0 = init.number("vz_m_per_s", "m/s", 0.0, any_number());
+    s.initial << y0, z0, vy0, vz0;
     s.integration.initial_wall = init.choice("wall", "undeformed", {"undeformed", "quasi_static"}) == "quasi_static"
                                      ? InitialWall::quasi_static : InitialWall::undeformed;
     const WallGap start = wall_gap(s.support.geometry, bar_normal(s.support), s.initial.head<2>());

@@ -41,6 +41,9 @@ TEST_CASE("bad configs name the offending key") {
     CHECK(config_error_path({{"integration", {{"dt_s", 0}}}}) == "/integration/dt_s");
     CHECK(config_error_path({{"integration", {{"scheme", "euler"}}}}) == "/integration/scheme");
     CHECK(config_error_path({{"initial", {{"y_m", 0.2e-3}}}}) == "/initial/y_m");
+    // The last of the four start values bad: read before the state is assigned (the fuzzer's
+    // tests/fuzz/corpus/initial-velocity-object-6f2de0ce tripped an Eigen assertion here).
+    CHECK(config_error_path({{"initial", {{"vz_m_per_s", {{"y_m", 1e-4}}}}}}) == "/initial/vz_m_per_s");
     CHECK(config_error_path({{"excitation", {{{"direction", "x"}}}}}) == "/excitation/0/direction");
     CHECK(config_error_path({{"tube", 3}}) == "/tube");
     CHECK(config_error_path({{"colour", "red"}}) == "/colour");

@@ -30,7 +30,7 @@ def draw(rng):
 
 def config(p, scheme):
     integration = {"duration_s": 0.02, "scheme": scheme}
-    if scheme != "dopri5_events":  # the step the config validation asks for, at most 1 us
+    if scheme.startswith("rk4"):  # the step the config validation asks for, at most 1 us
         integration["dt_s"] = min(1e-6, 0.4 / math.sqrt((69000 + p["K_N_per_m"]) / 0.24))
     return {
         "support": {"clearance_m": p["clearance_m"], "K_N_per_m": p["K_N_per_m"],
