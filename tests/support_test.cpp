@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "config_reader.hpp"
+#include "hxtube/integrate.hpp"
+#include "hxtube/numerics.hpp"
 #include "hxtube/single_run.hpp"
 #include "hxtube/support_geometry.hpp"
 #include "run_config.hpp"
@@ -334,6 +336,36 @@ TEST_CASE("a soft wall left behind: no balance once the film gap reaches 2 Cr, w
         s.keep_history = false;
         CHECK(run_single(s).ok());
     }
+}
+
+TEST_CASE("a wall held at the shifted hole's end: a run that meets its step limit there says why") {
+    // Point 286 of tools/wall_balance_grid.py (K 3.3e5 N/m, beta 1.2 s/m, 776 N at 176 Hz,
+    // 0.4 mm clearance): the deflected wall recovers at the leaving tube's pace under the
+    // suction cap, the film gap held at 2 Cr (1 - 3.5e-6), and the adaptive steps shrink to the
+    // event tolerance until the step limit (2.5 million steps). The reason is the physical
+    // one. The limit cut here to twice the run's largest-step count, so that it comes soon.
+    const nlohmann::json doc = {
+        {"support", {{"clearance_m", 0.399143e-3}, {"K_N_per_m", 3.31566e5}, {"beta_s_per_m", 1.19577},
+                     {"friction", {{"mu0", 0.1804}}}}},
+        {"fluid", {{"viscosity_Pa_s", 0.024875}}},
+        {"excitation", {{{"direction", "z"}, {"amplitude_N", 775.72}, {"frequency_Hz", 175.80}}}},
+        {"integration", {{"duration_s", 0.02}}}};
+    const RunSpec s = parse_run_config(doc).spec;
+    const Tube2Dof sys = make_tube_2dof(s);
+    AdaptiveOptions o = adaptive_options(s.integration);
+    o.max_steps_factor = 2;
+    AdaptiveIntegrator<Tube2Dof, ArkImex<Tube2Dof>, PiController> integrator(sys, o);
+    double hx_last = 0;
+    const IntegrateResult r = integrate(sys, integrator, s.initial, 0.0, s.integration.duration_s,
+                                        [&](const auto& sm) { hx_last = sm.ev.support.hx; });
+    CHECK(r.status == StepStatus::wall_left_behind);
+    CHECK(r.steps > 4000);  // the step limit, not a failed balance, ended it
+    CHECK(hx_last / (2 * s.support.clearance_m) == test::approx(1.0).epsilon(numerics::kShiftedHoleEndRel));
+    // Away from the shifted hole's end the step limit stays the step limit.
+    Tube2Dof::Evaluation ev;
+    CHECK(step_limit_cause(sys, ev) == StepStatus::step_limit);
+    ev.support.at_shifted_hole_end = true;
+    CHECK(step_limit_cause(sys, ev) == StepStatus::wall_left_behind);
 }
 
 namespace {

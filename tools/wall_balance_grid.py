@@ -69,7 +69,7 @@ def main():
             recovery = -vn * 1.5 * beta if beta > 0 else math.inf
             print(f"point {i}: K {p['K_N_per_m']:.3g} N/m, force {p['force_N']:.0f} N, beta {beta:.2f}: "
                   f"hx/(2 Cr) {h['hx'] / (2 * Cr):.4f}, Xw/Cr {h['Xw'] / Cr:.1f}, "
-                  f"leaving speed x 1.5 beta {recovery:.2f}")
+                  f"leaving speed x 1.5 beta {recovery:.2f} ({s['failure'].split(':')[0].split('(')[0].strip()})")
     print(f"{sum(reasons.values())} of {a.n} failed ({a.scheme})")
     for why, count in reasons.most_common():
         print(f"  {count} x {why}")

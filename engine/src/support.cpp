@@ -363,6 +363,7 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
     out.Xw_film_error = fb.local_error;
     out.film_capped = fb.forces.capped;
     out.hx = s_.clearance_m - k.e + fb.solve.Xw;
+    out.at_shifted_hole_end = out.hx >= 2 * s_.clearance_m * (1 - numerics::kShiftedHoleEndRel);
     zone_forces(out, k, fb, r, mem, unloaded);
     out.F = out.Fn * k.n + out.Ft * k.t;
     out.mode = mode_of(out);

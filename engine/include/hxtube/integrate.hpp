@@ -46,6 +46,17 @@ struct IntegrateResult {
 };
 
 
+// Why an adaptive run that reached its step limit stopped: a support whose film gap is at the
+// shifted hole's end (SupportEval::at_shifted_hole_end) is the physical limit of eq. (9), the
+// wall left behind; else the step limit itself.
+template <class System>
+StepStatus step_limit_cause(const System& sys, const typename System::Evaluation& ev) {
+    if constexpr (requires { sys.supports(ev); })
+        for (const auto& s : sys.supports(ev))
+            if (s.at_shifted_hole_end) return StepStatus::wall_left_behind;
+    return StepStatus::step_limit;
+}
+
 // Re-evaluates the trajectory's state under `sys` at time t, e.g. at the start or after the
 // excitation changed. The wall balance is solved as if the memory had been accepted `h0` earlier
 // (one step): the wall may then move with the tube, which keeps the balance well posed however
@@ -282,6 +293,7 @@ public:
             accept(s, h);
             if (!to_end) h_ = next;
         }
+        if (res.status == StepStatus::step_limit) res.status = step_limit_cause(sys, tr.ev);
         res.t_end = tr.t;
         return res;
     }

@@ -65,6 +65,12 @@ inline constexpr double kStepsPerCycleSlack = 1e-9;
 // |f''| h^2 / 8: under 1e-6 N for a 2 kN impact of 0.1 ms at 1 ns), and a vertex through them
 // measures the sampled force's own noise (wall rates differenced over picoseconds) instead.
 inline constexpr double kMinPeakRefineStep_s = 1e-9;
+// How near 2 Cr a film gap counts as the shifted hole's end (eq. 9 has no root beyond it) when
+// an adaptive run stops at its step limit: there the deflected wall, recovering at the tube's
+// pace under the suction cap, holds the gap within a few 1e-6 of 2 Cr while the steps shrink to
+// the event tolerance (point 286 of tools/wall_balance_grid.py: 2.5 million steps of 0.5 ns at
+// 1 - 3.5e-6), and the physical cause, not the step limit, is the run's failure reason.
+inline constexpr double kShiftedHoleEndRel = 1e-4;
 // A step that turns the support's normal past 90 degrees passes the hole's centre; it misses
 // the centre (a pass whose fixed-step result depends on the step, docs/STABILITY.md) when the
 // line of its motion clears the centre by more than this fraction of the step's travel: any

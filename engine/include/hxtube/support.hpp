@@ -112,6 +112,9 @@ struct SupportEval {
     // sees; 0 when the memory is not from an earlier time.
     double Xw_film_error = 0;
     double hx = 0;              // film thickness of the eq. (9) balance, Cr - e + Xw_film, m
+    // hx within numerics::kShiftedHoleEndRel of 2 Cr: the wall left behind at the end of eq.
+    // (9)'s shifted hole, where the balance has no root beyond (docs/STABILITY.md).
+    bool at_shifted_hole_end = false;
     double e = 0, vn = 0, vt = 0;  // radial displacement and velocities of the tube centre
     Eigen::Vector2d n = Eigen::Vector2d::Zero();  // unit normal toward the nearer wall
     double blend = 0;           // p of eq. (12)
