@@ -44,11 +44,13 @@ void SampledSignal::add(double t, double f, bool same_law) {
     smooth_ = same_law ? std::min(smooth_ + 1, 3) : 0;
     const double h = t - t_[0];
     const bool resolved = h >= numerics::kMinPeakRefineStep_s && t_[0] - t_[1] >= numerics::kMinPeakRefineStep_s;
-    // The cubic through the last four samples (u = t - t_[0]), where they lie in one law.
-    const bool four = smooth_ == 3;
-    const Cubic cubic = four ? Cubic(f_[0], h, f, t_[1] - t_[0], f_[1], t_[2] - t_[0], f_[2]) : Cubic(0, 1, 0, 2, 0, 3, 0);
-    const bool cubic_resolved = four && resolved && t_[1] - t_[2] >= numerics::kMinPeakRefineStep_s;
-    auto cubic_peak = [&] { return cubic_resolved ? cubic.peak(t_[2] - t_[0], h) : kNone; };
+    // The peak of the cubic through the last four samples (u = t - t_[0]), where they lie in one
+    // law and are resolved.
+    const bool cubic_resolved = smooth_ == 3 && resolved && t_[1] - t_[2] >= numerics::kMinPeakRefineStep_s;
+    auto cubic_peak = [&] {
+        if (!cubic_resolved) return kNone;
+        return Cubic(f_[0], h, f, t_[1] - t_[0], f_[1], t_[2] - t_[0], f_[2]).peak(t_[2] - t_[0], h);
+    };
     // A peak after the sample before: here the middle two of the four are the highest, the
     // peak between them and centred; else (the law changed) the refinement made then.
     if (pending_ != kNone) {

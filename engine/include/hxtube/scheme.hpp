@@ -21,8 +21,9 @@ enum class Scheme {
     ark4_imex_events // adaptive additive Runge-Kutta 4(3): the walls integrated implicitly
 };
 
-// The default: the adaptive scheme, the cheapest for a given accuracy in every transient case
-// measured (docs/PERFORMANCE.md, "Work against precision").
+// The default: the IMEX scheme, within its own error estimate of converged references on 285 of
+// 290 stress sets and the cheapest for a given accuracy in the transient cases measured
+// (docs/MODEL.md, "Why it is the default"; dopri5_events until 2026-12-22).
 struct IntegrationParams {
     Scheme scheme = Scheme::ark4_imex_events;
     double dt_s = 8e-6;          // the step; the largest step of the adaptive scheme
