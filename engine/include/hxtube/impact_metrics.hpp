@@ -57,7 +57,8 @@ public:
     // `same_law`: the force law has not changed since the previous sample.
     void add(double t, double f, bool same_law);
     void reset() { *this = SampledSignal{}; }
-    // A peak awaiting its refinement counts by its parabola; the refinement may lower it.
+    // A peak awaiting its centred cubic counts by its provisional refinement (the off-centre
+    // cubic or the parabola); the centred one may lower it.
     double max() const { return std::max(max_, pending_); }
     double integral() const { return integral_; }
 
@@ -65,7 +66,7 @@ private:
     double t_[3] = {0, 0, 0}, f_[3] = {0, 0, 0};  // the last three samples, newest first
     int count_ = 0, smooth_ = 0;  // samples so far (capped at 2); steps in the current law (at 3)
     double max_ = -std::numeric_limits<double>::infinity(), integral_ = 0;
-    double pending_ = -std::numeric_limits<double>::infinity();  // a peak's parabola, awaiting its cubic
+    double pending_ = -std::numeric_limits<double>::infinity();  // that provisional refinement
 };
 
 class ImpactMetricsObserver {
