@@ -3,14 +3,20 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hxtube/invariant.hpp"
 #include "stopwatch.hpp"
 
 namespace hxtube {
 
+std::string scheme_label(const SchemeTraits& t) { return t.paper ? std::string(t.name) + " (paper)" : t.name; }
+
 namespace {
 
-std::string scheme_name(Scheme s) {
-    return s == Scheme::rk4_lagged ? std::string(traits(s).name) + " (paper)" : traits(s).name;
+const SchemeTraits& reference_scheme() {
+    const auto& all = schemes();
+    const auto it = std::find_if(all.begin(), all.end(), [](const SchemeTraits& t) { return t.reference; });
+    HXTUBE_INVARIANT(it != all.end(), "the scheme table names a reference");
+    return *it;
 }
 
 // One transient run with the trajectory sampled every `sample_s`, by cubic Hermite
@@ -93,27 +99,31 @@ RunSpec with_scheme(RunSpec r, Scheme s, double dt, double rtol) {
 // The adaptive scheme's error follows its tolerance, not its largest step, so it runs over rtol.
 template <class Measure>
 void for_each_setting(const RunSpec& spec0, const WorkPrecisionGrid& g, WorkPrecisionCase& c, Measure&& measure_point) {
-    auto add = [&](Scheme s, double dt, double rtol) {
+    auto add = [&](const SchemeTraits& t, double dt, double rtol) {
         WorkPrecisionPoint p;
-        p.scheme = scheme_name(s);
+        p.scheme = scheme_label(t);
         p.dt_s = dt;
-        if (traits(s).adaptive) p.rtol = rtol;
-        measure_point(with_scheme(spec0, s, dt, rtol), p);
+        if (t.adaptive) p.rtol = rtol;
+        measure_point(with_scheme(spec0, t.scheme, dt, rtol), p);
         c.points.push_back(p);
     };
-    for (Scheme s : {Scheme::rk4_lagged, Scheme::rk4_added_mass})
-        for (double dt : g.dts) add(s, dt, spec0.integration.rtol);
-    for (Scheme s : {Scheme::dopri5_events, Scheme::ark4_imex_events})
-        for (double rtol : g.rtols) add(s, g.adaptive_max_step_s, rtol);
+    for (const SchemeTraits& t : schemes()) {
+        if (t.adaptive)
+            for (double rtol : g.rtols) add(t, g.adaptive_max_step_s, rtol);
+        else
+            for (double dt : g.dts) add(t, dt, spec0.integration.rtol);
+    }
 }
 
 // The reference run at the grid's reference tolerance and at half of it.
 template <class Run>
 auto reference_pair(const RunSpec& spec0, const WorkPrecisionGrid& g, WorkPrecisionCase& c, Run&& run) {
+    const Scheme s = reference_scheme().scheme;
+    c.reference_scheme = reference_scheme().name;
     c.reference_dt_s = g.adaptive_max_step_s;
     c.reference_rtol = g.reference_rtol;
-    return std::pair{run(with_scheme(spec0, Scheme::dopri5_events, g.adaptive_max_step_s, g.reference_rtol)),
-                     run(with_scheme(spec0, Scheme::dopri5_events, g.adaptive_max_step_s, g.reference_rtol / 2))};
+    return std::pair{run(with_scheme(spec0, s, g.adaptive_max_step_s, g.reference_rtol)),
+                     run(with_scheme(spec0, s, g.adaptive_max_step_s, g.reference_rtol / 2))};
 }
 
 }  // namespace

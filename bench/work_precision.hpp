@@ -1,18 +1,19 @@
 // Work-precision measurement: each integration scheme over a range of steps (or tolerances)
-// against a much tighter reference run (the adaptive scheme), error of the wear-relevant results
-// against CPU time.
+// against a much tighter run of the reference scheme (SchemeTraits::reference), error of the
+// wear-relevant results against CPU time.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "hxtube/frequency_response.hpp"
+#include "hxtube/scheme.hpp"
 #include "hxtube/single_run.hpp"
 
 namespace hxtube {
 
 struct WorkPrecisionPoint {
-    std::string scheme;
+    std::string scheme;                // scheme_label
     double dt_s = 0;                   // the step, or the adaptive scheme's largest step
     double rtol = NAN;                 // the adaptive scheme's tolerance, where swept
     double cpu_s = 0;                  // minimum over the repeats
@@ -24,8 +25,8 @@ struct WorkPrecisionPoint {
     double zeta = NAN, resonance = NAN;  // frequency-response cases
 };
 
-// What a case runs: both RK4 schemes at every step, the adaptive scheme at every tolerance with
-// one largest step, and the reference: the adaptive scheme at reference_rtol (and at half that,
+// What a case runs: every fixed-step scheme at every step, every adaptive scheme at every
+// tolerance with one largest step, and the reference scheme at reference_rtol (and at half that,
 // to show that it is converged).
 struct WorkPrecisionGrid {
     std::vector<double> dts;
@@ -36,13 +37,17 @@ struct WorkPrecisionGrid {
 
 struct WorkPrecisionCase {
     std::string name;
-    // The reference: the adaptive scheme at this largest step and tolerance.
+    // The reference: this scheme at this largest step and tolerance.
+    std::string reference_scheme;
     double reference_dt_s = 0, reference_rtol = 0;
     // How much the reference itself moves when its step is halved, relative, on the quantity
     // with the largest such change: must be far below the smallest error reported.
     double reference_self_change = NAN;
     std::vector<WorkPrecisionPoint> points;
 };
+
+// A scheme as the points name it: its name, the paper's marked "(paper)".
+std::string scheme_label(const SchemeTraits& t);
 
 // A transient case: errors in the peak forces, the wear work rate, the first contact's entry
 // and exit times and the trajectory.

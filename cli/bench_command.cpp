@@ -153,16 +153,15 @@ std::vector<WorkPrecisionCase> work_precision_cases(bool quick, int repeats) {
 // rate (null when its curve does not reach 1e-4 within the steps measured), the paper's
 // scheme's time over the best one's, and every point.
 nlohmann::json work_precision_json(const std::vector<WorkPrecisionCase>& cases) {
-    const std::string paper_scheme = std::string(traits(Scheme::rk4_lagged).name) + " (paper)";
+    std::string paper_scheme;
     nlohmann::json at = nlohmann::json::object();
     double paper = NAN, best = NAN, paper_wear = NAN, best_wear = NAN;
-    for (const std::string& scheme : {paper_scheme, std::string(traits(Scheme::rk4_added_mass).name),
-                                     std::string(traits(Scheme::dopri5_events).name),
-                                     std::string(traits(Scheme::ark4_imex_events).name)}) {
+    for (const SchemeTraits& t : schemes()) {
+        const std::string scheme = scheme_label(t);
         const double fn = cpu_at_error(cases[0], scheme, &WorkPrecisionPoint::peak_normal, 1e-4);
         const double wear = cpu_at_error(cases[0], scheme, &WorkPrecisionPoint::wear, 1e-4);
         at[scheme] = {{"peak_normal", num(fn)}, {"wear", num(wear)}};
-        if (scheme == paper_scheme) { paper = fn; paper_wear = wear; }
+        if (t.paper) { paper_scheme = scheme; paper = fn; paper_wear = wear; }
         if (std::isfinite(fn) && !(fn >= best)) best = fn;
         if (std::isfinite(wear) && !(wear >= best_wear)) best_wear = wear;
     }
@@ -180,7 +179,8 @@ nlohmann::json work_precision_json(const std::vector<WorkPrecisionCase>& cases) 
                         num(std::isnan(paper_wear) ? lower_bound(&WorkPrecisionPoint::wear, best_wear) : NAN)},
                        {"cpu_s_at_1e-4", at}, {"cases", nlohmann::json::array()}};
     for (const WorkPrecisionCase& c : cases) {
-        nlohmann::json cj{{"name", c.name}, {"reference_dt_s", c.reference_dt_s}, {"reference_rtol", c.reference_rtol},
+        nlohmann::json cj{{"name", c.name}, {"reference_scheme", c.reference_scheme},
+                          {"reference_dt_s", c.reference_dt_s}, {"reference_rtol", c.reference_rtol},
                           {"reference_self_change", num(c.reference_self_change)}, {"points", nlohmann::json::array()}};
         for (const WorkPrecisionPoint& p : c.points)
             cj["points"].push_back({{"scheme", p.scheme}, {"dt_s", p.dt_s}, {"rtol", num(p.rtol)}, {"cpu_s", p.cpu_s},
@@ -197,8 +197,9 @@ nlohmann::json work_precision_json(const std::vector<WorkPrecisionCase>& cases) 
 
 void print_work_precision(const std::vector<WorkPrecisionCase>& cases, const nlohmann::json& out) {
     for (const WorkPrecisionCase& c : cases) {
-        fmt::print("{}: reference dopri5_events at rtol {:.3g} (largest step {:.3g} s), which itself moves by {:.2g} "
-                   "when rtol is halved\n", c.name, c.reference_rtol, c.reference_dt_s, c.reference_self_change);
+        fmt::print("{}: reference {} at rtol {:.3g} (largest step {:.3g} s), which itself moves by {:.2g} "
+                   "when rtol is halved\n", c.name, c.reference_scheme, c.reference_rtol, c.reference_dt_s,
+                   c.reference_self_change);
         const bool freq = c.name.rfind("frequency", 0) == 0;
         if (freq) fmt::print("  {:<20} {:>9} {:>7} {:>10} {:>10} {:>10}\n", "scheme", "dt_s", "rtol", "cpu_s", "zeta", "f_n");
         else fmt::print("  {:<20} {:>9} {:>7} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "scheme", "dt_s", "rtol",

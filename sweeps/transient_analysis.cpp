@@ -14,6 +14,18 @@ namespace {
 
 using nlohmann::json;
 
+// How each scheme's error estimate tightens its second run (SchemeTraits::refine_dt, refine_rtol).
+std::string refinements() {
+    std::string out;
+    for (const SchemeTraits& t : schemes()) {
+        std::string by;
+        if (t.refine_dt != 1) by = fmt::format("dt_s x {:g}", t.refine_dt);
+        if (t.refine_rtol != 1) by += fmt::format("{}rtol x {:g}", by.empty() ? "" : " and ", t.refine_rtol);
+        out += fmt::format("{}{}: {}", out.empty() ? "" : "; ", t.name, by);
+    }
+    return out;
+}
+
 // The metrics that get an error estimate.
 const char* const kEstimated[] = {"max_normal_force_N", "max_tangential_force_N", "wear_work_rate_W",
                                   "contact_time_fraction"};
@@ -32,16 +44,15 @@ public:
         main.columns.push_back({"transient_steps", "int64", "1", "integration steps of the transient run"});
         main.columns.push_back({"transient_step_rate", "float64", "1",
                                 "the fixed step times the stiffest rate its RK4 stages saw, the largest that three "
-                                "steps in a row reached (0 for dopri5_events, whose error control sets its steps): "
-                                "above RK4's stability limit 2.785 errors grew, and the result is suspect"});
+                                "steps in a row reached (0 for an adaptive scheme, whose error control sets its "
+                                "steps): above RK4's stability limit 2.785 errors grew, and the result is suspect"});
         ColumnGroup err{"transient_error_estimate", "error_estimate", {}};
         for (const char* name : kEstimated) {
             const Column& c = impact_metric_column(name).column;
             err.columns.push_back({c.name + "_error", "float64", c.unit,
                                    fmt::format("estimated error of {}: the change in a second run with the integrator "
-                                               "tightened (RK4: dt/2; dopri5_events: rtol/10; ark4_imex_events: rtol/10 and half the "
-                                               "largest step), scaled by the scheme's "
-                                               "order; NaN if that run failed", c.name)});
+                                               "tightened ({}), scaled by the scheme's order; NaN if that run failed",
+                                               c.name, refinements())});
         }
         return {main, err};
     }

@@ -14,18 +14,32 @@ const std::vector<SchemeTraits>& schemes() {
     // stepped-over switches, docs/PERFORMANCE.md), so m(dt) errs by about 2 |m(dt) - m(dt/2)|;
     // the adaptive scheme's error is about proportional to rtol: |m(rtol) - m(rtol/10)| / 0.9.
     // The IMEX scheme's steps are mostly its largest step, so its second run halves that too.
-    static const std::vector<SchemeTraits> s{
-        {Scheme::rk4_added_mass, "rk4_added_mass", "fixed-step RK4, the film's added mass solved with the tube's response",
-         false, 1e-6, InertiaScheme::exact_added_mass, WallRate::backward_difference, 0.5, 1.0, 2.0},
-        {Scheme::rk4_lagged, "rk4_lagged", "fixed-step RK4 with the previous step's acceleration, the paper's eq. (20)",
-         false, 1e-6, InertiaScheme::lagged, WallRate::backward_difference, 0.5, 1.0, 2.0},
-        {Scheme::dopri5_events, "dopri5_events",
-         "adaptive Dormand-Prince 5(4) with located events and second-order wall rates", true, 8e-6,
-         InertiaScheme::exact_added_mass, WallRate::bdf2, 1.0, 0.1, 1.0 / 0.9},
-        {Scheme::ark4_imex_events, "ark4_imex_events",
-         "adaptive additive Runge-Kutta 4(3), the walls' deflections integrated with the tube (stiff stages)", true,
-         8e-6, InertiaScheme::exact_added_mass, WallRate::backward_difference, 0.5, 0.1, 1.0 / 0.9},
-    };
+    static const std::vector<SchemeTraits> s = [] {
+        std::vector<SchemeTraits> rows{
+            {.scheme = Scheme::rk4_added_mass, .name = "rk4_added_mass",
+             .description = "fixed-step RK4, the film's added mass solved with the tube's response",
+             .stepping = Stepping::fixed_rk4, .default_dt_s = 1e-6, .inertia = InertiaScheme::exact_added_mass,
+             .wall_rate = WallRate::backward_difference, .refine_dt = 0.5, .refine_rtol = 1.0, .error_factor = 2.0},
+            {.scheme = Scheme::rk4_lagged, .name = "rk4_lagged",
+             .description = "fixed-step RK4 with the previous step's acceleration, the paper's eq. (20)",
+             .stepping = Stepping::fixed_rk4, .default_dt_s = 1e-6, .inertia = InertiaScheme::lagged,
+             .wall_rate = WallRate::backward_difference, .refine_dt = 0.5, .refine_rtol = 1.0, .error_factor = 2.0,
+             .paper = true},
+            {.scheme = Scheme::dopri5_events, .name = "dopri5_events",
+             .description = "adaptive Dormand-Prince 5(4) with located events and second-order wall rates",
+             .stepping = Stepping::embedded_explicit, .default_dt_s = 8e-6, .inertia = InertiaScheme::exact_added_mass,
+             .wall_rate = WallRate::bdf2, .refine_dt = 1.0, .refine_rtol = 0.1, .error_factor = 1.0 / 0.9,
+             .reference = true},
+            {.scheme = Scheme::ark4_imex_events, .name = "ark4_imex_events",
+             .description = "adaptive additive Runge-Kutta 4(3), the walls' deflections integrated with the tube "
+                            "(stiff stages)",
+             .stepping = Stepping::imex, .default_dt_s = 8e-6, .inertia = InertiaScheme::exact_added_mass,
+             .wall_rate = WallRate::backward_difference, .refine_dt = 0.5, .refine_rtol = 0.1,
+             .error_factor = 1.0 / 0.9},
+        };
+        for (SchemeTraits& t : rows) t.adaptive = t.stepping != Stepping::fixed_rk4;
+        return rows;
+    }();
     return s;
 }
 

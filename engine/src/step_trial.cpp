@@ -14,7 +14,7 @@ const char* describe(StepStatus s) {
         case StepStatus::unstable_step:
             return "the fixed step is unstable here: dt times the stiffest rate of the forces (estimated from the "
                    "Runge-Kutta stages) exceeds RK4's stability limit 2.8, and the state ran away; shorten "
-                   "integration.dt_s or use an adaptive scheme (the default ark4_imex_events)";
+                   "integration.dt_s or use an adaptive integration.scheme (as the default is)";
         case StepStatus::non_finite_state: return "state became non-finite";
         case StepStatus::step_limit: return "step limit reached (an adaptive step far below the largest, or more fixed steps than can be counted)";
     }

@@ -5,6 +5,7 @@
 #include <variant>
 
 #include "hxtube/integrate.hpp"
+#include "hxtube/invariant.hpp"
 #include "hxtube/scheme.hpp"
 
 namespace hxtube {
@@ -31,14 +32,19 @@ private:
     std::variant<Fixed, Adaptive, AdaptiveImex> v_;
 };
 
-// `fixed_dt` is the step of a fixed-step scheme (a stepped sine fits it to the period); the
-// adaptive scheme takes its largest step and tolerance from `p`.
+// The integrator of the scheme's stepper (SchemeTraits::stepping). `fixed_dt` is the step of a
+// fixed-step scheme (a stepped sine fits it to the period); an adaptive scheme takes its largest
+// step and tolerance from `p`.
 template <class System>
 Integrator<System> make_integrator(const System& sys, const IntegrationParams& p, double fixed_dt) {
-    if (p.scheme == Scheme::ark4_imex_events)
-        return Integrator<System>(typename Integrator<System>::AdaptiveImex(sys, adaptive_options(p)));
-    if (traits(p.scheme).adaptive) return Integrator<System>(typename Integrator<System>::Adaptive(sys, adaptive_options(p)));
-    return Integrator<System>(typename Integrator<System>::Fixed(fixed_dt));
+    using I = Integrator<System>;
+    switch (traits(p.scheme).stepping) {
+        case Stepping::fixed_rk4: return I(typename I::Fixed(fixed_dt));
+        case Stepping::embedded_explicit: return I(typename I::Adaptive(sys, adaptive_options(p)));
+        case Stepping::imex: return I(typename I::AdaptiveImex(sys, adaptive_options(p)));
+    }
+    HXTUBE_INVARIANT(false, "every stepping has an integrator");
+    return I(typename I::Fixed(fixed_dt));
 }
 
 // A whole run of a tube from x0 at t = 0 with the run's scheme.

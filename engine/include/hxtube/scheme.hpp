@@ -21,9 +21,8 @@ enum class Scheme {
     ark4_imex_events // adaptive additive Runge-Kutta 4(3): the walls integrated implicitly
 };
 
-// The default: the IMEX scheme, within its own error estimate of converged references on 285 of
-// 290 stress sets and the cheapest for a given accuracy in the transient cases measured
-// (docs/MODEL.md, "Why it is the default"; dopri5_events until 2026-12-22).
+// The default: the IMEX scheme, whose error estimate sees the walls' error as well as the
+// tube's, so that it holds where the other schemes' do not (docs/MODEL.md, "Why it is the default").
 struct IntegrationParams {
     Scheme scheme = Scheme::ark4_imex_events;
     double dt_s = 8e-6;          // the step; the largest step of the adaptive scheme
@@ -33,17 +32,28 @@ struct IntegrationParams {
     InitialWall initial_wall = InitialWall::undeformed;
 };
 
+// The stepper a scheme runs on, which chooses the integrator's type (integrator.hpp).
+enum class Stepping {
+    fixed_rk4,          // classical RK4 on fixed steps (Rk4)
+    embedded_explicit,  // an explicit pair with an embedded error estimate, adaptive (Dopri5)
+    imex                // additive Runge-Kutta, the walls implicit and the tube explicit, adaptive (ArkImex)
+};
+
 struct SchemeTraits {
     Scheme scheme;
     const char* name;         // as in the config's integration.scheme
     const char* description;
-    bool adaptive;            // steps chosen by an error controller (rtol); dt_s its largest step
+    Stepping stepping;
+    bool adaptive = false;    // not fixed_rk4 (set from stepping): steps chosen by an error controller (rtol); dt_s its largest step
     double default_dt_s;      // dt_s when the config does not set it
     InertiaScheme inertia;    // how the support treats the film's added mass
     WallRate wall_rate;       // the wall-rate formula the support uses (its order matches the scheme's)
     // An error estimate runs the point again with dt_s x refine_dt and rtol x refine_rtol; the
     // first run's error is about error_factor |m_1 - m_2| (docs/SWEEPS.md).
     double refine_dt, refine_rtol, error_factor;
+    // The benchmarks' roles: the paper's own scheme (eq. (20)), whose speed-ups they report, and
+    // the converged reference they measure errors against (the fifth-order pair).
+    bool paper = false, reference = false;
 };
 
 // Every scheme, in the order the docs list them.
