@@ -14,6 +14,7 @@
 #include <optional>
 
 #include "hxtube/frequency_response.hpp"
+#include "hxtube/half_power.hpp"
 
 namespace hxtube {
 
@@ -27,24 +28,38 @@ using Mat5 = Eigen::Matrix<double, 5, 5>;
 constexpr double kTargetTurn_rad = 0.15, kMaxTurn_rad = 0.4;
 // The relative change of the orbit's amplitude per step: aimed at, and the most accepted. The
 // branch's points only carry the corrector from one to the next (the peak and the half-power
-// points are found by root finding between them): aiming at 5 % cost 2x the periods for the
-// same zeta (docs/RESULTS.md).
+// points are found by root finding between them), so they may lie far apart: closer ones cost
+// periods and leave zeta where it is (docs/RESULTS.md, "What made shooting this accurate").
 constexpr double kTargetChange = 0.2, kMaxChange = 0.5;
 // The continuation's first step after a (re)start and its smallest, in max_arclength_step;
 // the smallest the turn and change control aims at (below it, the secant's turn is mostly the
 // corrector's noise, and steps chosen by it would not get round a sharp fold: the shorter
 // ones come from halving where the corrector fails).
 constexpr double kFirstStepFraction = 0.25, kMinStepFraction = 1e-3, kMinTurnStepFraction = 1e-2;
-// Halvings of the interval where a branch ends in a jump (a tenth of a grid step): to 1/160.
+// A restart past where the corrector failed: this many grid steps on.
+constexpr double kRestartOffset = 0.1;
+// Halvings of the interval where a branch ends in a jump (kRestartOffset): to 1/160 grid step.
 constexpr int kJumpBisections = 4;
 // The peak's parabolic steps: the smallest span of their three points (grid steps), the most
 // a vertex may lie above the largest point (relative), and the most new orbits they place.
 constexpr double kPeakSpan = 0.02, kPeakLift = 0.01;
 constexpr int kPeakSteps = 6;
+// A vertex within this fraction of its span from the middle point has settled: an orbit there
+// would all but coincide with that point.
+constexpr double kPeakSettled = 1e-3;
 // The peak's orbits are found to a hundredth of Newton's tolerance: on a flat top (a response
-// held at the clearance) the amplitude's scatter at the tolerance moves the vertex by a
-// fraction of a hertz (Fig. 7 at 3 N: 0.18 Hz, 0.2 % of zeta; 0.02 Hz at a hundredth).
+// held at the clearance) the amplitudes' scatter at the tolerance moves the vertex by a
+// fraction of a hertz (docs/RESULTS.md, "At 3 N the top is flat").
 constexpr double kPeakTighter = 1e-2;
+// A path point within this fraction of the half-power level is the crossing: on a resonance's
+// flank (dA/df = A / (2 zeta f_res) there) it is within that fraction of the half-power bandwidth.
+constexpr double kCrossingTol = 1e-5;
+// The most new orbits one crossing's regula falsi places, a bound on its cost: past it, the
+// last interpolation is the crossing.
+constexpr int kCrossingSteps = 6;
+// A real multiplier is past -1 (period doubling) only beyond this margin: not one at -1 to
+// within the differenced monodromy's accuracy.
+constexpr double kPeriodDoublingMargin = 1e-4;
 
 // |b - a| relative to the larger (0 for two zeros: a branch at rest).
 double relative_change(double a, double b) { return a == b ? 0.0 : std::abs(b - a) / std::max(a, b); }
@@ -72,6 +87,18 @@ public:
     FrequencyResponse run();
 
 private:
+    // Follows the branch from the band's start until it leaves the band (upward, or downward
+    // past lowest_Hz after a fold), restarting past where the corrector fails.
+    void follow_branch();
+    // A restart past the end of the last segment; whether it landed on the branch (not
+    // time-marched).
+    bool restart_past_end();
+    // The resonance and half-power points on the path an upward sweep follows, zeta on the
+    // downward one's, and the folds.
+    void measure_branch(FrequencyResponse& fr);
+    // The branch as a curve, the points' bifurcations, the counts and the status.
+    void report_branch(FrequencyResponse& fr) const;
+
     PeriodMap map_at(double f) const { return PeriodMap(base_, o_.excitation_index, f, n_, half_); }
     double f_of(const Vec5& u) const { return u[4] * f_unit_; }
     Eigen::Vector4d x_of(const Vec5& u) const { return (u.head<4>().array() * scale_.array()).matrix(); }
@@ -106,13 +133,17 @@ private:
     // frequency (to Newton's tolerance times `tighter`); its index, or none where the corrector fails.
     std::optional<std::size_t> insert_between(std::size_t i, double w, double tighter = 1);
 
-    struct Measure {
-        double f_res = NAN, peak = NAN, low = NAN, high = NAN, zeta = NAN;
-        std::string status = "ok";
-    };
     std::vector<std::size_t> upward_path() const;
     std::vector<std::size_t> downward_path() const;
-    Measure measure(bool upward);
+    std::vector<std::size_t> path(bool upward) const { return upward ? upward_path() : downward_path(); }
+    // The points of a path, in its order.
+    ResponseCurve curve_of(const std::vector<std::size_t>& path) const;
+    // Path neighbours j, j + 1 that are branch neighbours too (not the two ends of a fold's jump).
+    static bool adjacent(const std::vector<std::size_t>& path, std::size_t j) { return path[j] + 1 == path[j + 1]; }
+    // eq. (22) on the path an upward (or downward) sweep follows, refined with new orbits.
+    HalfPower measure(bool upward);
+    void locate_peak(bool upward, HalfPower& m);
+    double locate_crossing(bool upward, double level, bool below);
     void locate_folds(FrequencyResponse& fr) const;
 
     const RunSpec& base_;
@@ -291,76 +322,71 @@ std::vector<std::size_t> Continuation::downward_path() const {
     return out;
 }
 
-Continuation::Measure Continuation::measure(bool upward) {
-    Measure m;
-    auto path = [&] { return upward ? upward_path() : downward_path(); };
-    auto amp = [&](std::size_t i) { return branch_[i].point.amplitude_m; };
-    auto freq = [&](std::size_t i) { return branch_[i].point.frequency_Hz; };
-    auto argmax = [&](const std::vector<std::size_t>& p) {
-        std::size_t k = 0;
-        for (std::size_t j = 1; j < p.size(); ++j)
-            if (amp(p[j]) > amp(p[k])) k = j;
-        return k;
-    };
-    // Path neighbours j, j + 1 that are branch neighbours too (not the two ends of a fold's jump).
-    auto adjacent = [](const std::vector<std::size_t>& p, std::size_t j) { return p[j] + 1 == p[j + 1]; };
-    std::vector<std::size_t> p = path();
-    if (p.size() < 3) { m.status = "too few frequencies"; return m; }
-    // The peak: parabolic steps in frequency through the largest point and its neighbours, each
-    // to a new orbit at the vertex, while the three span more than kPeakSpan grid steps: the
-    // amplitudes scatter by up to ~1e-4 relative (Newton's tolerance over 1 - the multiplier,
-    // near 1 at a lightly damped resonance), which three closer points would turn into any
-    // vertex. A vertex above the largest point by more than kPeakLift is such an artefact, and
-    // the largest point is kept; so it is when kPeakSteps new orbits have not settled the vertex
-    // (a flat top, whose vertices wander with the scatter).
-    for (int it = 0;; ++it) {
-        const std::size_t k = argmax(p);
-        m.f_res = freq(p[k]);
-        m.peak = amp(p[k]);
-        if (it == kPeakSteps || k == 0 || k + 1 == p.size() || !adjacent(p, k - 1) || !adjacent(p, k)) break;
-        const double f[3] = {freq(p[k - 1]), freq(p[k]), freq(p[k + 1])};
-        const double y[3] = {amp(p[k - 1]), amp(p[k]), amp(p[k + 1])};
-        const auto [fv, yv] = parabola_vertex(f, y);
-        if (!(fv > f[0] && fv < f[2]) || yv > (1 + kPeakLift) * m.peak) break;
-        m.f_res = fv;
-        m.peak = yv;
-        if (f[2] - f[0] < kPeakSpan * f_unit_ || std::abs(fv - f[1]) < 1e-3 * (f[2] - f[0])) break;
-        const std::size_t j = fv < f[1] ? k - 1 : k;
-        if (!insert_between(p[j], (fv - freq(p[j])) / (freq(p[j + 1]) - freq(p[j])), kPeakTighter)) break;
-        p = path();
+ResponseCurve Continuation::curve_of(const std::vector<std::size_t>& path) const {
+    ResponseCurve c;
+    for (std::size_t i : path) c.add(branch_[i].point.frequency_Hz, branch_[i].point.amplitude_m);
+    return c;
+}
+
+HalfPower Continuation::measure(bool upward) {
+    HalfPower m;
+    if (path(upward).size() < kHalfPowerMinPoints) {
+        m.status = "too few frequencies";
+        return m;
     }
-    if (!(m.peak > 0)) { m.status = "no response (zero amplitude)"; return m; }
-    const double level = m.peak / std::sqrt(2.0);
-    // The half-power crossing below (or above) the peak between path neighbours, located by
-    // regula falsi in frequency on new orbits.
-    auto crossing = [&](bool below) -> double {
-        for (int it = 0;; ++it) {
-            p = path();
-            const std::size_t k = argmax(p);
-            std::optional<std::size_t> j;
-            if (below) {
-                for (std::size_t i = k; i > 0; --i)
-                    if (amp(p[i - 1]) <= level) { j = i - 1; break; }
-            } else {
-                for (std::size_t i = k; i + 1 < p.size(); ++i)
-                    if (amp(p[i + 1]) <= level) { j = i; break; }
-            }
-            if (!j) return NAN;
-            const double a = amp(p[*j]), b = amp(p[*j + 1]);
-            const double w = (level - a) / (b - a);
-            const double f = freq(p[*j]) + w * (freq(p[*j + 1]) - freq(p[*j]));
-            const double tol = 1e-5 * level;
-            if (std::abs(a - level) <= tol) return freq(p[*j]);
-            if (std::abs(b - level) <= tol) return freq(p[*j + 1]);
-            if (!adjacent(p, *j) || it >= 6 || !insert_between(p[*j], w)) return f;
-        }
-    };
-    m.low = crossing(true);
-    m.high = crossing(false);
-    if (std::isnan(m.low)) m.status = "half-power point below the band";
-    else if (std::isnan(m.high)) m.status = "half-power point above the band";
-    else m.zeta = (m.high - m.low) / (2.0 * m.f_res);
+    locate_peak(upward, m);
+    if (!(m.peak_amplitude_m > 0)) {
+        m.status = "no response (zero amplitude)";
+        return m;
+    }
+    const double level = half_power_level(m.peak_amplitude_m);
+    m.low_Hz = locate_crossing(upward, level, true);
+    m.high_Hz = locate_crossing(upward, level, false);
+    set_damping_ratio(m);
     return m;
+}
+
+// The peak: parabolic steps in frequency through the largest point and its neighbours, each to
+// a new orbit at the vertex, while the three span more than kPeakSpan grid steps: the
+// amplitudes scatter by up to ~1e-4 relative (Newton's tolerance over 1 - the multiplier, near
+// 1 at a lightly damped resonance), which three closer points would turn into any vertex. A
+// vertex above the largest point by more than kPeakLift is such an artefact, and the largest
+// point is kept; so it is when kPeakSteps new orbits have not settled the vertex (a flat top,
+// whose vertices wander with the scatter).
+void Continuation::locate_peak(bool upward, HalfPower& m) {
+    for (int it = 0;; ++it) {
+        const std::vector<std::size_t> p = path(upward);
+        const ResponseCurve c = curve_of(p);
+        const std::size_t k = highest(c);
+        m.resonant_frequency_Hz = c.f_Hz[k];
+        m.peak_amplitude_m = c.amplitude_m[k];
+        if (it == kPeakSteps || k == 0 || k + 1 == p.size() || !adjacent(p, k - 1) || !adjacent(p, k)) return;
+        const std::optional<std::pair<double, double>> vertex = vertex_at(c, k);
+        if (!vertex || vertex->second > (1 + kPeakLift) * m.peak_amplitude_m) return;
+        const auto [fv, yv] = *vertex;
+        m.resonant_frequency_Hz = fv;
+        m.peak_amplitude_m = yv;
+        const double span = c.f_Hz[k + 1] - c.f_Hz[k - 1];
+        if (span < kPeakSpan * f_unit_ || std::abs(fv - c.f_Hz[k]) < kPeakSettled * span) return;
+        const std::size_t j = fv < c.f_Hz[k] ? k - 1 : k;
+        if (!insert_between(p[j], (fv - c.f_Hz[j]) / (c.f_Hz[j + 1] - c.f_Hz[j]), kPeakTighter)) return;
+    }
+}
+
+// The half-power crossing below (or above) the peak between path neighbours, located by regula
+// falsi in frequency on new orbits; NaN where the path stays above `level` to its end.
+double Continuation::locate_crossing(bool upward, double level, bool below) {
+    for (int it = 0;; ++it) {
+        const std::vector<std::size_t> p = path(upward);
+        const ResponseCurve c = curve_of(p);
+        const std::optional<std::size_t> j = half_power_interval(c, highest(c), level, below);
+        if (!j) return NAN;
+        const double tol = kCrossingTol * level;
+        if (std::abs(c.amplitude_m[*j] - level) <= tol) return c.f_Hz[*j];
+        if (std::abs(c.amplitude_m[*j + 1] - level) <= tol) return c.f_Hz[*j + 1];
+        const Crossing x = crossing(c, *j, level);
+        if (!adjacent(p, *j) || it >= kCrossingSteps || !insert_between(p[*j], x.w)) return x.f_Hz;
+    }
 }
 
 // Folds: the tangent's frequency component changes sign between neighbours of one segment;
@@ -492,8 +518,7 @@ void Continuation::trace_back(std::size_t restart, double stop_above_Hz) {
                    std::make_move_iterator(leg.end()));
 }
 
-FrequencyResponse Continuation::run() {
-    FrequencyResponse fr;
+void Continuation::follow_branch() {
     // The first orbit: Newton from the configured start (a nearly linear response off
     // resonance converges in a step or two), time-marched first if that fails.
     const Tube2Dof start_sys = make_tube_2dof(base_);
@@ -501,8 +526,6 @@ FrequencyResponse Continuation::run() {
     branch_.push_back(restart_at(o_.f_start_Hz, start_trajectory(start_sys, base_.initial, 0.0, base_.integration.initial_wall),
                                  0.0, on_branch));
     double ds = kFirstStepFraction * o_.max_arclength_step;
-    int segment = 0;
-    // Until the branch leaves the band (upward, or downward past lowest_Hz after a fold).
     auto inside = [&](double f) { return f < o_.f_stop_Hz && f > lowest_Hz(); };
     while (status_ == StepStatus::ok && inside(branch_.back().point.frequency_Hz) &&
            static_cast<int>(branch_.size()) < o_.max_branch_points) {
@@ -511,55 +534,57 @@ FrequencyResponse Continuation::run() {
                 branch_.push_back(std::move(*next));
                 continue;
             }
-        // The corrector failed at the smallest step (or the last point was time-marched): a
-        // tenth of a grid step on, from the last state, time-marched if Newton fails there.
-        // Falling, the branch is past a fold it turned at and has met a turn it cannot pass (a
-        // corner, such as the grazing of an impacting branch); above that fold only the other
-        // branch is left, so the restart is a tenth of a grid step above the fold, from the
-        // fold's orbit, and the other branch is traced back down from there to its own end.
-        const BranchPoint& last = branch_.back();
-        const std::size_t first = segment_start(branch_.size() - 1);
-        const bool falling = branch_.size() - 1 > first &&
-                             last.point.frequency_Hz < branch_[branch_.size() - 2].point.frequency_Hz;
-        const BranchPoint end = falling ? *std::max_element(branch_.begin() + static_cast<std::ptrdiff_t>(first), branch_.end(),
-                                                            [](const BranchPoint& a, const BranchPoint& b) {
-                                                                return a.point.frequency_Hz < b.point.frequency_Hz;
-                                                            })
-                                        : last;
-        const double f = std::min(end.point.frequency_Hz + 0.1 * f_unit_, o_.f_stop_Hz);
-        ++segment;
-        BranchPoint p = restart_at(f, trajectory_of(end.start), last.s + 1.0, on_branch);
-        p.segment = segment;
-        branch_.push_back(std::move(p));
+        on_branch = restart_past_end();
         ds = kFirstStepFraction * o_.max_arclength_step;
-        if (!on_branch) continue;
-        if (falling) {
-            trace_back(branch_.size() - 1, end.point.frequency_Hz);
-        } else if (branch_.size() - 2 > first &&
-                   relative_change(end.point.amplitude_m, branch_.back().point.amplitude_m) > kMaxChange) {
-            // Rising and landing on an orbit of another size: the branch turned back at a fold
-            // (or a corner) the corrector could not pass, and the upward sweep jumps there.
-            jumps_up_Hz_.push_back(locate_jump(end, f));
-            trace_back(branch_.size() - 1, end.point.frequency_Hz);
-        }
     }
-    if (status_ == StepStatus::ok) {
-        const Measure up = measure(true);
-        const Measure down = measure(false);
-        fr.resonant_frequency_Hz = up.f_res;
-        fr.peak_amplitude_m = up.peak;
-        fr.half_power_low_Hz = up.low;
-        fr.half_power_high_Hz = up.high;
-        fr.zeta = up.zeta;
-        fr.zeta_status = up.status;
-        fr.zeta_downward = down.zeta;
-        locate_folds(fr);
+}
+
+// The corrector failed at the smallest step (or the last point was time-marched): kRestartOffset
+// grid steps on, from the last state, time-marched if Newton fails there, in a new segment.
+// Falling, the branch is past a fold it turned at and has met a turn it cannot pass (a corner,
+// such as the grazing of an impacting branch); above that fold only the other branch is left, so
+// the restart is above the fold, from the fold's orbit, and the other branch is traced back down
+// from there to its own end.
+bool Continuation::restart_past_end() {
+    const BranchPoint& last = branch_.back();
+    const std::size_t first = segment_start(branch_.size() - 1);
+    const bool falling = branch_.size() - 1 > first &&
+                         last.point.frequency_Hz < branch_[branch_.size() - 2].point.frequency_Hz;
+    const BranchPoint end = falling ? *std::max_element(branch_.begin() + static_cast<std::ptrdiff_t>(first), branch_.end(),
+                                                        [](const BranchPoint& a, const BranchPoint& b) {
+                                                            return a.point.frequency_Hz < b.point.frequency_Hz;
+                                                        })
+                                    : last;
+    const double f = std::min(end.point.frequency_Hz + kRestartOffset * f_unit_, o_.f_stop_Hz);
+    bool on_branch = false;
+    BranchPoint p = restart_at(f, trajectory_of(end.start), last.s + 1.0, on_branch);
+    p.segment = last.segment + 1;  // the last point is in the newest segment: trace_back inserts before it
+    branch_.push_back(std::move(p));
+    if (!on_branch) return false;
+    if (falling) {
+        trace_back(branch_.size() - 1, end.point.frequency_Hz);
+    } else if (branch_.size() - 2 > first &&
+               relative_change(end.point.amplitude_m, branch_.back().point.amplitude_m) > kMaxChange) {
+        // Rising and landing on an orbit of another size: the branch turned back at a fold (or a
+        // corner) the corrector could not pass, and the upward sweep jumps there.
+        jumps_up_Hz_.push_back(locate_jump(end, f));
+        trace_back(branch_.size() - 1, end.point.frequency_Hz);
     }
+    return true;
+}
+
+void Continuation::measure_branch(FrequencyResponse& fr) {
+    set_half_power(fr, measure(true));
+    fr.zeta_downward = measure(false).zeta;
+    locate_folds(fr);
+}
+
+void Continuation::report_branch(FrequencyResponse& fr) const {
     for (const BranchPoint& b : branch_) {
         FrequencyPoint q = b.point;
         q.arclength = b.s;
         fr.curve.push_back(q);
-        if (b.min_real_multiplier < -1.0 - 1e-4 && std::isnan(fr.period_doubling_Hz))
+        if (b.min_real_multiplier < -1.0 - kPeriodDoublingMargin && std::isnan(fr.period_doubling_Hz))
             fr.period_doubling_Hz = q.frequency_Hz;
         if (b.breaks_symmetry && std::isnan(fr.symmetry_breaking_Hz)) fr.symmetry_breaking_Hz = q.frequency_Hz;
     }
@@ -570,6 +595,13 @@ FrequencyResponse Continuation::run() {
     if (fr.status == StepStatus::ok && fr.zeta_status == "ok" && fallbacks_ > 0 &&
         std::any_of(fr.curve.begin(), fr.curve.end(), [](const FrequencyPoint& q) { return !q.steady; }))
         fr.zeta_status = "no steady state at some frequency";
+}
+
+FrequencyResponse Continuation::run() {
+    follow_branch();
+    FrequencyResponse fr;
+    if (status_ == StepStatus::ok) measure_branch(fr);
+    report_branch(fr);
     return fr;
 }
 

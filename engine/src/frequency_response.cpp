@@ -67,16 +67,6 @@ double steps_at_lowest(const RunSpec& base, const FrequencyResponseOptions& o) {
 }  // namespace
 
 // The sweep's planned-steps cap has refused a count beyond an int before a branch is run.
-std::pair<double, double> parabola_vertex(const double x[3], const double y[3]) {
-    const double d = (x[0] - x[1]) * (x[0] - x[2]) * (x[1] - x[2]);
-    const double a = (x[2] * (y[1] - y[0]) + x[1] * (y[0] - y[2]) + x[0] * (y[2] - y[1])) / d;
-    const double b = (x[2] * x[2] * (y[0] - y[1]) + x[1] * x[1] * (y[2] - y[0]) + x[0] * x[0] * (y[1] - y[2])) / d;
-    if (!(a < 0)) return {NAN, NAN};
-    const double c = y[1] - a * x[1] * x[1] - b * x[1];
-    const double xv = -b / (2 * a);
-    return {xv, c - b * b / (4 * a)};
-}
-
 int steps_per_period(const RunSpec& base, const FrequencyResponseOptions& o) {
     return static_cast<int>(std::min(steps_at_lowest(base, o), 2e9));
 }
@@ -90,35 +80,13 @@ double planned_steps(const RunSpec& base, const FrequencyResponseOptions& o) {
     return frequencies * o.max_cycles * per_cycle;
 }
 
-void half_power_damping(FrequencyResponse& fr) {
-    const auto& c = fr.curve;
-    if (c.size() < 3) { fr.zeta_status = "too few frequencies"; return; }
-    std::size_t k = 0;
-    for (std::size_t i = 1; i < c.size(); ++i)
-        if (c[i].amplitude_m > c[k].amplitude_m) k = i;
-    fr.resonant_frequency_Hz = c[k].frequency_Hz;
-    fr.peak_amplitude_m = c[k].amplitude_m;
-    if (k > 0 && k + 1 < c.size()) {
-        const double x[3] = {c[k - 1].frequency_Hz, c[k].frequency_Hz, c[k + 1].frequency_Hz};
-        const double y[3] = {c[k - 1].amplitude_m, c[k].amplitude_m, c[k + 1].amplitude_m};
-        const auto [xv, yv] = parabola_vertex(x, y);
-        if (xv > x[0] && xv < x[2]) {
-            fr.resonant_frequency_Hz = xv;
-            fr.peak_amplitude_m = yv;
-        }
-    }
-    const double level = fr.peak_amplitude_m / std::sqrt(2.0);
-    auto crossing = [&](std::size_t i, std::size_t j) {
-        const double w = (level - c[i].amplitude_m) / (c[j].amplitude_m - c[i].amplitude_m);
-        return c[i].frequency_Hz + w * (c[j].frequency_Hz - c[i].frequency_Hz);
-    };
-    for (std::size_t i = k; i > 0; --i)
-        if (c[i - 1].amplitude_m <= level) { fr.half_power_low_Hz = crossing(i - 1, i); break; }
-    for (std::size_t i = k; i + 1 < c.size(); ++i)
-        if (c[i + 1].amplitude_m <= level) { fr.half_power_high_Hz = crossing(i, i + 1); break; }
-    if (std::isnan(fr.half_power_low_Hz)) fr.zeta_status = "half-power point below the band";
-    else if (std::isnan(fr.half_power_high_Hz)) fr.zeta_status = "half-power point above the band";
-    else fr.zeta = (fr.half_power_high_Hz - fr.half_power_low_Hz) / (2.0 * fr.resonant_frequency_Hz);
+void set_half_power(FrequencyResponse& fr, const HalfPower& h) {
+    fr.resonant_frequency_Hz = h.resonant_frequency_Hz;
+    fr.peak_amplitude_m = h.peak_amplitude_m;
+    fr.half_power_low_Hz = h.low_Hz;
+    fr.half_power_high_Hz = h.high_Hz;
+    fr.zeta = h.zeta;
+    fr.zeta_status = h.status;
 }
 
 FrequencyResponse frequency_response(const RunSpec& base, const FrequencyResponseOptions& o) {
@@ -145,9 +113,15 @@ FrequencyResponse frequency_response(const RunSpec& base, const FrequencyRespons
         done.emplace(f, std::move(s));
         return ok;
     };
+    // The curve so far, and eq. (22) on it.
     auto collect = [&] {
         fr.curve.clear();
-        for (const auto& [f, s] : done) fr.curve.push_back(s.point);
+        ResponseCurve c;
+        for (const auto& [f, s] : done) {
+            fr.curve.push_back(s.point);
+            c.add(s.point.frequency_Hz, s.point.amplitude_m);
+        }
+        set_half_power(fr, half_power_of(c));
     };
     for (int k = 0; k < o.num; ++k) {
         const int i = o.downward ? o.num - 1 - k : k;
@@ -155,7 +129,6 @@ FrequencyResponse frequency_response(const RunSpec& base, const FrequencyRespons
         if (!run_at(f)) return fr;
     }
     collect();
-    half_power_damping(fr);
     for (int level = 0; level < o.refine_levels; ++level) {
         // Bisect the intervals that hold the peak and the two half-power crossings.
         std::vector<double> add;
@@ -172,9 +145,6 @@ FrequencyResponse frequency_response(const RunSpec& base, const FrequencyRespons
         for (double f : add)
             if (!run_at(f)) return fr;
         collect();
-        fr.zeta_status = "ok";
-        fr.zeta = fr.half_power_low_Hz = fr.half_power_high_Hz = NAN;
-        half_power_damping(fr);
     }
     const bool all_steady = std::all_of(fr.curve.begin(), fr.curve.end(), [](const FrequencyPoint& p) { return p.steady; });
     if (!all_steady && fr.zeta_status == "ok") fr.zeta_status = "no steady state at some frequency";

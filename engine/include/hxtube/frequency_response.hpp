@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "hxtube/half_power.hpp"
 #include "hxtube/integrate.hpp"
 #include "hxtube/periodic_orbit.hpp"
 #include "hxtube/single_run.hpp"
@@ -100,12 +101,7 @@ int steps_per_period(const RunSpec& base, const FrequencyResponseOptions& o);
 // time-marches up to max_cycles more, the peak and half-power points add a few points).
 double planned_steps(const RunSpec& base, const FrequencyResponseOptions& o);
 
-// Vertex of the parabola through three points (x_i, y_i): its abscissa and value (NaN when the
-// points are not concave). The stepped sine's resonance, and shooting's peak and folds.
-std::pair<double, double> parabola_vertex(const double x[3], const double y[3]);
-
-// eq. (22) on a measured curve: resonance by a parabola through the highest point and its
-// neighbours, half-power points by linear interpolation. Exposed for tests.
-void half_power_damping(FrequencyResponse& fr);
+// Sets fr's resonance, half-power points, zeta and zeta_status from h.
+void set_half_power(FrequencyResponse& fr, const HalfPower& h);
 
 }  // namespace hxtube
