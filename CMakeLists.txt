@@ -8,9 +8,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
-# Unity builds (batches of 8 sources): the same Eigen, json, fmt and CLI11 templates were
-# instantiated again in every file, most of the build's time (6.3 -> 3.5-5 min on 2 cores). On by
-# default so that two files' file-local names that would clash in a batch show at once;
+# Unity builds (batches of 8 sources): one object per source instantiates the same Eigen, json,
+# fmt and CLI11 templates again in every file, most of the build's time. On by default so that
+# two files' file-local names that would clash in a batch show at once;
 # -DCMAKE_UNITY_BUILD=OFF for one object per source.
 if(NOT DEFINED CMAKE_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
@@ -23,7 +23,7 @@ add_compile_options(-fPIC)
 # AddressSanitizer and UndefinedBehaviorSanitizer for the whole build (tools/run_tests.sh runs
 # the suite a second time with them). UBSan's checks of arithmetic and control flow, not the
 # pointer checks (alignment, null, object-size, pointer-overflow, vptr), which ASan or a crash
-# already catch and which doubled the build (periodic_orbit.cpp: 46 s against 24 s).
+# already catch and which double the compile time (docs/STABILITY.md, "Sanitizers and fuzzing").
 set(HXTUBE_UBSAN_CHECKS signed-integer-overflow,shift,bounds,float-cast-overflow,integer-divide-by-zero,vla-bound,return,unreachable,bool,enum,builtin)
 option(HXTUBE_SANITIZE "Build with -fsanitize=address and UBSan's arithmetic checks" OFF)
 if(HXTUBE_SANITIZE)
@@ -162,8 +162,8 @@ add_test(NAME slurm_script_test COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm_scr
 # libFuzzer target for the config parsers (needs clang): docs/STABILITY.md.
 option(HXTUBE_FUZZ "Build the libFuzzer config-parser target (clang only)" OFF)
 if(HXTUBE_FUZZ)
-  # The engine files the parsers reach (the link map of run_config's symbols): compiling the
-  # rest of the kernel, which the parsers never run, was a minute of the CI's fuzz step.
+  # The engine files the parsers reach (the link map of run_config's symbols): the rest of the
+  # kernel, which the parsers never run, would only lengthen the fuzz build.
   set(FUZZ_ENGINE_SOURCES beam_fe contact cross_flow_spectrum fe_tube impact_metrics modal_random_load random_force random_load scheme single_run
       squeeze_film support support_geometry tube_6dof)
   list(TRANSFORM FUZZ_ENGINE_SOURCES REPLACE "(.+)" "engine/src/\\1.cpp")

@@ -50,8 +50,7 @@ struct ImpactMetricsOptions {
 // last step by the parabola through three samples in place of the trapezoid (O(h^3) instead of
 // O(h^2)), and a sampled local maximum by the cubic through the four samples around it (O(h^4);
 // the parabola's O(h^3) where four do not lie in the law). Both matter for the adaptive
-// schemes' long steps: with 8 us steps the parabola put Case 2's peak tangential force 4e-5
-// below its limit.
+// schemes, whose long steps leave few samples on a peak (docs/MODEL.md, "Between the samples").
 class SampledSignal {
 public:
     // `same_law`: the force law has not changed since the previous sample.

@@ -67,9 +67,9 @@ inline constexpr double kStepsPerCycleSlack = 1e-9;
 inline constexpr double kMinPeakRefineStep_s = 1e-9;
 // How near 2 Cr a film gap counts as the shifted hole's end (eq. 9 has no root beyond it) when
 // an adaptive run stops at its step limit: there the deflected wall, recovering at the tube's
-// pace under the suction cap, holds the gap within a few 1e-6 of 2 Cr while the steps shrink to
-// the event tolerance (point 286 of tools/wall_balance_grid.py: 2.5 million steps of 0.5 ns at
-// 1 - 3.5e-6), and the physical cause, not the step limit, is the run's failure reason.
+// pace under the suction cap, can hold the gap just short of 2 Cr while the steps shrink to the
+// event tolerance, and the physical cause, not the step limit, is the run's failure reason
+// (docs/STABILITY.md, "A wall left behind").
 inline constexpr double kShiftedHoleEndRel = 1e-4;
 // A step that turns the support's normal past 90 degrees passes the hole's centre; it misses
 // the centre (a pass whose fixed-step result depends on the step, docs/STABILITY.md) when the
@@ -85,8 +85,8 @@ inline constexpr int kMaxRefinedPerLevel = 6;
 
 // --- Natural modes of the finite-element tube (beam_fe.cpp) ---
 // Above this many kept DOF (about 100 elements) the lowest modes come from shift-invert Lanczos
-// on the sparse matrices: the dense solver's O(n^3) took 2.75 s at 300 elements and 31.6 s (and
-// 245 MB) at 600 (docs/PERFORMANCE.md has both solvers against elements).
+// on the sparse matrices: the dense solver's time grows as n^3 and its memory as n^2, the sparse
+// one's about linearly (docs/PERFORMANCE.md has both solvers against elements).
 inline constexpr int kSparseModesAbove = 600;
 // The Lanczos shift, rad^2/s^2: just below zero, -(2 pi 0.1 Hz)^2, so that K - sigma M
 // factorises for a tube free to move as a rigid body and sits far below any tube's first mode.
