@@ -118,14 +118,15 @@ TEST_CASE("ark4_imex_events: a diametral orbit through the centre of a wet hole 
     CHECK(ark_default == test::approx(dp).epsilon(1e-5));
 }
 
-TEST_CASE("ark4_imex_events: issue 12's film-inertia point, where every scheme converges to one peak") {
+// RK4's fine steps: skipped under the sanitizers (test::sanitized); numbers, not memory.
+TEST_CASE("ark4_imex_events: issue 12's film-inertia point, where every scheme converges to one peak" *
+          doctest::skip(test::sanitized())) {
     // K 2.75e8 N/m, 2.3e-4 Pa s, 681 kg/m^3, a 918 N force, a start at 0.92 m/s (the rest
     // Case 1's): a stiff contact under a dense, nearly inviscid film, where the memory's
     // differenced wall acceleration had RK4 and dopri5_events 15x apart. Three impacts in
     // 2 ms, the tube crossing the centre between them with the wall deflected and ringing:
     // with the paper's cap on the whole film force the crossing cut the force (docs/MODEL.md,
     // "the film's two halves") and the schemes parted there by 1 % of the later peaks.
-    if (test::sanitized()) return;  // RK4's fine steps; numbers, not memory
     RunSpec s = test::case1();
     s.support.K_N_per_m = 2.75e8;
     s.fluid.viscosity_Pa_s = 2.3e-4;
@@ -153,7 +154,9 @@ TEST_CASE("ark4_imex_events: issue 12's film-inertia point, where every scheme c
     CHECK(e64 < 2e-4 * ark_tight);
 }
 
-TEST_CASE("ark4_imex_events: a carried wall that reaches its suction cap and leaves it within one step (stress set 1636)") {
+// Numbers, not memory: skipped under the sanitizers (test::sanitized).
+TEST_CASE("ark4_imex_events: a carried wall that reaches its suction cap and leaves it within one step (stress set 1636)" *
+          doctest::skip(test::sanitized())) {
     // Stress set 1636 with the Lagrangian inertia (K 6.6e8 N/m, 1.4e-4 Pa s, 1675 kg/m^3):
     // while the tube leaves its second contact, the film balance carried through the contact
     // reaches its suction cap at 0.23 m/s, stops there (under the cap the wall is a massless
@@ -162,7 +165,6 @@ TEST_CASE("ark4_imex_events: a carried wall that reaches its suction cap and lea
     // energy: 18523 N at the default rtol against 9707.2 N converged. The IMEX step now
     // reports a wall's cap turning on or off in any stage as a switch, which the integrator
     // locates (docs/MODEL.md, "A switch inside a step").
-    if (test::sanitized()) return;  // numbers, not memory
     RunSpec s = test::draw_set(1636).spec;
     s.film.convective_inertia = ConvectiveInertia::lagrangian;
     auto peak = [&](double rtol) { return peak_Fn(s, Scheme::ark4_imex_events, s.integration.dt_s, rtol); };

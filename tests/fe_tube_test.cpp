@@ -195,10 +195,15 @@ TEST_CASE("multi-span sweep: one /supports row per loose support, with its node"
     REQUIRE(WEXITSTATUS(std::system((std::string(HXTUBE_BINARY) + " sweep " + cfg + " --out " + out + " --force -q").c_str())) == 0);
     const Table t = read_table(out, "supports");
     REQUIRE(t.rows == 6);
-    const int node = t.index("node"), wear = t.index("wear_work_rate_W");
+    const int node = t.index("node"), wear = t.index("wear_work_rate_W"), contacts = t.index("contact_count");
     CHECK(t.numbers[node][0] == 10);
     CHECK(t.numbers[node][2] == 30);
-    for (std::size_t r = 0; r < t.rows; ++r) CHECK(t.numbers[wear][r] >= 0);
+    // Each row is its own support's: wear work where that support had contacts (which slide
+    // under this drive), none where it had none.
+    for (std::size_t r = 0; r < t.rows; ++r) {
+        CAPTURE(r);
+        CHECK((t.numbers[wear][r] > 0) == (t.numbers[contacts][r] > 0));
+    }
 }
 
 TEST_CASE("fe tube: friction on every DOF of the support node dissipates exactly mu_k |Fn| |v_slip|") {

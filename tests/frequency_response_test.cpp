@@ -68,33 +68,37 @@ FrequencyResponseOptions from_84_to_86_Hz() {
     return o;
 }
 
-}  // namespace
-
-TEST_CASE("steady state on a beating response: chance agreement of two blocks is not accepted") {
-    // Fig. 7's tube at 0.3 N, stepped from 84 to 85 Hz, below its resonance: the transient beats
-    // against the forcing at about 1 Hz, and two 5-cycle blocks can agree on the slow beat long
-    // before it has decayed.
+// Fig. 7's tube at 0.3 N, stepped from 84 to 85 Hz, below its resonance, on RK4: the 85 Hz point.
+FrequencyPoint beating_at_85_Hz(const FrequencyResponseOptions& o) {
     RunSpec s = fig7_tube_at_0_3_N();
     s.integration.scheme = Scheme::rk4_added_mass;
     s.integration.dt_s = 2e-6;
+    const FrequencyResponse fr = frequency_response(s, o);
+    REQUIRE(fr.status == StepStatus::ok);
+    return fr.curve[1];
+}
+
+}  // namespace
+
+// Under the sanitizers (test::sanitized) the two convergence tests below are each one run at
+// the default settings, for memory errors; converging takes several runs: numbers, not memory.
+TEST_CASE("steady state on a beating response, one run under the sanitizers: the default settings reach it" *
+          doctest::skip(!test::sanitized())) {
+    CHECK(beating_at_85_Hz(from_84_to_86_Hz()).steady);
+}
+
+TEST_CASE("steady state on a beating response: chance agreement of two blocks is not accepted" * doctest::skip(test::sanitized())) {
+    // The transient beats against the forcing at about 1 Hz, and two 5-cycle blocks can agree
+    // on the slow beat long before it has decayed.
     const FrequencyResponseOptions o = from_84_to_86_Hz();
-    auto at85 = [&](const FrequencyResponseOptions& opt) {
-        const FrequencyResponse fr = frequency_response(s, opt);
-        REQUIRE(fr.status == StepStatus::ok);
-        return fr.curve[1];
-    };
-    if (test::sanitized()) {  // the default settings only there (test::sanitized)
-        CHECK(at85(o).steady);
-        return;
-    }
     FrequencyResponseOptions tight = o;
     tight.steady_rtol = 1e-6;
     tight.min_cycles = 200;
     tight.max_cycles = 5000;
-    const FrequencyPoint settled = at85(tight), by_default = at85(o);
+    const FrequencyPoint settled = beating_at_85_Hz(tight), by_default = beating_at_85_Hz(o);
     FrequencyResponseOptions one_pair = o;
     one_pair.steady_blocks = 1;  // the test of two blocks alone
-    const FrequencyPoint chance = at85(one_pair);
+    const FrequencyPoint chance = beating_at_85_Hz(one_pair);
     MESSAGE("settled " << settled.amplitude_m << " m after " << settled.cycles << " cycles; default "
             << by_default.amplitude_m << " after " << by_default.cycles << "; one block pair " << chance.amplitude_m
             << " after " << chance.cycles);
@@ -105,7 +109,12 @@ TEST_CASE("steady state on a beating response: chance agreement of two blocks is
     CHECK(std::abs(chance.amplitude_m / settled.amplitude_m - 1) > 5e-3);
 }
 
-TEST_CASE("an orbit through the centre: the fixed-step and adaptive schemes converge to one amplitude") {
+TEST_CASE("an orbit through the centre, one run under the sanitizers: the default settings" * doctest::skip(!test::sanitized())) {
+    CHECK(frequency_response(fig7_tube_at_0_3_N(), from_84_to_86_Hz()).status == StepStatus::ok);
+}
+
+TEST_CASE("an orbit through the centre: the fixed-step and adaptive schemes converge to one amplitude" *
+          doctest::skip(test::sanitized())) {
     // A diametral motion along z through the hole's centre at 0.3 N: at each crossing the
     // normal reverses, and the wall memory must be carried over as the far wall's deflection
     // (the same deflection vector), not as the near wall's.
@@ -123,10 +132,6 @@ TEST_CASE("an orbit through the centre: the fixed-step and adaptive schemes conv
         REQUIRE(fr.status == StepStatus::ok);
         return fr.curve[1].amplitude_m;
     };
-    if (test::sanitized()) {  // one run at the default settings there; the limit needs three
-        CHECK(frequency_response(s, from_84_to_86_Hz()).status == StepStatus::ok);
-        return;
-    }
     const double rk_1 = amplitude(Scheme::rk4_added_mass, 1e-6, 0), rk_2 = amplitude(Scheme::rk4_added_mass, 5e-7, 0);
     const double rk_limit = 2 * rk_2 - rk_1;  // first order in dt (docs/PERFORMANCE.md)
     const double dp = amplitude(Scheme::dopri5_events, 8e-6, 1e-9);

@@ -186,12 +186,19 @@ RunSpec hardening_tube() {
     return s;
 }
 
+FrequencyResponseOptions hardening_band() { return shooting_band(31, 70, 130); }
+
+// The hardening tube's branch by shooting, computed once for the two tests that read it.
+const FrequencyResponse& hardening_branch() {
+    static const FrequencyResponse branch = frequency_response(hardening_tube(), hardening_band());
+    return branch;
+}
+
 }  // namespace
 
-TEST_CASE("shooting, a hardening impact oscillator: upward and downward stepped sines differ exactly between the folds") {
+TEST_CASE("shooting, a hardening impact oscillator: two folds on the half-period map, the branch unstable between them") {
     const RunSpec s = hardening_tube();
-    const FrequencyResponseOptions o = shooting_band(31, 70, 130);
-    const FrequencyResponse branch = frequency_response(s, o);
+    const FrequencyResponse& branch = hardening_branch();
     REQUIRE(branch.status == StepStatus::ok);
     MESSAGE("folds " << branch.folds << ": up " << branch.fold_upward_Hz << " Hz, down " << branch.fold_downward_Hz << " Hz");
     // The fold at the top of the impacting branch, and the corner where its unstable part
@@ -208,15 +215,21 @@ TEST_CASE("shooting, a hardening impact oscillator: upward and downward stepped 
     }
     CHECK(unstable > 5);
     CHECK(branch.zeta_downward != test::approx(branch.zeta));
-    // The system is symmetric, so the branch was followed on the half-period map; the whole
-    // period's gives the same folds and damping ratios (the same orbits, within Newton's
-    // tolerance), and no symmetry breaking (impacts on both bars alike).
+    // The system is symmetric, so the branch was followed on the half-period map, and there is
+    // no symmetry breaking (impacts on both bars alike).
     CHECK(half_period_symmetric(s, 0));
     CHECK(std::isnan(branch.symmetry_breaking_Hz));
-    // The rest compares numbers of other runs (whose code the other shooting tests exercise):
-    // not what the sanitizers look for, and 30x slower there.
-    if (test::sanitized()) return;
-    FrequencyResponseOptions whole_period = o;
+}
+
+// Numbers of other runs (whose code the other shooting tests exercise): not what the sanitizers
+// look for, and 30x slower there (test::sanitized).
+TEST_CASE("shooting, a hardening impact oscillator: the whole period's map gives the same folds, and upward and downward stepped sines differ exactly between them" *
+          doctest::skip(test::sanitized())) {
+    const RunSpec s = hardening_tube();
+    const FrequencyResponse& branch = hardening_branch();
+    REQUIRE(branch.folds == 2);
+    // The same orbits within Newton's tolerance, so the same folds and damping ratios.
+    FrequencyResponseOptions whole_period = hardening_band();
     whole_period.shooting.half_period_symmetry = false;
     const FrequencyResponse whole = frequency_response(s, whole_period);
     REQUIRE(whole.folds == 2);

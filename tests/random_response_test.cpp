@@ -155,9 +155,9 @@ TEST_CASE("random response, linear tube: the RMS displacement is sqrt(integral S
     CHECK(!r.converged);  // a 0.1 % target is out of reach in 100 s
 }
 
-TEST_CASE("random response: the 95 % intervals hold the true RMS for at least 33 of 40 seeds") {
-    // A statistical property of the estimator, not of memory safety: once, in the plain build.
-    if (test::sanitized()) return;
+// A statistical property of the estimator, not of memory safety: in the plain build only (test::sanitized).
+TEST_CASE("random response: the 95 % intervals hold the true RMS for at least 33 of 40 seeds" *
+          doctest::skip(test::sanitized())) {
     const double exact = analytic_rms_z(linear_tube(0));
     int inside = 0;
     for (std::uint64_t seed = 100; seed < 140; ++seed) {

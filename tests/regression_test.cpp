@@ -186,17 +186,23 @@ std::string recorded_path(const Case& c) { return test::source_path("tests/data/
 
 }  // namespace
 
-TEST_CASE("every shipped config gives the tables recorded before the refactor, bit for bit (fixed steps)") {
-    const bool record = std::getenv("HXTUBE_RECORD_REGRESSION") != nullptr;
+// A recording run writes the tables instead of comparing them: the comparison is reported as
+// skipped then, the recording otherwise.
+const bool kRecording = std::getenv("HXTUBE_RECORD_REGRESSION") != nullptr;
+
+TEST_CASE("every shipped config gives the tables recorded before the refactor, bit for bit (fixed steps)" *
+          doctest::skip(kRecording)) {
     for (const Case& c : kCases) {
         CAPTURE(c.name);
-        const json now = run_case(c);
-        if (record) {
-            fs::create_directories(fs::path(recorded_path(c)).parent_path());
-            std::ofstream(recorded_path(c)) << now.dump(1) << '\n';
-            continue;
-        }
-        check_recorded(now, read_json_file(recorded_path(c)), c.name);
+        check_recorded(run_case(c), read_json_file(recorded_path(c)), c.name);
+    }
+}
+
+TEST_CASE("HXTUBE_RECORD_REGRESSION: every shipped config's tables recorded again (fixed steps)" * doctest::skip(!kRecording)) {
+    for (const Case& c : kCases) {
+        CAPTURE(c.name);
+        fs::create_directories(fs::path(recorded_path(c)).parent_path());
+        std::ofstream(recorded_path(c)) << run_case(c).dump(1) << '\n';
     }
 }
 
@@ -218,8 +224,10 @@ const Compared kCompared[] = {{"max_normal_force_N", 0.01},        {"max_tangent
                               {"normal_force_at_roughness_entry_N", 0.01}, {"model_ratio_mean", 0.06},
                               {"model_ratio_force_weighted", 0.06}};
 
-TEST_CASE("configs that now run on dopri5_events agree with the recorded fixed-step tables within tolerance") {
-    if (test::sanitized()) return;  // one pass, bit for bit, there
+// Under the sanitizers (test::sanitized) the bit-for-bit pass alone: this test and the next run
+// the same code again, for numbers.
+TEST_CASE("every transient-like config on its default scheme agrees with the recorded fixed-step tables within their error" *
+          doctest::skip(test::sanitized())) {
     for (const Case& c : kCases) {
         // The stepped sine stays on fixed steps; tiny_points is a scheduler benchmark whose
         // 0.2 ms runs have nothing but a film force of millinewtons, where 1 us RK4 is 30x off.
@@ -249,8 +257,8 @@ TEST_CASE("configs that now run on dopri5_events agree with the recorded fixed-s
     }
 }
 
-TEST_CASE("the resolved config stored in every output runs again as is and gives the identical result") {
-    if (test::sanitized()) return;  // one pass, bit for bit, there
+TEST_CASE("the resolved config stored in every output runs again as is and gives the identical result" *
+          doctest::skip(test::sanitized())) {
     for (const Case& c : kCases) {
         CAPTURE(c.name);
         const json first = run_case(c);

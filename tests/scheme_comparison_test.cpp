@@ -100,65 +100,86 @@ TEST_CASE("randomised stress, the schemes against each other: RK4 and dopri5_eve
                           << " N; rk4's centre_pass_deflection " << worst[k].crossing << " Cr");
 }
 
-TEST_CASE("a stress set's refinement ladder: RK4 and dopri5_events converge to one peak (set 989, a centre pass with the wall deflected)") {
-    // HXTUBE_STRESS_SET picks another set to print (docs/STABILITY.md), HXTUBE_STRESS_INERTIA=
-    // lagrangian runs it with the Lagrangian convective inertia; set 989's limits are asserted.
-    const char* env = std::getenv("HXTUBE_STRESS_SET");
-    const long set = env ? std::atol(env) : 989;
-    if (!env && test::sanitized()) return;  // 1.4 M steps; the sanitized pass looks for memory errors
-    const Draw d = test::draw_set(set);
-    const char* inertia = std::getenv("HXTUBE_STRESS_INERTIA");
-    const bool lagrangian = env && inertia && std::string(inertia) == "lagrangian";
-    auto run = [&](Scheme scheme, double dt_factor, double rtol) {
-        RunSpec s = d.spec;
-        if (lagrangian) s.film.convective_inertia = ConvectiveInertia::lagrangian;
-        s.integration.scheme = scheme;
-        s.integration.dt_s *= dt_factor;
-        s.integration.rtol = rtol;
-        const RunResult r = run_single(s);
-        REQUIRE(r.ok());
-        return r.metrics;
-    };
-    const double Cr = d.spec.support.clearance_m;
-    std::vector<double> rk, rk_crossing;
-    for (const double k : {1.0, 4.0, 16.0, 64.0, 256.0, 1024.0}) {
-        const ImpactMetrics m = run(Scheme::rk4_added_mass, 1 / k, d.spec.integration.rtol);
-        rk.push_back(m.max_normal_force_N);
-        rk_crossing.push_back(m.centre_pass_deflection_m / Cr);
-        MESSAGE("set " << set << ": rk4 at dt/" << k << " " << std::setprecision(8) << rk.back()
-                       << " N, centre_pass_deflection " << rk_crossing.back() << " Cr");
-    }
-    std::vector<double> dp, dp_crossing;
-    for (const double rtol : {1e-6, 1e-8, 1e-10}) {
-        const ImpactMetrics m = run(Scheme::dopri5_events, 1.0, rtol);
-        dp.push_back(m.max_normal_force_N);
-        dp_crossing.push_back(m.centre_pass_deflection_m / Cr);
-        MESSAGE("set " << set << ": dopri5_events at rtol " << rtol << " " << std::setprecision(8) << dp.back()
-                       << " N, centre_pass_deflection " << dp_crossing.back() << " Cr");
-    }
-    if (env) {
-        for (const double rtol : {1e-6, 1e-7, 1e-8, 1e-10})
-            MESSAGE("set " << set << ": ark4_imex_events at rtol " << rtol << " " << std::setprecision(8)
-                           << run(Scheme::ark4_imex_events, 1.0, rtol).max_normal_force_N << " N");
-        return;
-    }
-    // Measured: RK4 20.47 N at its step, which passes the centre with the wall deflected 0.76 Cr,
-    // 8.5178 N at dt/1024, whose steps resolve the pass; dopri5_events 8.5177 N at every rtol.
-    CHECK(rk_crossing.front() > 0.5);
-    CHECK(rk_crossing.back() == 0.0);
-    CHECK(dp_crossing.back() == 0.0);
-    CHECK(dp.front() == test::approx(dp.back()).epsilon(1e-5));
-    CHECK(rk.back() == test::approx(dp.back()).epsilon(1e-4));
+namespace {
+
+// HXTUBE_STRESS_SET picks a set whose ladder is printed rather than set 989's asserted
+// (docs/STABILITY.md); HXTUBE_STRESS_INERTIA=lagrangian runs it with the Lagrangian convective inertia.
+const char* const kStressSet = std::getenv("HXTUBE_STRESS_SET");
+
+ImpactMetrics run_refined(const RunSpec& spec, Scheme scheme, double dt_factor, double rtol) {
+    RunSpec s = spec;
+    s.integration.scheme = scheme;
+    s.integration.dt_s *= dt_factor;
+    s.integration.rtol = rtol;
+    const RunResult r = run_single(s);
+    REQUIRE(r.ok());
+    return r.metrics;
 }
 
-TEST_CASE("randomised stress, each scheme against a converged reference: ark4_imex_events within its estimate") {
+// A set's peak normal force and centre-pass deflection (in Cr) down RK4's step ladder and
+// dopri5_events' rtol ladder, each rung printed.
+struct Ladder {
+    std::vector<double> rk, rk_crossing, dp, dp_crossing;
+};
+
+Ladder refinement_ladder(long set, const RunSpec& spec) {
+    const double Cr = spec.support.clearance_m;
+    Ladder l;
+    for (const double k : {1.0, 4.0, 16.0, 64.0, 256.0, 1024.0}) {
+        const ImpactMetrics m = run_refined(spec, Scheme::rk4_added_mass, 1 / k, spec.integration.rtol);
+        l.rk.push_back(m.max_normal_force_N);
+        l.rk_crossing.push_back(m.centre_pass_deflection_m / Cr);
+        MESSAGE("set " << set << ": rk4 at dt/" << k << " " << std::setprecision(8) << l.rk.back()
+                       << " N, centre_pass_deflection " << l.rk_crossing.back() << " Cr");
+    }
+    for (const double rtol : {1e-6, 1e-8, 1e-10}) {
+        const ImpactMetrics m = run_refined(spec, Scheme::dopri5_events, 1.0, rtol);
+        l.dp.push_back(m.max_normal_force_N);
+        l.dp_crossing.push_back(m.centre_pass_deflection_m / Cr);
+        MESSAGE("set " << set << ": dopri5_events at rtol " << rtol << " " << std::setprecision(8) << l.dp.back()
+                       << " N, centre_pass_deflection " << l.dp_crossing.back() << " Cr");
+    }
+    return l;
+}
+
+}  // namespace
+
+// 1.4 M steps: skipped under the sanitizers (test::sanitized), which look for memory errors.
+TEST_CASE("a stress set's refinement ladder: RK4 and dopri5_events converge to one peak (set 989, a centre pass with the wall deflected)" *
+          doctest::skip(kStressSet || test::sanitized())) {
+    const Ladder l = refinement_ladder(989, test::draw_set(989).spec);
+    // Measured: RK4 20.47 N at its step, which passes the centre with the wall deflected 0.76 Cr,
+    // 8.5178 N at dt/1024, whose steps resolve the pass; dopri5_events 8.5177 N at every rtol.
+    CHECK(l.rk_crossing.front() > 0.5);
+    CHECK(l.rk_crossing.back() == 0.0);
+    CHECK(l.dp_crossing.back() == 0.0);
+    CHECK(l.dp.front() == test::approx(l.dp.back()).epsilon(1e-5));
+    CHECK(l.rk.back() == test::approx(l.dp.back()).epsilon(1e-4));
+}
+
+TEST_CASE("HXTUBE_STRESS_SET: that stress set's refinement ladder printed, and ark4_imex_events' rtol ladder" *
+          doctest::skip(!kStressSet)) {
+    const long set = std::atol(kStressSet);
+    RunSpec spec = test::draw_set(set).spec;
+    const char* inertia = std::getenv("HXTUBE_STRESS_INERTIA");
+    if (inertia && std::string(inertia) == "lagrangian") spec.film.convective_inertia = ConvectiveInertia::lagrangian;
+    refinement_ladder(set, spec);
+    for (const double rtol : {1e-6, 1e-7, 1e-8, 1e-10})
+        MESSAGE("set " << set << ": ark4_imex_events at rtol " << rtol << " " << std::setprecision(8)
+                       << run_refined(spec, Scheme::ark4_imex_events, 1.0, rtol).max_normal_force_N << " N");
+}
+
+// HXTUBE_STRESS_REFERENCE_N sets the number of sets (docs/STABILITY.md); without it the
+// references' steps are skipped under the sanitizers (test::sanitized): numbers, not memory.
+const char* const kReferenceSets = std::getenv("HXTUBE_STRESS_REFERENCE_N");
+
+TEST_CASE("randomised stress, each scheme against a converged reference: ark4_imex_events within its estimate" *
+          doctest::skip(!kReferenceSets && test::sanitized())) {
     // The reference: ark4_imex_events and dopri5_events at rtol 1e-10 and an eighth of the
     // largest step, where they agree to 1e-5 (else the set is left out). Each scheme at its
     // defaults with its error estimate; a miss below 1e-6 of the peak is within the references'
-    // own resolution. HXTUBE_STRESS_REFERENCE_N sets the number of sets (docs/STABILITY.md).
-    const char* env = std::getenv("HXTUBE_STRESS_REFERENCE_N");
-    if (!env && test::sanitized()) return;  // the references' steps; numbers, not memory
-    const long n = env ? std::atol(env) : 20;
+    // own resolution.
+    const long n = kReferenceSets ? std::atol(kReferenceSets) : 20;
     std::mt19937_64 rng(test::kStressSeed);
     struct Tally { long compared = 0, within = 0, within3 = 0; double worst = 0; };
     std::vector<std::pair<Scheme, Tally>> tally{{Scheme::rk4_added_mass, {}}, {Scheme::dopri5_events, {}},

@@ -36,9 +36,6 @@ inline int sh(const std::string& cmd) {
     return WEXITSTATUS(std::system(cmd.c_str()));
 }
 
-// Under the sanitizers (tools/run_tests.sh sets HXTUBE_SANITIZED) the tests that converge a
-// result over many runs make one pass or none: the sanitizers look for memory and UB errors,
-// which the first run exercises as well as the rest, and each run costs several times more.
 // The config path a run config's error names, or "(none)" when it parses.
 inline std::string config_error_path(const nlohmann::json& doc) {
     try {
@@ -49,6 +46,11 @@ inline std::string config_error_path(const nlohmann::json& doc) {
     return "(none)";
 }
 
+// Under the sanitizers (tools/run_tests.sh sets HXTUBE_SANITIZED) the tests that converge a
+// result over many runs make one pass or none: the sanitizers look for memory and UB errors,
+// which the first run exercises as well as the rest, and each run costs several times more. A
+// test that makes none is marked `* doctest::skip(test::sanitized())`, so that the run reports
+// it as skipped.
 inline bool sanitized() { return std::getenv("HXTUBE_SANITIZED") != nullptr; }
 
 // How a process ended: its exit code, or the signal that killed it, or a hang we ended.
