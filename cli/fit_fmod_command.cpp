@@ -1,19 +1,14 @@
-// `hxtube fit-fmod RESULTS.h5`: refit F_mod, eq. (24), from a sweep with the model_ratio
-// analysis over L/D; with other swept parameters, fit each combination too and report how far
-// the coefficients move.
-#include <algorithm>
-#include <cmath>
+// `hxtube fit-fmod RESULTS.h5`: F_mod, eq. (24), refitted from a model_ratio sweep over L/D
+// (sweeps/fmod_refit), printed as a table or one JSON object, and optionally written as a config
+// fragment.
 #include <fmt/format.h>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <memory>
 
 #include "commands.hpp"
-#include "config_reader.hpp"
-#include "hxtube/fmod_fit.hpp"
+#include "fmod_refit.hpp"
 #include "hxtube/parameters.hpp"
-#include "results_file.hpp"
 
 namespace hxtube {
 
@@ -31,6 +26,59 @@ nlohmann::json to_json(const QuadraticFit& f) {
     return j;
 }
 
+nlohmann::json to_json(const FmodRefit& r, const std::string& column) {
+    const FmodCoefficients paper;
+    const QuadraticFit& fixed = r.fixed;
+    nlohmann::json out{{"column", column}, {"b", fixed.b}, {"c", fixed.c}, {"se_b", fixed.se_b}, {"se_c", fixed.se_c},
+                       {"r2", fixed.r2}, {"max_abs_residual", fixed.max_abs_residual}, {"n", fixed.n},
+                       {"free_intercept", to_json(r.free)}, {"paper", {{"b", paper.b}, {"c", paper.c}}}};
+    if (r.groups.empty()) return out;
+    nlohmann::json per = nlohmann::json::array();
+    for (const FmodGroupFit& g : r.groups) {
+        nlohmann::json j{{"parameters", g.parameters}};
+        if (g.fit) {
+            j["fit"] = to_json(*g.fit);
+        } else {
+            j["fit"] = nullptr;
+            j["why"] = g.why;
+        }
+        per.push_back(j);
+    }
+    out["groups"] = per;
+    out["spread"] = {{"b_min", r.b_min}, {"b_max", r.b_max}, {"c_min", r.c_min}, {"c_max", r.c_max}};
+    return out;
+}
+
+void write_config_fragment(const std::string& path, const QuadraticFit& fixed) {
+    const nlohmann::json fragment{{"film", {{"model", "short_modified"}, {"fmod", {{"b", fixed.b}, {"c", fixed.c}}}}}};
+    std::ofstream(path) << fragment.dump(2) << '\n';
+    if (!std::ofstream(path, std::ios::app)) throw std::runtime_error("cannot write " + path);
+}
+
+void print_refit(const FmodRefit& r, const FitArgs& a) {
+    const FmodCoefficients paper;
+    const QuadraticFit &fixed = r.fixed, &free = r.free;
+    fmt::print("F_mod = 1 / (1 + b L/D + c (L/D)^2), fitted to {} of {} ({} points)\n\n", a.column, a.file, fixed.n);
+    fmt::print("                   b                     c                    R^2      max |residual|\n");
+    fmt::print("hxtube (a = 1)     {:.4f} +- {:.4f}     {:.4f} +- {:.4f}     {:.6f}  {:.4f}\n", fixed.b, fixed.se_b,
+               fixed.c, fixed.se_c, fixed.r2, fixed.max_abs_residual);
+    fmt::print("paper              {:.4f}                {:.4f}\n", paper.b, paper.c);
+    fmt::print("free intercept     a = {:.4f} +- {:.4f}, b = {:.4f} +- {:.4f}, c = {:.4f} +- {:.4f}, R^2 = {:.6f}, max |residual| {:.4f}\n",
+               free.a, free.se_a, free.b, free.se_b, free.c, free.se_c, free.r2, free.max_abs_residual);
+    fmt::print("ratio at L/D = 1   hxtube {:.4f}, paper fit {:.4f}\n", 1 + fixed.b + fixed.c, 1 + paper.b + paper.c);
+    if (!r.groups.empty()) {
+        fmt::print("\nper combination of the other swept parameters (a = 1):\n");
+        for (const FmodGroupFit& g : r.groups) {
+            std::string key;
+            for (const auto& [name, value] : g.parameters) key += fmt::format("{}={:g} ", name, value);
+            if (!g.fit) fmt::print("  {:<40} no fit: {}\n", key, g.why);
+            else fmt::print("  {:<40} b = {:+.4f}  c = {:.4f}  R^2 = {:.5f}\n", key, g.fit->b, g.fit->c, g.fit->r2);
+        }
+        fmt::print("  spread: b in [{:.4f}, {:.4f}], c in [{:.4f}, {:.4f}]\n", r.b_min, r.b_max, r.c_min, r.c_max);
+    }
+    if (!a.write_config.empty()) fmt::print("\nwrote {} (use with --merge)\n", a.write_config);
+}
+
 }  // namespace
 
 void register_fit_fmod(CLI::App& app) {
@@ -42,98 +90,10 @@ void register_fit_fmod(CLI::App& app) {
     sub->add_flag("--json", a->json, "print the fit as one JSON object");
     sub->add_option("--write-config", a->write_config, "write the fitted coefficients as a config fragment (for --merge)");
     add_command(sub, [a] {
-        const Table t = read_table(a->file, "points");
-        const std::string ld = "length_over_diameter";
-        for (const std::string& need : {ld, a->column, std::string("status")})
-            if (t.index(need) < 0)
-                throw ConfigError("/points/" + need,
-                                  fmt::format("error: {} has no column \"{}\": fit-fmod needs a sweep with the model_ratio "
-                                              "analysis and an axis on /support/length_over_diameter", a->file, need));
-        // Group by every other swept parameter.
-        const nlohmann::json params =
-            parse_json_text(read_root_attribute(a->file, "parameter_columns"), a->file + " /parameter_columns");
-        std::vector<int> others;
-        for (const auto& p : params) {
-            const int c = p.is_object() && p.contains("column") && p["column"].is_string()
-                              ? t.index(p["column"].get<std::string>()) : -1;
-            if (c < 0)
-                throw ConfigError("/parameter_columns", fmt::format("error: {}: /parameter_columns names no column "
-                                                                    "of /points: {}", a->file, p.dump()));
-            if (p["column"] != ld) others.push_back(c);
-        }
-        const int cx = t.index(ld), cy = t.index(a->column), cs = t.index("status");
-        std::map<std::vector<double>, std::pair<std::vector<double>, std::vector<double>>> groups;
-        std::vector<double> X, Y;
-        for (std::size_t r = 0; r < t.rows; ++r) {
-            if (t.strings[cs][r] != "ok" || !std::isfinite(t.numbers[cy][r])) continue;
-            std::vector<double> key;
-            for (int c : others) key.push_back(t.numbers[c][r]);
-            groups[key].first.push_back(t.numbers[cx][r]);
-            groups[key].second.push_back(t.numbers[cy][r]);
-            X.push_back(t.numbers[cx][r]);
-            Y.push_back(t.numbers[cy][r]);
-        }
-        QuadraticFit fixed, free;
-        try {
-            fixed = fit_quadratic(X, Y, true);
-            free = fit_quadratic(X, Y, false);
-        } catch (const std::invalid_argument& e) {
-            throw ConfigError("/points/" + ld, fmt::format("error: {}: {} (L/D must be swept)", a->file, e.what()));
-        }
-        const FmodCoefficients paper;
-        nlohmann::json out{{"column", a->column}, {"b", fixed.b}, {"c", fixed.c}, {"se_b", fixed.se_b}, {"se_c", fixed.se_c},
-                           {"r2", fixed.r2}, {"max_abs_residual", fixed.max_abs_residual}, {"n", fixed.n},
-                           {"free_intercept", to_json(free)}, {"paper", {{"b", paper.b}, {"c", paper.c}}}};
-        nlohmann::json per = nlohmann::json::array();
-        double bmin = INFINITY, bmax = -INFINITY, cmin = INFINITY, cmax = -INFINITY;
-        if (groups.size() > 1) {
-            for (const auto& [key, xy] : groups) {
-                nlohmann::json g;
-                for (std::size_t i = 0; i < others.size(); ++i) g["parameters"][t.columns[others[i]].name] = key[i];
-                try {
-                    const QuadraticFit f = fit_quadratic(xy.first, xy.second, true);
-                    g["fit"] = to_json(f);
-                    bmin = std::min(bmin, f.b); bmax = std::max(bmax, f.b);
-                    cmin = std::min(cmin, f.c); cmax = std::max(cmax, f.c);
-                } catch (const std::invalid_argument& e) {
-                    g["fit"] = nullptr;
-                    g["why"] = e.what();
-                }
-                per.push_back(g);
-            }
-            out["groups"] = per;
-            out["spread"] = {{"b_min", bmin}, {"b_max", bmax}, {"c_min", cmin}, {"c_max", cmax}};
-        }
-        if (!a->write_config.empty()) {
-            const nlohmann::json fragment{{"film", {{"model", "short_modified"}, {"fmod", {{"b", fixed.b}, {"c", fixed.c}}}}}};
-            std::ofstream(a->write_config) << fragment.dump(2) << '\n';
-            if (!std::ofstream(a->write_config, std::ios::app)) throw std::runtime_error("cannot write " + a->write_config);
-        }
-        if (a->json) {
-            std::cout << out.dump() << '\n';
-            return 0;
-        }
-        fmt::print("F_mod = 1 / (1 + b L/D + c (L/D)^2), fitted to {} of {} ({} points)\n\n", a->column, a->file, fixed.n);
-        fmt::print("                   b                     c                    R^2      max |residual|\n");
-        fmt::print("hxtube (a = 1)     {:.4f} +- {:.4f}     {:.4f} +- {:.4f}     {:.6f}  {:.4f}\n", fixed.b, fixed.se_b,
-                   fixed.c, fixed.se_c, fixed.r2, fixed.max_abs_residual);
-        fmt::print("paper              {:.4f}                {:.4f}\n", paper.b, paper.c);
-        fmt::print("free intercept     a = {:.4f} +- {:.4f}, b = {:.4f} +- {:.4f}, c = {:.4f} +- {:.4f}, R^2 = {:.6f}, max |residual| {:.4f}\n",
-                   free.a, free.se_a, free.b, free.se_b, free.c, free.se_c, free.r2, free.max_abs_residual);
-        fmt::print("ratio at L/D = 1   hxtube {:.4f}, paper fit {:.4f}\n", 1 + fixed.b + fixed.c, 1 + paper.b + paper.c);
-        if (groups.size() > 1) {
-            fmt::print("\nper combination of the other swept parameters (a = 1):\n");
-            for (const auto& g : per) {
-                std::string key;
-                for (auto it = g["parameters"].begin(); it != g["parameters"].end(); ++it)
-                    key += fmt::format("{}={:g} ", it.key(), it.value().get<double>());
-                if (g["fit"].is_null()) fmt::print("  {:<40} no fit: {}\n", key, g["why"].get<std::string>());
-                else fmt::print("  {:<40} b = {:+.4f}  c = {:.4f}  R^2 = {:.5f}\n", key, g["fit"]["b"].get<double>(),
-                                g["fit"]["c"].get<double>(), g["fit"]["r2"].get<double>());
-            }
-            fmt::print("  spread: b in [{:.4f}, {:.4f}], c in [{:.4f}, {:.4f}]\n", bmin, bmax, cmin, cmax);
-        }
-        if (!a->write_config.empty()) fmt::print("\nwrote {} (use with --merge)\n", a->write_config);
+        const FmodRefit r = refit_fmod(a->file, a->column);
+        if (!a->write_config.empty()) write_config_fragment(a->write_config, r.fixed);
+        if (a->json) std::cout << to_json(r, a->column).dump() << '\n';
+        else print_refit(r, *a);
         return 0;
     });
 }

@@ -141,6 +141,96 @@ std::string cell(const Table& t, std::size_t c, std::size_t r) {
     return std::isnan(x) ? "nan" : fmt::format("{:.6g}", x);
 }
 
+// Anything but a results table is bad input (exit 2), not a failure of hxtube's.
+Table read_results_table(const std::string& file, const std::string& table) {
+    try {
+        return read_table(file, table);
+    } catch (const std::runtime_error& e) {
+        throw ConfigError("file", fmt::format("error: {}", e.what()));
+    }
+}
+
+void describe(const Table& t, const QueryArgs& a) {
+    fmt::print("{}: /{} with {} rows (points done {} of {}, complete: {})\n", a.file, a.table, t.rows,
+               read_root_attribute(a.file, "points_done"), read_root_attribute(a.file, "points_total"),
+               read_root_attribute(a.file, "complete"));
+    for (const Column& c : t.columns)
+        fmt::print("  {:<36} {:<9} {:<8} {}\n", c.name, c.dtype, c.unit.empty() ? "-" : c.unit, c.description);
+}
+
+// --sort: by a column, descending with a leading '-'; rows that compare equal keep their order.
+void sort_rows(const Table& t, const std::string& sort, std::vector<std::size_t>& rows) {
+    const bool desc = sort[0] == '-';
+    const std::string name = desc ? sort.substr(1) : sort;
+    const int c = t.index(name);
+    if (c < 0) throw ConfigError("--sort", fmt::format("error in --sort: unknown column \"{}\"; columns are: {}", name, names_of(t)));
+    std::stable_sort(rows.begin(), rows.end(), [&](std::size_t x, std::size_t y) {
+        if (t.is_string(static_cast<std::size_t>(c))) return desc ? t.strings[c][y] < t.strings[c][x] : t.strings[c][x] < t.strings[c][y];
+        return desc ? t.numbers[c][y] < t.numbers[c][x] : t.numbers[c][x] < t.numbers[c][y];
+    });
+}
+
+// --select's columns in its order, or every column.
+std::vector<std::size_t> selected_columns(const Table& t, const std::string& select) {
+    std::vector<std::size_t> cols;
+    if (select.empty()) {
+        cols.resize(t.columns.size());
+        std::iota(cols.begin(), cols.end(), 0);
+        return cols;
+    }
+    for (const std::string& name : split_list(select)) {
+        const int c = t.index(name);
+        if (c < 0) throw ConfigError("--select", fmt::format("error in --select: unknown column \"{}\"; columns are: {}", name, names_of(t)));
+        cols.push_back(static_cast<std::size_t>(c));
+    }
+    return cols;
+}
+
+// Keys in column order, integers as integers, doubles exactly (shortest round trip).
+void print_json(const Table& t, const std::vector<std::size_t>& rows, const std::vector<std::size_t>& cols) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::array();
+    for (std::size_t r : rows) {
+        nlohmann::ordered_json o = nlohmann::ordered_json::object();
+        for (std::size_t c : cols) {
+            const double x = t.is_string(c) ? 0.0 : t.numbers[c][r];
+            if (t.is_string(c)) o[t.columns[c].name] = t.strings[c][r];
+            else if (std::isnan(x)) o[t.columns[c].name] = nullptr;
+            else if (t.columns[c].dtype == "int64") o[t.columns[c].name] = static_cast<std::int64_t>(x);
+            else o[t.columns[c].name] = x;
+        }
+        out.push_back(o);
+    }
+    std::cout << out.dump() << '\n';
+}
+
+void print_csv(const Table& t, const std::vector<std::size_t>& rows, const std::vector<std::size_t>& cols) {
+    for (std::size_t i = 0; i < cols.size(); ++i) fmt::print("{}{}", i ? "," : "", csv_field(t.columns[cols[i]].name));
+    fmt::print("\n");
+    for (std::size_t r : rows) {
+        for (std::size_t i = 0; i < cols.size(); ++i) {
+            const std::size_t c = cols[i];
+            fmt::print("{}{}", i ? "," : "", t.is_string(c) ? csv_field(t.strings[c][r]) : exact(t, c, r));
+        }
+        fmt::print("\n");
+    }
+}
+
+// Right-aligned columns as wide as their widest cell.
+void print_aligned(const Table& t, const std::vector<std::size_t>& rows, const std::vector<std::size_t>& cols) {
+    std::vector<std::size_t> width;
+    for (std::size_t c : cols) {
+        std::size_t w = t.columns[c].name.size();
+        for (std::size_t r : rows) w = std::max(w, cell(t, c, r).size());
+        width.push_back(w);
+    }
+    for (std::size_t i = 0; i < cols.size(); ++i) fmt::print("{:>{}} ", t.columns[cols[i]].name, width[i]);
+    fmt::print("\n");
+    for (std::size_t r : rows) {
+        for (std::size_t i = 0; i < cols.size(); ++i) fmt::print("{:>{}} ", cell(t, cols[i], r), width[i]);
+        fmt::print("\n");
+    }
+}
+
 }  // namespace
 
 void register_query(CLI::App& app) {
@@ -158,83 +248,18 @@ void register_query(CLI::App& app) {
     sub->add_option("--format", a->format, "table, csv or json")->check(CLI::IsMember({"table", "csv", "json"}));
     sub->add_option("--limit", a->limit, "print at most this many rows");
     add_command(sub, [a] {
-        // Anything but a results table is bad input (exit 2), not a failure of hxtube's.
-        Table t;
-        try {
-            t = read_table(a->file, a->table);
-        } catch (const std::runtime_error& e) {
-            throw ConfigError("file", fmt::format("error: {}", e.what()));
-        }
+        const Table t = read_results_table(a->file, a->table);
         if (a->describe) {
-            fmt::print("{}: /{} with {} rows (points done {} of {}, complete: {})\n", a->file, a->table, t.rows,
-                       read_root_attribute(a->file, "points_done"), read_root_attribute(a->file, "points_total"),
-                       read_root_attribute(a->file, "complete"));
-            for (const Column& c : t.columns)
-                fmt::print("  {:<36} {:<9} {:<8} {}\n", c.name, c.dtype, c.unit.empty() ? "-" : c.unit, c.description);
+            describe(t, *a);
             return 0;
         }
         std::vector<std::size_t> rows = filter(t, a->where);
-        if (!a->sort.empty()) {
-            const bool desc = a->sort[0] == '-';
-            const std::string name = desc ? a->sort.substr(1) : a->sort;
-            const int c = t.index(name);
-            if (c < 0) throw ConfigError("--sort", fmt::format("error in --sort: unknown column \"{}\"; columns are: {}", name, names_of(t)));
-            std::stable_sort(rows.begin(), rows.end(), [&](std::size_t x, std::size_t y) {
-                if (t.is_string(static_cast<std::size_t>(c))) return desc ? t.strings[c][y] < t.strings[c][x] : t.strings[c][x] < t.strings[c][y];
-                return desc ? t.numbers[c][y] < t.numbers[c][x] : t.numbers[c][x] < t.numbers[c][y];
-            });
-        }
+        if (!a->sort.empty()) sort_rows(t, a->sort, rows);
         if (a->limit >= 0 && rows.size() > static_cast<std::size_t>(a->limit)) rows.resize(static_cast<std::size_t>(a->limit));
-        std::vector<std::size_t> cols;
-        if (a->select.empty()) {
-            cols.resize(t.columns.size());
-            std::iota(cols.begin(), cols.end(), 0);
-        } else {
-            for (const std::string& name : split_list(a->select)) {
-                const int c = t.index(name);
-                if (c < 0) throw ConfigError("--select", fmt::format("error in --select: unknown column \"{}\"; columns are: {}", name, names_of(t)));
-                cols.push_back(static_cast<std::size_t>(c));
-            }
-        }
-        if (a->format == "json") {
-            // Keys in column order, integers as integers, doubles exactly (shortest round trip).
-            nlohmann::ordered_json out = nlohmann::ordered_json::array();
-            for (std::size_t r : rows) {
-                nlohmann::ordered_json o = nlohmann::ordered_json::object();
-                for (std::size_t c : cols) {
-                    const double x = t.is_string(c) ? 0.0 : t.numbers[c][r];
-                    if (t.is_string(c)) o[t.columns[c].name] = t.strings[c][r];
-                    else if (std::isnan(x)) o[t.columns[c].name] = nullptr;
-                    else if (t.columns[c].dtype == "int64") o[t.columns[c].name] = static_cast<std::int64_t>(x);
-                    else o[t.columns[c].name] = x;
-                }
-                out.push_back(o);
-            }
-            std::cout << out.dump() << '\n';
-        } else if (a->format == "csv") {
-            for (std::size_t i = 0; i < cols.size(); ++i) fmt::print("{}{}", i ? "," : "", csv_field(t.columns[cols[i]].name));
-            fmt::print("\n");
-            for (std::size_t r : rows) {
-                for (std::size_t i = 0; i < cols.size(); ++i) {
-                    const std::size_t c = cols[i];
-                    fmt::print("{}{}", i ? "," : "", t.is_string(c) ? csv_field(t.strings[c][r]) : exact(t, c, r));
-                }
-                fmt::print("\n");
-            }
-        } else {
-            std::vector<std::size_t> width;
-            for (std::size_t c : cols) {
-                std::size_t w = t.columns[c].name.size();
-                for (std::size_t r : rows) w = std::max(w, cell(t, c, r).size());
-                width.push_back(w);
-            }
-            for (std::size_t i = 0; i < cols.size(); ++i) fmt::print("{:>{}} ", t.columns[cols[i]].name, width[i]);
-            fmt::print("\n");
-            for (std::size_t r : rows) {
-                for (std::size_t i = 0; i < cols.size(); ++i) fmt::print("{:>{}} ", cell(t, cols[i], r), width[i]);
-                fmt::print("\n");
-            }
-        }
+        const std::vector<std::size_t> cols = selected_columns(t, a->select);
+        if (a->format == "json") print_json(t, rows, cols);
+        else if (a->format == "csv") print_csv(t, rows, cols);
+        else print_aligned(t, rows, cols);
         return 0;
     });
 }

@@ -146,78 +146,102 @@ bool fully_stored(hid_t ds, hsize_t rows, hid_t type) {
     return std::all_of(covered.begin(), covered.end(), [](bool c) { return c; });
 }
 
-}  // namespace
+// A dataset of a results file opened as a whole 1-D compound table.
+struct OpenTable {
+    h5::Handle file, ds, type;
+    hsize_t rows = 0;
+};
 
-Table read_table(const std::string& file, const std::string& dataset) {
+OpenTable open_table(const std::string& file, const std::string& dataset) {
     // A FIFO or device would block or never end; only regular HDF5 files are opened.
     if (!std::filesystem::is_regular_file(file) || H5Fis_hdf5(file.c_str()) <= 0)
         throw std::runtime_error(fmt::format("{} is not an HDF5 results file", file));
-    h5::Handle f = h5::open_file_read(file);
-    if (!h5::exists(f.get(), dataset))
+    OpenTable t;
+    t.file = h5::open_file_read(file);
+    if (!h5::exists(t.file.get(), dataset))
         throw std::runtime_error(fmt::format("{} has no table /{}", file, dataset));
-    h5::Handle ds(H5Dopen2(f.get(), dataset.c_str(), H5P_DEFAULT), H5Dclose);
-    h5::Handle type(H5Dget_type(ds.get()), H5Tclose);
-    if (H5Tget_class(type.get()) != H5T_COMPOUND) throw std::runtime_error("/" + dataset + " is not a table");
-    h5::Handle space(H5Dget_space(ds.get()), H5Sclose);
+    t.ds = h5::Handle(H5Dopen2(t.file.get(), dataset.c_str(), H5P_DEFAULT), H5Dclose);
+    t.type = h5::Handle(H5Dget_type(t.ds.get()), H5Tclose);
+    if (H5Tget_class(t.type.get()) != H5T_COMPOUND) throw std::runtime_error("/" + dataset + " is not a table");
+    h5::Handle space(H5Dget_space(t.ds.get()), H5Sclose);
     if (H5Sget_simple_extent_ndims(space.get()) != 1) throw std::runtime_error("/" + dataset + " is not a 1-D table");
-    hsize_t n = 0;
-    H5Sget_simple_extent_dims(space.get(), &n, nullptr);
-    if (n > 0 && !fully_stored(ds.get(), n, type.get()))
+    H5Sget_simple_extent_dims(space.get(), &t.rows, nullptr);
+    if (t.rows > 0 && !fully_stored(t.ds.get(), t.rows, t.type.get()))
         throw std::runtime_error(fmt::format("/{} in {} is damaged: part of its data is missing", dataset, file));
-    // One entry per field, in field order; another program's table may have neither, or
-    // something else under those names (then the texts are empty).
-    const int members = H5Tget_nmembers(type.get());
-    auto per_field = [&](const char* name) {
-        std::vector<std::string> v = h5::read_string_array_attribute(ds.get(), name);
-        if (v.size() != static_cast<std::size_t>(members)) v.assign(static_cast<std::size_t>(members), "");
-        return v;
-    };
-    const std::vector<std::string> units = per_field("units"), descriptions = per_field("descriptions");
+    return t;
+}
+
+// One entry per field, in field order; another program's table may lack it, or have something
+// else under that name (then the texts are empty).
+std::vector<std::string> per_field(hid_t ds, const char* name, int members) {
+    std::vector<std::string> v = h5::read_string_array_attribute(ds, name);
+    if (v.size() != static_cast<std::size_t>(members)) v.assign(static_cast<std::size_t>(members), "");
+    return v;
+}
+
+// One field of every row, read through a one-member compound of `member`, `size` bytes a row.
+void read_field(const OpenTable& t, hid_t xfer, const std::string& dataset, const std::string& name, hid_t member,
+                std::size_t size, void* out) {
+    h5::Handle one(H5Tcreate(H5T_COMPOUND, size), H5Tclose);
+    H5Tinsert(one.get(), name.c_str(), 0, member);
+    if (t.rows > 0 && H5Dread(t.ds.get(), one.get(), H5S_ALL, H5S_ALL, xfer, out) < 0)
+        throw std::runtime_error(fmt::format("cannot read /{} column {}", dataset, name));
+}
+
+std::vector<std::string> read_string_field(const OpenTable& t, hid_t xfer, const std::string& dataset,
+                                           const std::string& name, std::size_t len) {
+    h5::Handle st(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(st.get(), len);
+    H5Tset_strpad(st.get(), H5T_STR_NULLPAD);
+    std::vector<char> buf(len * t.rows + 1, 0);
+    read_field(t, xfer, dataset, name, st.get(), len, buf.data());
+    std::vector<std::string> col;
+    for (hsize_t r = 0; r < t.rows; ++r) {
+        std::string s(buf.data() + r * len, len);
+        s.resize(std::strlen(s.c_str()));
+        col.push_back(s);
+    }
+    return col;
+}
+
+std::vector<double> read_number_field(const OpenTable& t, hid_t xfer, const std::string& dataset, const std::string& name) {
+    std::vector<double> col(t.rows);
+    read_field(t, xfer, dataset, name, H5T_NATIVE_DOUBLE, 8, col.data());
+    return col;
+}
+
+}  // namespace
+
+Table read_table(const std::string& file, const std::string& dataset) {
+    const OpenTable open = open_table(file, dataset);
+    const hid_t type = open.type.get();
+    const int members = H5Tget_nmembers(type);
+    const std::vector<std::string> units = per_field(open.ds.get(), "units", members),
+                                   descriptions = per_field(open.ds.get(), "descriptions", members);
 
     // The transfer buffer no larger than the table: HDF5 zeroes its default 1 MB for every field
     // read, which was three quarters of a small table's query.
     h5::Handle dxpl(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
-    H5Pset_buffer(dxpl.get(), std::clamp<std::size_t>(H5Tget_size(type.get()) * n, 4096, std::size_t{1} << 20), nullptr, nullptr);
+    H5Pset_buffer(dxpl.get(), std::clamp<std::size_t>(H5Tget_size(type) * open.rows, 4096, std::size_t{1} << 20), nullptr, nullptr);
 
     Table t;
-    t.rows = n;
+    t.rows = open.rows;
     for (int m = 0; m < members; ++m) {
-        char* raw = H5Tget_member_name(type.get(), static_cast<unsigned>(m));
+        char* raw = H5Tget_member_name(type, static_cast<unsigned>(m));
         const std::string name = raw;
         H5free_memory(raw);
-        h5::Handle mt(H5Tget_member_type(type.get(), static_cast<unsigned>(m)), H5Tclose);
+        h5::Handle mt(H5Tget_member_type(type, static_cast<unsigned>(m)), H5Tclose);
         const H5T_class_t cls = H5Tget_class(mt.get());
         if (cls != H5T_STRING && cls != H5T_INTEGER && cls != H5T_FLOAT)
             throw std::runtime_error(fmt::format("/{} column {} is neither a number nor a string", dataset, name));
         Column c{name, cls == H5T_STRING ? fmt::format("string{}", H5Tget_size(mt.get()))
                                          : (cls == H5T_INTEGER ? "int64" : "float64"),
                  units[static_cast<std::size_t>(m)], descriptions[static_cast<std::size_t>(m)]};
-        // Read this one field through a one-member compound.
         if (cls == H5T_STRING) {
-            const std::size_t len = H5Tget_size(mt.get());
-            h5::Handle st(H5Tcopy(H5T_C_S1), H5Tclose);
-            H5Tset_size(st.get(), len);
-            H5Tset_strpad(st.get(), H5T_STR_NULLPAD);
-            h5::Handle one(H5Tcreate(H5T_COMPOUND, len), H5Tclose);
-            H5Tinsert(one.get(), name.c_str(), 0, st.get());
-            std::vector<char> buf(len * n + 1, 0);
-            if (n > 0 && H5Dread(ds.get(), one.get(), H5S_ALL, H5S_ALL, dxpl.get(), buf.data()) < 0)
-                throw std::runtime_error(fmt::format("cannot read /{} column {}", dataset, name));
-            std::vector<std::string> col;
-            for (hsize_t r = 0; r < n; ++r) {
-                std::string s(buf.data() + r * len, len);
-                s.resize(std::strlen(s.c_str()));
-                col.push_back(s);
-            }
-            t.strings.push_back(std::move(col));
+            t.strings.push_back(read_string_field(open, dxpl.get(), dataset, name, H5Tget_size(mt.get())));
             t.numbers.emplace_back();
         } else {
-            h5::Handle one(H5Tcreate(H5T_COMPOUND, 8), H5Tclose);
-            H5Tinsert(one.get(), name.c_str(), 0, H5T_NATIVE_DOUBLE);
-            std::vector<double> col(n);
-            if (n > 0 && H5Dread(ds.get(), one.get(), H5S_ALL, H5S_ALL, dxpl.get(), col.data()) < 0)
-                throw std::runtime_error(fmt::format("cannot read /{} column {}", dataset, name));
-            t.numbers.push_back(std::move(col));
+            t.numbers.push_back(read_number_field(open, dxpl.get(), dataset, name));
             t.strings.emplace_back();
         }
         t.columns.push_back(std::move(c));

@@ -168,14 +168,55 @@ std::string recv_string(const MPI_Status& st) {
     return s;
 }
 
-// Rank 0: hands out points, collects results, journals them and keeps the file up to date.
-SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiSession& mpi, int threads) {
-    const std::string journal_path = opt.out + ".journal", fingerprint = opt.journal_fingerprint(plan);
+// The points of this slice a resumed sweep's journal holds (none when not resuming).
+std::map<std::int64_t, PointResult> journaled_points(const SweepPlan& plan, const SweepOptions& opt,
+                                                     const std::string& journal_path, const std::string& fingerprint) {
     std::map<std::int64_t, PointResult> done;
     if (opt.resume && std::filesystem::exists(journal_path)) {
         done = Journal::read(journal_path, fingerprint, plan.points.size());
         std::erase_if(done, [&](const auto& d) { return !opt.in_slice(d.first); });
     }
+    return done;
+}
+
+// A worker rank's request for points, answered with up to as many as it wants.
+void answer_request(const MPI_Status& st, LocalQueues& q, int ranks, int threads) {
+    int want = 0;
+    MPI_Recv(&want, 1, MPI_INT, st.MPI_SOURCE, kRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    // Guided self-scheduling: never more than half a fair share of what is left, so
+    // the last points still spread over every rank.
+    const auto fair = static_cast<int>(q.held() / (2 * static_cast<std::size_t>(ranks * threads)));
+    want = std::max(1, std::min(want, fair));
+    std::vector<std::int64_t> ids;
+    while (static_cast<int>(ids.size()) < want)
+        if (auto id = q.take_for_remote()) ids.push_back(*id); else break;
+    MPI_Send(ids.data(), static_cast<int>(ids.size()), MPI_INT64_T, st.MPI_SOURCE, kWork, MPI_COMM_WORLD);
+}
+
+// Every message the worker ranks have sent so far: requests answered, results recorded. Returns
+// how many of them said they are done.
+template <class Record>
+int receive_from_workers(LocalQueues& q, int ranks, int threads, Record& record) {
+    int finished = 0, flag = 0;
+    MPI_Status st;
+    while (MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st), flag) {
+        if (st.MPI_TAG == kRequest) {
+            answer_request(st, q, ranks, threads);
+        } else if (st.MPI_TAG == kResult) {
+            record(point_result_from_json(nlohmann::json::parse(recv_string(st))));
+        } else if (st.MPI_TAG == kDone) {
+            int dummy = 0;
+            MPI_Recv(&dummy, 1, MPI_INT, st.MPI_SOURCE, kDone, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+            ++finished;
+        }
+    }
+    return finished;
+}
+
+// Rank 0: hands out points, collects results, journals them and keeps the file up to date.
+SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiSession& mpi, int threads) {
+    const std::string journal_path = opt.out + ".journal", fingerprint = opt.journal_fingerprint(plan);
+    std::map<std::int64_t, PointResult> done = journaled_points(plan, opt, journal_path, fingerprint);
     Journal journal(journal_path, fingerprint, plan.points.size(), opt.resume && std::filesystem::exists(journal_path));
 
     SweepSummary sum;
@@ -214,30 +255,7 @@ SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiS
     int workers = mpi.size() - 1;
     auto last_snapshot = Clock::now();
     while (true) {
-        if (mpi.active()) {
-            int flag = 0;
-            MPI_Status st;
-            while (MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st), flag) {
-                if (st.MPI_TAG == kRequest) {
-                    int want = 0;
-                    MPI_Recv(&want, 1, MPI_INT, st.MPI_SOURCE, kRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-                    // Guided self-scheduling: never more than half a fair share of what is left, so
-                    // the last points still spread over every rank.
-                    const auto fair = static_cast<int>(q.held() / (2 * static_cast<std::size_t>(mpi.size() * threads)));
-                    want = std::max(1, std::min(want, fair));
-                    std::vector<std::int64_t> ids;
-                    while (static_cast<int>(ids.size()) < want)
-                        if (auto id = q.take_for_remote()) ids.push_back(*id); else break;
-                    MPI_Send(ids.data(), static_cast<int>(ids.size()), MPI_INT64_T, st.MPI_SOURCE, kWork, MPI_COMM_WORLD);
-                } else if (st.MPI_TAG == kResult) {
-                    record(point_result_from_json(nlohmann::json::parse(recv_string(st))));
-                } else if (st.MPI_TAG == kDone) {
-                    int dummy = 0;
-                    MPI_Recv(&dummy, 1, MPI_INT, st.MPI_SOURCE, kDone, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-                    --workers;
-                }
-            }
-        }
+        if (mpi.active()) workers -= receive_from_workers(q, mpi.size(), threads, record);
         for (PointResult& r : q.take_results()) record(std::move(r));
         progress.update(static_cast<std::int64_t>(done.size()), sum.failed);
         if (seconds(Clock::now() - last_snapshot) >= opt.snapshot_interval_s) {
