@@ -126,134 +126,150 @@ Support::Kinematics Support::kinematics(const Eigen::Vector2d& x, const Eigen::V
     return k;
 }
 
+Support::FilmContext Support::film_context(const Kinematics& k, const TubeResponse& r, const SupportMemory& mem) const {
+    const Eigen::Vector2d &n = k.n, &t = k.t;
+    FilmContext c;
+    c.e = k.e;
+    c.vn = k.vn;
+    c.vt = k.vt;
+    c.a0n = r.a_free.dot(n);
+    c.a0t = r.a_free.dot(t);
+    c.Cnn = n.dot(r.mobility * n);
+    c.Cnt = n.dot(r.mobility * t);
+    c.Ctn = t.dot(r.mobility * n);
+    c.Ctt = t.dot(r.mobility * t);
+    c.lagged = scheme_ == InertiaScheme::lagged;
+    c.aln = mem.a_lag.dot(n);
+    c.alt = mem.a_lag.dot(t);
+    c.near_share = near_half_share(c.e / s_.clearance_m);
+    return c;
+}
+
+// The normal force c + k (F0n - Mn (a_n - wall_ddot)), found with the tube's acceleration it
+// causes, and its slope in wall_ddot.
+std::pair<double, double> Support::film_normal(const FilmContext& m, const FilmForce& F, double c, double k,
+                                               double wall_ddot) const {
+    if (m.lagged) return std::pair{c + k * F.normal(m.aln - wall_ddot), k * F.Mn};
+    // Solve Fn = c + k (F0n - Mn (a_n - wall_ddot)), Ft = F0t - Mt a_t with a = a_free + C F.
+    const double Mn = k * F.Mn;
+    const double a11 = 1.0 + Mn * m.Cnn, a12 = Mn * m.Cnt;
+    const double a21 = F.Mt * m.Ctn, a22 = 1.0 + F.Mt * m.Ctt;
+    const double b1 = c + k * F.Fn0 - Mn * (m.a0n - wall_ddot), b2 = F.Ft0 - F.Mt * m.a0t;
+    const double det = a11 * a22 - a12 * a21;
+    return std::pair{(b1 * a22 - a12 * b2) / det, Mn * a22 / det};
+}
+
+// eq. (15) on the film's two halves: the one in suction (the near half when the film pulls the
+// tube toward the wall, the far half when it pushes) holds at most Fmax, the one in pressure is
+// not capped; the tube feels both, the near wall, whose deflection eq. (9) balances, only the
+// near half. Against the wall (share 1) this is the paper's cap and balance on the whole force;
+// at the centre (1/2) both halves are alike, so that a crossing's flip keeps the force on the
+// tube and the wall's balance (docs/MODEL.md, "the film's two halves"). The share is the tube
+// centre's, fixed during the Newton iteration: from the effective centre e - Xw it would move
+// with the trial deflection, and in a violent motion that deflects the wall past the centre the
+// residual's kink there would pass for a root.
+Support::FilmTrial Support::film_trial(const FilmContext& c, double Xw, double Xw_dot, double Xw_ddot) const {
+    const double ee = c.e - Xw;
+    const FilmForce F = film(ee, c.vn - Xw_dot, c.vt);
+    const double near_share = c.near_share;
+    auto [Fn, slope] = film_normal(c, F, 0.0, 1.0, Xw_ddot);
+    double Fn_wall = near_share * Fn, wall_slope = near_share * slope;
+    const bool capped = Fn > 0 ? Fn_wall > max_suction_ : Fn - Fn_wall < -max_suction_;
+    if (capped && Fn > 0) {
+        // The cap alone holds the near wall, a massless spring then, whose acceleration
+        // is no longer the film's: the far half's inertia is the tube's against the hole.
+        Fn = film_normal(c, F, max_suction_, 1.0 - near_share, 0.0).first;
+        Fn_wall = max_suction_;  // flat in Xw'': wall_slope stays the uncapped law's
+    } else if (capped) {
+        std::tie(Fn, slope) = film_normal(c, F, -max_suction_, near_share, Xw_ddot);
+        Fn_wall = Fn + max_suction_;
+        wall_slope = slope;
+    }
+    const double Ft = c.lagged ? F.tangential(c.alt) : (F.Ft0 - F.Mt * (c.a0t + c.Ctn * Fn)) / (1.0 + F.Mt * c.Ctt);
+    return {Fn, Fn_wall, Ft, Xw_dot, Xw_ddot, wall_slope, capped};
+}
+
+// A trial deflection, its rates by backward differences from the accepted memory (the paper's
+// section 4.1; an IMEX stage's memory is its stage base and h its gamma h), or BDF2. The unknown
+// is the trial's departure q from the memory's linear predictor X0 + h X0': the rates come from q
+// without cancellation (X'' = q / h^2 for backward differences), where differencing the
+// deflection itself leaves X'' no finer than X's last bit over h^2: times the film's added mass,
+// a force noise that grows as the step shrinks, which no tolerance could get below.
+Support::FilmTrial Support::predicted_trial(const FilmContext& c, const WallStep& w, double q) const {
+    const SupportMemory& mem = w.mem;
+    const double h = w.h;
+    const double Xw = w.predicted + q;
+    if (w.bdf2) {
+        // BDF2 on the wall's deflection and on its rate, as a first-order system (X, X'):
+        // the slope at the end of the quadratic through the last two accepted values and
+        // this one, for each, written in increments from the last (c0 + c1 + c2 = 0).
+        const double r = w.ratio, c0 = (1 + 2 * r) / (1 + r), c2 = r * r / (1 + r);
+        const double dV = r / (1 + r) * mem.Xw_film_dot + (c0 * q + c2 * (mem.Xw_film_before - mem.Xw_film)) / h;
+        return film_trial(c, Xw, mem.Xw_film_dot + dV, (c0 * dV + c2 * (mem.Xw_film_dot_before - mem.Xw_film_dot)) / h);
+    }
+    if (!(h > 0)) return film_trial(c, Xw, mem.Xw_film_dot, 0.0);
+    return film_trial(c, Xw, mem.Xw_film_dot + q / h, q / (h * h));
+}
+
+// The wall as the IMEX scheme integrated it, with the acceleration that balances it there, so
+// that the wall's balance holds: the near half's load is piecewise affine and increasing in it
+// (Newton ends on the piece that holds the root, at most one kink per half away). Where the
+// suction cap holds the load below what the wall asks, no acceleration balances it: the given
+// one, or the least change from it that reaches the cap (the far half's inertia on the tube then
+// follows that acceleration).
+void Support::given_wall_balance(FilmBalance& out, const FilmContext& c, const SupportMemory& mem) const {
+    const double X = mem.Xw_film, V = mem.Xw_film_dot, balanced = -wall_force(X, V);
+    auto held = [&](const FilmTrial& t) { return t.capped && t.Fn_wall == max_suction_ && balanced >= max_suction_; };
+    out.solve.Xw = X;
+    double ddot = mem.given_ddot;
+    out.forces = film_trial(c, X, V, ddot);
+    for (int i = 0; i < 4 && out.forces.wall_mass > 0 && !held(out.forces); ++i) {
+        const double gap = balanced - out.forces.Fn_wall;
+        if (std::abs(gap) <= numerics::kWallResidualTol_N) break;
+        const double to_cap = (max_suction_ - out.forces.Fn_wall) / out.forces.wall_mass;
+        const bool reaches_cap = !out.forces.capped && balanced >= max_suction_ && gap / out.forces.wall_mass >= to_cap;
+        ddot += reaches_cap ? to_cap : gap / out.forces.wall_mass;
+        out.forces = film_trial(c, X, V, ddot);
+        if (reaches_cap) break;
+    }
+}
+
+// eq. (9) solved by Newton for the departure from the predictor, within the hole.
+void Support::newton_wall_balance(FilmBalance& out, const FilmContext& c, const WallStep& w) const {
+    FilmTrial last{};
+    double last_q = std::numeric_limits<double>::quiet_NaN();
+    auto residual = [&](double q) {
+        last = predicted_trial(c, w, q);
+        last_q = q;
+        return wall_force(w.predicted + q, last.Xw_dot) + last.Fn_wall;
+    };
+    const double e = c.e, Cr = s_.clearance_m;
+    const double lo = e - Cr * (1.0 - numerics::kClosure), hi = e + Cr * (1.0 - numerics::kClosure);
+    // From the predictor, or with the effective centre at the hole centre.
+    const double guess = w.predicted > lo && w.predicted < hi ? 0.0 : e - w.predicted;
+    out.solve = solve_wall_deflection(residual, guess, lo - w.predicted, hi - w.predicted, newton_);
+    out.forces = last_q == out.solve.Xw ? last : predicted_trial(c, w, out.solve.Xw);
+    out.solve.Xw += w.predicted;
+}
+
 Support::FilmBalance Support::film_balance(const Kinematics& k, const TubeResponse& r, const SupportMemory& mem,
                                            double h) const {
-    const Eigen::Vector2d &n = k.n, &t = k.t;
-    const double e = k.e, vn = k.vn, vt = k.vt;
-    const double a0n = r.a_free.dot(n), a0t = r.a_free.dot(t);
-    const double Cnn = n.dot(r.mobility * n), Cnt = n.dot(r.mobility * t);
-    const double Ctn = t.dot(r.mobility * n), Ctt = t.dot(r.mobility * t);
-    const bool lagged = scheme_ == InertiaScheme::lagged;
-    const double aln = mem.a_lag.dot(n), alt = mem.a_lag.dot(t);
-    const double Cr = s_.clearance_m, K = s_.K_N_per_m, beta = s_.beta_s_per_m;
-    const double near_share = near_half_share(e / Cr);
-
-    // Normal and tangential film forces for a trial wall deflection, the wall rates by backward
-    // differences from the accepted memory (the paper's section 4.1), or BDF2.
+    const FilmContext c = film_context(k, r, mem);
     const double ratio = mem.step_before > 0 ? h / mem.step_before : 0.0;
     const bool bdf2 = wall_rate_ == WallRate::bdf2 && h > 0 && ratio > 0 && ratio <= numerics::kBdf2MaxRatio;
     FilmBalance out;
     out.bdf2 = bdf2;
-    // The film forces for a wall deflection, rate and acceleration.
-    auto forces = [&](double Xw, double Xw_dot, double Xw_ddot) -> FilmTrial {
-        const double ee = e - Xw;
-        const FilmForce F = film(ee, vn - Xw_dot, vt);
-        // The normal force c + k (F0n - Mn (a_n - wall_ddot)), found with the tube's
-        // acceleration it causes, and its slope in wall_ddot.
-        auto normal = [&](double c, double k, double wall_ddot) {
-            if (lagged) return std::pair{c + k * F.normal(aln - wall_ddot), k * F.Mn};
-            // Solve Fn = c + k (F0n - Mn (a_n - wall_ddot)), Ft = F0t - Mt a_t with a = a_free + C F.
-            const double Mn = k * F.Mn;
-            const double a11 = 1.0 + Mn * Cnn, a12 = Mn * Cnt;
-            const double a21 = F.Mt * Ctn, a22 = 1.0 + F.Mt * Ctt;
-            const double b1 = c + k * F.Fn0 - Mn * (a0n - wall_ddot), b2 = F.Ft0 - F.Mt * a0t;
-            const double det = a11 * a22 - a12 * a21;
-            return std::pair{(b1 * a22 - a12 * b2) / det, Mn * a22 / det};
-        };
-        // eq. (15) on the film's two halves: the one in suction (the near half when the film
-        // pulls the tube toward the wall, the far half when it pushes) holds at most Fmax, the
-        // one in pressure is not capped; the tube feels both, the near wall, whose deflection
-        // eq. (9) balances, only the near half. Against the wall (share 1) this is the paper's
-        // cap and balance on the whole force; at the centre (1/2) both halves are alike, so
-        // that a crossing's flip keeps the force on the tube and the wall's balance
-        // (docs/MODEL.md, "the film's two halves"). The share is the tube centre's, fixed
-        // during the Newton iteration: from the effective centre e - Xw it would move with the
-        // trial deflection, and in a violent motion that deflects the wall past the centre the
-        // residual's kink there would pass for a root.
-        auto [Fn, slope] = normal(0.0, 1.0, Xw_ddot);
-        double Fn_wall = near_share * Fn, wall_slope = near_share * slope;
-        const bool capped = Fn > 0 ? Fn_wall > max_suction_ : Fn - Fn_wall < -max_suction_;
-        if (capped && Fn > 0) {
-            // The cap alone holds the near wall, a massless spring then, whose acceleration
-            // is no longer the film's: the far half's inertia is the tube's against the hole.
-            Fn = normal(max_suction_, 1.0 - near_share, 0.0).first;
-            Fn_wall = max_suction_;  // flat in Xw'': wall_slope stays the uncapped law's
-        } else if (capped) {
-            std::tie(Fn, slope) = normal(-max_suction_, near_share, Xw_ddot);
-            Fn_wall = Fn + max_suction_;
-            wall_slope = slope;
-        }
-        const double Ft = lagged ? F.tangential(alt) : (F.Ft0 - F.Mt * (a0t + Ctn * Fn)) / (1.0 + F.Mt * Ctt);
-        return {Fn, Fn_wall, Ft, Xw_dot, Xw_ddot, wall_slope, capped};
-    };
-    // A trial deflection, its rates by backward differences from the accepted memory (the
-    // paper's section 4.1; an IMEX stage's memory is its stage base and h its gamma h), or BDF2.
-    // The unknown is the trial's departure q from the memory's linear predictor X0 + h X0': the
-    // rates come from q without cancellation (X'' = q / h^2 for backward differences), where
-    // differencing the deflection itself leaves X'' no finer than X's last bit over h^2 (2e7
-    // m/s^2 for 10 um at h = 1e-14 s; times the film's added mass, up to meganewtons: the noise
-    // that stopped the adaptive schemes at their tightest tolerance, docs/STABILITY.md).
-    const double predicted = mem.Xw_film + mem.Xw_film_dot * h;
-    auto fluid_trial = [&](double q) -> FilmTrial {
-        const double Xw = predicted + q;
-        if (bdf2) {
-            // BDF2 on the wall's deflection and on its rate, as a first-order system (X, X'):
-            // the slope at the end of the quadratic through the last two accepted values and
-            // this one, for each, written in increments from the last (c0 + c1 + c2 = 0).
-            const double w = ratio, c0 = (1 + 2 * w) / (1 + w), c2 = w * w / (1 + w);
-            const double dV = w / (1 + w) * mem.Xw_film_dot + (c0 * q + c2 * (mem.Xw_film_before - mem.Xw_film)) / h;
-            return forces(Xw, mem.Xw_film_dot + dV, (c0 * dV + c2 * (mem.Xw_film_dot_before - mem.Xw_film_dot)) / h);
-        }
-        if (!(h > 0)) return forces(Xw, mem.Xw_film_dot, 0.0);
-        return forces(Xw, mem.Xw_film_dot + q / h, q / (h * h));
-    };
-
-    // The wall's own force in eq. (9), K Xw (1 + 1.5 beta |Xw| Xw'/Xw), which the film's balances.
-    auto wall_force = [&](double Xw, double Xw_dot) { return K * Xw + 1.5 * beta * K * std::abs(Xw) * Xw_dot; };
-
     // Without a film nothing deflects the wall: the balance K Xw (1 + 1.5 beta Xw') = 0 has the
     // root Xw = 0, which the iteration would find to 1e-9 N / K.
     out.solve = WallSolve{0.0, 0, true};
     out.forces = FilmTrial{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, false};
-    if (solve_wall_ && mem.wall_given) {
-        // The wall as the IMEX scheme integrated it, with the acceleration that balances it
-        // there, so that the wall's balance holds: the near half's load is piecewise affine and
-        // increasing in it (Newton ends on the piece that holds the root, at most one kink per
-        // half away). Where the suction cap holds the load below what the wall asks, no
-        // acceleration balances it: the given one, or the least change from it that reaches
-        // the cap (the far half's inertia on the tube then follows that acceleration).
-        const double X = mem.Xw_film, V = mem.Xw_film_dot, balanced = -wall_force(X, V);
-        auto held = [&](const FilmTrial& t) { return t.capped && t.Fn_wall == max_suction_ && balanced >= max_suction_; };
-        out.solve.Xw = X;
-        double ddot = mem.given_ddot;
-        out.forces = forces(X, V, ddot);
-        for (int i = 0; i < 4 && out.forces.wall_mass > 0 && !held(out.forces); ++i) {
-            const double gap = balanced - out.forces.Fn_wall;
-            if (std::abs(gap) <= numerics::kWallResidualTol_N) break;
-            const double to_cap = (max_suction_ - out.forces.Fn_wall) / out.forces.wall_mass;
-            const bool reaches_cap = !out.forces.capped && balanced >= max_suction_ && gap / out.forces.wall_mass >= to_cap;
-            ddot += reaches_cap ? to_cap : gap / out.forces.wall_mass;
-            out.forces = forces(X, V, ddot);
-            if (reaches_cap) break;
-        }
+    if (!solve_wall_) return out;
+    if (mem.wall_given) {
+        given_wall_balance(out, c, mem);
         return out;
     }
-    if (solve_wall_) {
-        FilmTrial last{};
-        double last_q = std::numeric_limits<double>::quiet_NaN();
-        auto residual = [&](double q) {
-            last = fluid_trial(q);
-            last_q = q;
-            return wall_force(predicted + q, last.Xw_dot) + last.Fn_wall;
-        };
-        const double lo = e - Cr * (1.0 - numerics::kClosure), hi = e + Cr * (1.0 - numerics::kClosure);
-        // From the predictor, or with the effective centre at the hole centre.
-        const double guess = predicted > lo && predicted < hi ? 0.0 : e - predicted;
-        out.solve = solve_wall_deflection(residual, guess, lo - predicted, hi - predicted, newton_);
-        out.forces = last_q == out.solve.Xw ? last : fluid_trial(out.solve.Xw);
-        out.solve.Xw += predicted;
-    }
-    if (solve_wall_ && h > 0) out.local_error = wall_local_error(out.solve.Xw, mem, h, bdf2);
+    newton_wall_balance(out, c, WallStep{mem, h, ratio, mem.Xw_film + mem.Xw_film_dot * h, bdf2});
+    if (h > 0) out.local_error = wall_local_error(out.solve.Xw, mem, h, bdf2);
     return out;
 }
 

@@ -46,80 +46,41 @@ public:
     StepTrial<System> attempt(const System& sys, double t, const State& x, const Evaluation& ev, const Memory& mem,
                               double h) const {
         StepTrial<System> out;
-        std::array<State, kStages> k;
-        // Each stage's wall rates (X', X'') per support, in the sense of the memory's normal.
-        std::array<std::array<Wall, kMaxWalls>, kStages> w{};
-        const int walls = static_cast<int>(sys.supports(ev).size());
-        // A stage's carry turns its rates back to the memory's normal; the step's start is where
-        // the memory was taken (its carry is from the memory before).
-        auto record = [&](int i, const Evaluation& e) {
-            k[i] = e.dxdt;
-            const auto s = sys.supports(e);
-            for (int j = 0; j < walls; ++j) {
-                const double c = i > 0 ? s[j].carry : 1.0;
-                w[i][j] = {c * s[j].Xw_film_dot, c * s[j].Xw_film_ddot};
-            }
-        };
-        record(0, ev);
-        // A wall whose suction cap turned on or off since the step's start: the walls' law is
-        // this stepper's to integrate, in contact too (the balance carried through it), where
-        // System::mode does not follow it.
-        auto cap_switched = [&](const Evaluation& e) {
-            const auto s = sys.supports(e), s0 = sys.supports(ev);
-            for (int j = 0; j < walls; ++j)
-                if (s[j].film_capped != s0[j].film_capped) return true;
-            return false;
-        };
-        // The memory with the walls advanced by h sum_j a_ij w_j: the stage's base, or with
-        // `given` the step's end.
-        auto shifted = [&](const double* a, int stages, bool given) {
-            Memory m = mem;
-            auto ms = sys.supports(m);
-            for (int j = 0; j < walls; ++j) {
-                Wall d{0, 0};
-                for (int l = 0; l < stages; ++l) {
-                    d.X += a[l] * w[l][j].X;
-                    d.V += a[l] * w[l][j].V;
-                }
-                ms[j].stage_dX = h * d.X;
-                ms[j].stage_dV = h * d.V;
-                ms[j].wall_given = given;
-                ms[j].given_ddot = given ? w[kStages - 1][j].V : 0.0;
-            }
-            return m;
-        };
+        Stages st;
+        st.walls = static_cast<int>(sys.supports(ev).size());
+        record(sys, st, 0, ev);
         for (int i = 1; i < kStages; ++i) {
             State xi = x;
-            for (int l = 0; l < i; ++l) xi += (h * kAe[i][l]) * k[l];
-            const Evaluation e = sys.evaluate(t + kC[i] * h, xi, shifted(kAi[i], i, false), kGamma * h);
+            for (int l = 0; l < i; ++l) xi += (h * kAe[i][l]) * st.k[l];
+            const Evaluation e = sys.evaluate(t + kC[i] * h, xi, shifted(sys, mem, st, kAi[i], i, false, h), kGamma * h);
             ++out.evaluations;
             if (e.status() != StepStatus::ok) {
                 out.status = e.status();
                 return out;
             }
-            record(i, e);
-            out.stage_switch = out.stage_switch || cap_switched(e);
+            record(sys, st, i, e);
+            out.stage_switch = out.stage_switch || cap_switched(sys, e, ev, st.walls);
         }
         out.x = x;
         State err = State::Zero(x.size());
         for (int l = 0; l < kStages; ++l) {
-            out.x += (h * kB[l]) * k[l];
-            err += (h * (kB[l] - kD[l])) * k[l];
+            out.x += (h * kB[l]) * st.k[l];
+            err += (h * (kB[l] - kD[l])) * st.k[l];
         }
         if (!out.x.allFinite()) {
             out.status = StepStatus::non_finite_state;
             return out;
         }
         // Stiffly accurate: the walls' end values are the last stage's, X_n + h sum b_j X'_j.
-        out.ev = sys.evaluate(t + h, out.x, shifted(kB, kStages, true), 0.0);
+        out.ev = sys.evaluate(t + h, out.x, shifted(sys, mem, st, kB, kStages, true, h), 0.0);
         ++out.evaluations;
         out.status = out.ev.status();
-        out.stage_switch = out.stage_switch || cap_switched(out.ev);
+        out.stage_switch = out.stage_switch || cap_switched(sys, out.ev, ev, st.walls);
         out.err = err;
         auto es = sys.supports(out.ev);
-        for (int j = 0; j < walls; ++j) {
+        for (int j = 0; j < st.walls; ++j) {
             double e = 0;
-            for (int l = 0; l < kStages; ++l) e += (kB[l] - kD[l]) * w[l][j].X;
+            for (int l = 0; l < kStages; ++l) e += (kB[l] - kD[l]) * st.w[l][j].X;
             es[j].Xw_film_error = std::abs(h * e);
         }
         return out;
@@ -129,6 +90,55 @@ private:
     struct Wall { double X, V; };
     static constexpr int kStages = 6;
     static constexpr int kMaxWalls = kMaxSupports;
+    // Each stage's state derivative and wall rates (X', X'') per support, in the sense of the
+    // memory's normal.
+    struct Stages {
+        std::array<State, kStages> k;
+        std::array<std::array<Wall, kMaxWalls>, kStages> w{};
+        int walls = 0;
+    };
+
+    // A stage's carry turns its rates back to the memory's normal; the step's start is where the
+    // memory was taken (its carry is from the memory before).
+    static void record(const System& sys, Stages& st, int i, const Evaluation& e) {
+        st.k[i] = e.dxdt;
+        const auto s = sys.supports(e);
+        for (int j = 0; j < st.walls; ++j) {
+            const double c = i > 0 ? s[j].carry : 1.0;
+            st.w[i][j] = {c * s[j].Xw_film_dot, c * s[j].Xw_film_ddot};
+        }
+    }
+
+    // A wall whose suction cap turned on or off since the step's start (ev): the walls' law is
+    // this stepper's to integrate, in contact too (the balance carried through it), where
+    // System::mode does not follow it.
+    static bool cap_switched(const System& sys, const Evaluation& e, const Evaluation& ev, int walls) {
+        const auto s = sys.supports(e), s0 = sys.supports(ev);
+        for (int j = 0; j < walls; ++j)
+            if (s[j].film_capped != s0[j].film_capped) return true;
+        return false;
+    }
+
+    // The memory with the walls advanced by h sum_j a_ij w_j over the first `stages` stages: the
+    // stage's base, or with `given` the step's end.
+    static Memory shifted(const System& sys, const Memory& mem, const Stages& st, const double* a, int stages, bool given,
+                          double h) {
+        Memory m = mem;
+        auto ms = sys.supports(m);
+        for (int j = 0; j < st.walls; ++j) {
+            Wall d{0, 0};
+            for (int l = 0; l < stages; ++l) {
+                d.X += a[l] * st.w[l][j].X;
+                d.V += a[l] * st.w[l][j].V;
+            }
+            ms[j].stage_dX = h * d.X;
+            ms[j].stage_dV = h * d.V;
+            ms[j].wall_given = given;
+            ms[j].given_ddot = given ? st.w[kStages - 1][j].V : 0.0;
+        }
+        return m;
+    }
+
     static constexpr double kGamma = 0.25;
     static constexpr double kC[kStages] = {0.0, 1.0 / 2, 83.0 / 250, 31.0 / 50, 17.0 / 20, 1.0};
     // The explicit half (ERK).

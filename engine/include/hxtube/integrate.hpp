@@ -221,16 +221,7 @@ public:
             return s;
         };
         auto good = [&](const Trial& s) { return s.ok() && last_error_ <= 1.0; };
-        auto accept = [&](const Trial& s, double h) {
-            tr.t = tr.t + h;
-            tr.x = s.x;
-            tr.ev = s.ev;
-            tr.mem = sys.commit(tr.ev);
-            scale_ = scale_.cwiseMax(tr.x.cwiseAbs());
-            ++res.steps;
-            ++n_.accepted;
-            observe(Sample<State, typename System::Evaluation>{tr.t, h, tr.x, tr.ev});
-        };
+        auto accept = [&](const Trial& s, double h) { accept_step(sys, tr, s, h, res, observe); };
         int rejections = 0;
         // Why the step is as short as it is: failed trials shrank it (their reason ends the run
         // if it becomes too short), or the error control did.
@@ -253,39 +244,16 @@ public:
             }
             const Trial s = try_step(h);
             const double err = last_error_;
-            const bool failed = !s.ok() || !std::isfinite(err);
-            if (failed || err > 1.0) {
-                ++n_.rejected;
-                if (++rejections > o_.max_rejections) {
-                    res.status = failed ? failure_of(s) : StepStatus::step_limit;
-                    break;
-                }
-                h_ = failed ? numerics::kFailedStepShrink * h : std::min(0.9 * h, controller_.next(h, err));
-                shrunk_by = failed ? failure_of(s) : StepStatus::step_limit;
-                controller_.rejected();
+            if (!s.ok() || !std::isfinite(err) || err > 1.0) {
+                res.status = reject(s, h, err, ++rejections, shrunk_by);
+                if (res.status != StepStatus::ok) break;
                 continue;
             }
             rejections = 0;
             shrunk_by = StepStatus::step_limit;
             if (!keeps_mode(sys, tr, s) && h > o_.event_time_tol_s) {
-                const auto at = locate_switch(sys, tr, h, o_.event_time_tol_s, try_step, good);
-                ++n_.events;
-                if (at.lo > 0) accept(at.before, at.lo);
-                // The step onto the switch meets the tolerance like any other (a shorter one
-                // that stops short of the switch is fine: the next step finds it again).
-                double hc = at.hi - at.lo;
-                Trial cross = try_step(hc);
-                for (int k = 0; !good(cross) && k < o_.max_rejections; ++k) {
-                    ++n_.rejected;
-                    hc *= numerics::kFailedStepShrink;
-                    cross = try_step(hc);
-                }
-                if (!good(cross)) {
-                    res.status = cross.ok() && std::isfinite(last_error_) ? StepStatus::step_limit : failure_of(cross);
-                    break;
-                }
-                accept(cross, hc);
-                controller_.rejected_last = false;
+                res.status = step_onto_switch(sys, tr, h, try_step, good, accept);
+                if (res.status != StepStatus::ok) break;
                 continue;  // the step before the event, retried by the controller from here
             }
             const double next = controller_.next(h, err);
@@ -299,14 +267,60 @@ public:
     }
 
 private:
+    // Trial s of length h as the trajectory's next step, committed and observed.
+    template <class Observer>
+    void accept_step(const System& sys, Trajectory<System>& tr, const Trial& s, double h, IntegrateResult& res,
+                     Observer& observe) {
+        tr.t = tr.t + h;
+        tr.x = s.x;
+        tr.ev = s.ev;
+        tr.mem = sys.commit(tr.ev);
+        scale_ = scale_.cwiseMax(tr.x.cwiseAbs());
+        ++res.steps;
+        ++n_.accepted;
+        observe(Sample<State, typename System::Evaluation>{tr.t, h, tr.x, tr.ev});
+    }
+    // A trial of length h that failed or missed the tolerance, the `rejections`-th in a row: the
+    // next one shorter, and shrunk_by why. Returns why the run ends once there are too many, or ok.
+    StepStatus reject(const Trial& s, double h, double err, int rejections, StepStatus& shrunk_by) {
+        const bool failed = !s.ok() || !std::isfinite(err);
+        ++n_.rejected;
+        if (rejections > o_.max_rejections) return failed ? failure_of(s) : StepStatus::step_limit;
+        h_ = failed ? numerics::kFailedStepShrink * h : std::min(0.9 * h, controller_.next(h, err));
+        shrunk_by = failed ? failure_of(s) : StepStatus::step_limit;
+        controller_.rejected();
+        return StepStatus::ok;
+    }
+    // A step of length h from tr whose end is in another mode: the step before the switch
+    // (locate_switch) accepted, then the step onto it, which meets the tolerance like any other
+    // (a shorter one that stops short of the switch is fine: the next step finds it again).
+    // Returns why the step onto it could not be taken, or ok.
+    template <class TryStep, class Good, class Accept>
+    StepStatus step_onto_switch(const System& sys, const Trajectory<System>& tr, double h, TryStep& try_step, Good& good,
+                                Accept& accept) {
+        const auto at = locate_switch(sys, tr, h, o_.event_time_tol_s, try_step, good);
+        ++n_.events;
+        if (at.lo > 0) accept(at.before, at.lo);
+        double hc = at.hi - at.lo;
+        Trial cross = try_step(hc);
+        for (int k = 0; !good(cross) && k < o_.max_rejections; ++k) {
+            ++n_.rejected;
+            hc *= numerics::kFailedStepShrink;
+            cross = try_step(hc);
+        }
+        if (!good(cross)) return cross.ok() && std::isfinite(last_error_) ? StepStatus::step_limit : failure_of(cross);
+        accept(cross, hc);
+        controller_.rejected_last = false;
+        return StepStatus::ok;
+    }
     // A step that time can barely resolve would be accepted with rates divided by ~0: a force
     // law the controller cannot get past is a failure, not a stall.
     double shortest_step(double t) const {
         return std::max(numerics::kShortestStepOfEventTol * o_.event_time_tol_s,
                         numerics::kShortestStepUlps * std::numeric_limits<double>::epsilon() * std::abs(t));
     }
-    // Why a failed trial failed (a finite state whose error norm is not finite counts as the
-    // wall balance's failure, as before the norm was separate).
+    // Why a failed trial failed. One whose evaluations succeeded fails only by a non-finite error
+    // norm, whose source is the wall deflection's error: it counts as the wall balance's failure.
     static StepStatus failure_of(const Trial& s) {
         return s.status == StepStatus::ok ? StepStatus::wall_newton_failed : s.status;
     }

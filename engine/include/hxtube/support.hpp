@@ -3,6 +3,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
+#include <utility>
 
 #include "hxtube/parameters.hpp"
 #include "hxtube/squeeze_film.hpp"
@@ -177,8 +179,33 @@ private:
         double local_error = 0;
         bool bdf2 = false;
     };
+    // What a trial's film forces depend on besides the wall: the tube's motion at the support,
+    // its free acceleration and mobility there (or the lagged acceleration), the near half's share.
+    struct FilmContext {
+        double e, vn, vt, a0n, a0t, Cnn, Cnt, Ctn, Ctt, aln, alt, near_share;
+        bool lagged;
+    };
+    // The step a trial deflection's rates are taken over: the memory, h, its ratio to the step
+    // before, the memory's linear predictor X0 + h X0', and whether the rates are BDF2's.
+    struct WallStep {
+        const SupportMemory& mem;
+        double h, ratio, predicted;
+        bool bdf2;
+    };
     Kinematics kinematics(const Eigen::Vector2d& x, const Eigen::Vector2d& v, const TubeResponse& r) const;
     FilmBalance film_balance(const Kinematics& k, const TubeResponse& r, const SupportMemory& mem, double h) const;
+    FilmContext film_context(const Kinematics& k, const TubeResponse& r, const SupportMemory& mem) const;
+    std::pair<double, double> film_normal(const FilmContext& m, const FilmForce& F, double c, double k, double wall_ddot) const;
+    // The film forces for a wall deflection, rate and acceleration, under the suction cap.
+    FilmTrial film_trial(const FilmContext& c, double Xw, double Xw_dot, double Xw_ddot) const;
+    FilmTrial predicted_trial(const FilmContext& c, const WallStep& w, double q) const;
+    void given_wall_balance(FilmBalance& out, const FilmContext& c, const SupportMemory& mem) const;
+    void newton_wall_balance(FilmBalance& out, const FilmContext& c, const WallStep& w) const;
+    // The wall's own force in eq. (9), K Xw (1 + 1.5 beta |Xw| Xw'/Xw), which the film's balances.
+    double wall_force(double Xw, double Xw_dot) const {
+        const double K = s_.K_N_per_m, beta = s_.beta_s_per_m;
+        return K * Xw + 1.5 * beta * K * std::abs(Xw) * Xw_dot;
+    }
     static double wall_local_error(double Xw, const SupportMemory& mem, double h, bool bdf2);
     // The zone (fluid, transition, full contact) and its normal, tangential and friction forces.
     // `unloaded`: the asperities would not press, so there is no contact whatever the film
