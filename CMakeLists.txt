@@ -142,9 +142,11 @@ foreach(cost stress_test:140 reliability_test:110 scheme_comparison_test:70 freq
   set_tests_properties(${test_name} PROPERTIES COST ${seconds})
 endforeach()
 
-# Test-only plug-ins (an analysis, a metric column) registered from their test file: in their own
-# executable, so that the other tests and the shipped binary see only the built-in ones.
-add_executable(hxtube_plugin_tests tests/main.cpp tests/plugins/extension_seams_test.cpp)
+# Test-only plug-ins (an analysis, a metric column, a tube model, a load) registered from their
+# test files: in their own executable, so that the other tests and the shipped binary see only
+# the built-in ones.
+file(GLOB PLUGIN_TEST_SOURCES CONFIGURE_DEPENDS tests/plugins/*_test.cpp)
+add_executable(hxtube_plugin_tests tests/main.cpp ${PLUGIN_TEST_SOURCES})
 target_include_directories(hxtube_plugin_tests PRIVATE tests)
 target_link_libraries(hxtube_plugin_tests PRIVATE hxtube_io doctest::doctest)
 target_compile_definitions(hxtube_plugin_tests PRIVATE HXTUBE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

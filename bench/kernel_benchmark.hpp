@@ -2,6 +2,7 @@
 #pragma once
 
 #include "hxtube/single_run.hpp"
+#include "hxtube/tube_2dof_model.hpp"
 
 namespace hxtube {
 

@@ -9,6 +9,7 @@
 #include "hxtube/frequency_response.hpp"
 #include "hxtube/scheme.hpp"
 #include "hxtube/single_run.hpp"
+#include "hxtube/tube_2dof_model.hpp"
 
 namespace hxtube {
 

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "hxtube/fe_tube_model.hpp"
 #include "kernel_benchmark.hpp"
 #include "skip_benchmark.hpp"
 #include "work_precision.hpp"
@@ -59,7 +60,9 @@ void register_bench_fe(CLI::App* bench) {
     fes->add_flag("--json", fe->json, "print one JSON object");
     add_command(fes, [fe] {
         RunSpec spec = fixed_rk4(parse_run_config(read_json_file(fe->config)).spec);
-        if (!spec.fe) throw ConfigError("/tube/model", "config error at /tube/model: bench fe needs \"fe\"");
+        if (!spec.tube.as<FeTubeModel>())
+            throw ConfigError("/tube/model", "config error at /tube/model: bench fe needs \"fe\"");
+        const FeTubeSpec& fe_tube = spec.tube.as<FeTubeModel>()->spec;
         spec.keep_history = false;
         // Long enough that building the modes (an 80-DOF eigensolve) does not count.
         spec.integration.duration_s = std::max(spec.integration.duration_s, 0.04);
@@ -78,18 +81,18 @@ void register_bench_fe(CLI::App* bench) {
         two.keep_history = false;
         const double ref = ns_per_step(two);
         nlohmann::json rows = nlohmann::json::array();
-        const int kept = static_cast<int>(assemble(spec.fe->beam).kept.size());
+        const int kept = static_cast<int>(assemble(fe_tube.beam).kept.size());
         for (int m : {2, 4, 8, 14, 28, 56, 80}) {
             if (m > std::min(kept, kMaxModes)) continue;
-            spec.fe->modes = m;
+            spec.tube.edit<FeTubeModel>().spec.modes = m;
             rows.push_back({{"modes", m}, {"ns_per_step", ns_per_step(spec)}});
         }
         if (fe->json) {
-            std::cout << nlohmann::json{{"two_dof_ns_per_step", ref}, {"fe", rows}, {"supports", spec.fe->supports.size()}}.dump() << '\n';
+            std::cout << nlohmann::json{{"two_dof_ns_per_step", ref}, {"fe", rows}, {"supports", fe_tube.supports.size()}}.dump() << '\n';
             return 0;
         }
         fmt::print("2-DOF tube (Case 1 start, same step): {:8.1f} ns/step\n", ref);
-        fmt::print("fe tube, {} loose support(s):\n  modes  ns/step  vs 2-DOF\n", spec.fe->supports.size());
+        fmt::print("fe tube, {} loose support(s):\n  modes  ns/step  vs 2-DOF\n", fe_tube.supports.size());
         for (const auto& r : rows)
             fmt::print("  {:5}  {:7.1f}  {:6.2f}x\n", r["modes"].get<int>(), r["ns_per_step"].get<double>(),
                        r["ns_per_step"].get<double>() / ref);

@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "config_reader.hpp"
+#include "hxtube/fe_tube_model.hpp"
 #include "run_config.hpp"
 
 namespace hxtube {
@@ -25,12 +26,15 @@ void register_modes(CLI::App& app) {
         ->check(CLI::IsMember({"auto", "dense", "sparse"}));
     add_command(sub, [a] {
         const RunConfig cfg = parse_run_config(read_json_file(a->config));
-        if (!cfg.spec.fe) throw ConfigError("/tube/model", "config error at /tube/model: modes needs \"fe\", got \"2dof\"");
-        const AssembledBeam asm_ = assemble(cfg.spec.fe->beam);
+        const FeTubeModel* fe = cfg.spec.tube.as<FeTubeModel>();
+        if (!fe)
+            throw ConfigError("/tube/model", fmt::format("config error at /tube/model: modes needs \"fe\", got \"{}\"",
+                                                         cfg.spec.tube->name()));
+        const AssembledBeam asm_ = assemble(fe->spec.beam);
         const EigenMethod method = a->solver == "dense"    ? EigenMethod::dense
                                    : a->solver == "sparse" ? EigenMethod::sparse
                                                            : EigenMethod::automatic;
-        const Modes m = natural_modes(cfg.spec.fe->beam, asm_, cfg.spec.fe->modes, method);
+        const Modes m = natural_modes(fe->spec.beam, asm_, fe->spec.modes, method);
         nlohmann::json modes = nlohmann::json::array();
         for (int i = 0; i < m.omega_rad_per_s.size(); ++i)
             modes.push_back({{"mode", i + 1}, {"frequency_Hz", m.omega_rad_per_s[i] / (2 * std::numbers::pi)},

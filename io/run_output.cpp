@@ -83,11 +83,12 @@ void write_run_file(const std::string& path, const RunConfig& cfg, const RunResu
     if (r.support_metrics.empty()) {
         write_support(file.id(), r.history ? &*r.history : nullptr, r.metrics);
     } else {
-        // The finite-element tube: one group per support, and its modes.
+        // A tube with supports at its nodes: one group per support.
+        const std::vector<SupportSite> sites = cfg.spec.tube->supports(cfg.spec);
         h5::Handle all = h5::create_group(file.id(), "supports");
         for (std::size_t i = 0; i < r.support_metrics.size(); ++i) {
             h5::Handle g = h5::create_group(all.get(), std::to_string(i));
-            h5::write_attribute(g.get(), "node", static_cast<std::int64_t>(cfg.spec.fe->supports[i].node));
+            h5::write_attribute(g.get(), "node", static_cast<std::int64_t>(sites[i].node));
             write_support(g.get(), i < r.support_histories.size() ? &r.support_histories[i] : nullptr, r.support_metrics[i]);
         }
     }

@@ -1,35 +1,25 @@
 #include "analysis.hpp"
 
-#include <algorithm>
-#include <stdexcept>
+#include <fmt/format.h>
+
+#include "registry.hpp"
 
 namespace hxtube {
 
-namespace {
-// Function-local, so that registrations from any translation unit's static initialisation find
-// it constructed.
-std::vector<AnalysisInfo>& registry() {
-    static std::vector<AnalysisInfo> r;
-    return r;
-}
-}  // namespace
-
 bool register_analysis(const std::string& name, int order, AnalysisFactory make) {
-    auto& r = registry();
-    if (std::any_of(r.begin(), r.end(), [&](const AnalysisInfo& a) { return a.name == name; }))
-        throw std::logic_error("analysis \"" + name + "\" registered twice");
-    // In order, after any of the same order (insertion, not a sort: no temporary buffers during
-    // static initialisation).
-    const auto at = std::find_if(r.begin(), r.end(), [&](const AnalysisInfo& a) { return a.order > order; });
-    r.insert(at, {name, std::move(make), order});
-    return true;
+    return Registry<AnalysisInfo>::instance().add({name, std::move(make), order}, "analysis");
 }
 
-std::vector<AnalysisInfo> registered_analyses() { return registry(); }
+void require(const SweepPoint& p, const std::string& path, const Requirements& r) {
+    if (const std::string why = unmet(p.spec, r); !why.empty())
+        throw ConfigError(path, fmt::format("config error at {}: point {} has {}", path, p.id, why));
+}
+
+std::vector<AnalysisInfo> registered_analyses() { return Registry<AnalysisInfo>::instance().entries(); }
 
 std::vector<std::unique_ptr<Analysis>> default_analyses() {
     std::vector<std::unique_ptr<Analysis>> out;
-    for (const AnalysisInfo& a : registry()) {
+    for (const AnalysisInfo& a : Registry<AnalysisInfo>::instance().entries()) {
         const nlohmann::json empty = nlohmann::json::object();
         nlohmann::json resolved;
         ConfigNode n(&empty, resolved, "/analyses/" + a.name);

@@ -15,6 +15,7 @@
 
 #include "column.hpp"
 #include "config_reader.hpp"
+#include "hxtube/requirements.hpp"
 #include "hxtube/single_run.hpp"
 
 namespace hxtube {
@@ -57,8 +58,11 @@ inline std::vector<Column> support_key_columns() {
 }
 // Whether a sweep has a finite-element tube (`tube_heads`: each tube's first point), and with
 // it the per-support tables.
-inline bool any_fe_tube(const std::vector<SweepPoint>& tube_heads) {
-    return std::any_of(tube_heads.begin(), tube_heads.end(), [](const SweepPoint& p) { return p.spec.fe.has_value(); });
+// Throws ConfigError at `path` unless point p meets r (hxtube/requirements.hpp).
+void require(const SweepPoint& p, const std::string& path, const Requirements& r);
+
+inline bool any_supports_at_nodes(const std::vector<SweepPoint>& tube_heads) {
+    return std::any_of(tube_heads.begin(), tube_heads.end(), [](const SweepPoint& p) { return p.spec.tube->supports_at_nodes(); });
 }
 
 // A table of point_id, `leading` and the declared columns.

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "analysis.hpp"
+#include "hxtube/harmonic_load.hpp"
 #include "hxtube/frequency_response.hpp"
 
 namespace hxtube {
@@ -134,15 +135,8 @@ public:
 
     void validate(const SweepPoint& p) const override {
         // A stepped sine on the 2-DOF tube's one mode.
-        if (p.spec.fe || p.spec.tube6)
-            throw ConfigError("/analyses/frequency_response",
-                              fmt::format("config error at /analyses/frequency_response: point {} has tube.model \"{}\"; "
-                                          "this analysis runs the 2-DOF tube", p.id, p.spec.fe ? "fe" : "6dof"));
-        if (!p.spec.random_forces.empty())
-            throw ConfigError("/analyses/frequency_response",
-                              fmt::format("config error at /analyses/frequency_response: point {} has a random force; "
-                                          "a stepped sine needs a periodic steady state (random_response is for it)", p.id));
-        if (static_cast<int>(p.spec.excitation.harmonics.size()) <= o_.excitation_index)
+        require(p, "/analyses/frequency_response", {.two_dof = true, .periodic = true});
+        if (!harmonic_at(p.spec.loads, o_.excitation_index))
             throw ConfigError("/analyses/frequency_response/excitation_index",
                               "config error at /analyses/frequency_response/excitation_index: a point has no such harmonic");
         if (o_.method == FrequencyMethod::shooting) validate_shooting(p);
@@ -168,12 +162,13 @@ private:
         if (traits(p.spec.integration.scheme).adaptive)
             fail("needs a fixed-step scheme (integration.scheme rk4_*): Newton differences whole periods, and an "
                  "adaptive step sequence is not smooth in the start");
-        const auto& h = p.spec.excitation.harmonics;
-        for (std::size_t i = 0; i < h.size(); ++i) {
+        const Loads& loads = p.spec.loads;
+        for (std::size_t i = 0; i < loads.size(); ++i) {
             if (static_cast<int>(i) == o_.excitation_index) {
-                if (h[i].start_s != 0 || std::isfinite(h[i].duration_s))
+                const Harmonic& h = harmonic(loads, o_.excitation_index);
+                if (h.start_s != 0 || std::isfinite(h.duration_s))
                     fail("needs the stepped harmonic on from t = 0 for ever (no start_s or duration_s)");
-            } else if (h[i].amplitude_N != 0) {
+            } else if (loads[i]->acts_in(0) || loads[i]->acts_in(1)) {
                 fail(fmt::format("needs the stepped harmonic to be the only force (excitation {} is another)", i));
             }
         }

@@ -56,10 +56,7 @@ public:
     }
 
     void validate(const SweepPoint& p) const override {
-        if (p.spec.fe || p.spec.tube6)
-            throw ConfigError("/analyses/model_ratio",
-                              fmt::format("config error at /analyses/model_ratio: point {} has tube.model \"{}\"; this "
-                                          "analysis runs the 2-DOF tube", p.id, p.spec.fe ? "fe" : "6dof"));
+        require(p, "/analyses/model_ratio", {.two_dof = true});
         if (!is_diametral(p.spec))
             throw ConfigError("/analyses/model_ratio",
                               fmt::format("config error at /analyses/model_ratio: point {} is not a diametral motion "

@@ -7,6 +7,7 @@
 #include <span>
 
 #include "analysis.hpp"
+#include "hxtube/random_load.hpp"
 #include "hxtube/archard_wear.hpp"
 #include "hxtube/numerics.hpp"
 #include "hxtube/random_response.hpp"
@@ -178,19 +179,12 @@ public:
                            support_columns(), support_key_columns())};
     }
     std::vector<TableSpec> active_table_specs(const std::vector<SweepPoint>& tube_heads) const override {
-        return any_fe_tube(tube_heads) ? table_specs() : std::vector<TableSpec>{};
+        return any_supports_at_nodes(tube_heads) ? table_specs() : std::vector<TableSpec>{};
     }
 
     void validate(const SweepPoint& p) const override {
-        if (p.spec.fe && p.spec.fe->supports.empty())
-            throw ConfigError("/analyses/random_response",
-                              fmt::format("config error at /analyses/random_response: point {} has no loose support "
-                                          "to gather statistics at", p.id));
-        if (all_random_forces(p.spec).empty())
-            throw ConfigError("/analyses/random_response",
-                              fmt::format("config error at /analyses/random_response: point {} has no excitation of "
-                                          "type \"random\"", p.id));
-        if (!random_forces_realisable(p.spec, o_.run.max_duration_s))
+        require(p, "/analyses/random_response", {.random_load = true, .a_support = true});
+        if (!random_loads_realisable(p.spec.loads, o_.run.max_duration_s))
             throw ConfigError("/analyses/random_response/max_duration_s",
                               fmt::format("config error at /analyses/random_response/max_duration_s: a random "
                                           "force over {:g} s needs more than {} samples",
@@ -203,15 +197,13 @@ public:
     void run(const SweepPoint& p, PointOutput& out) const override {
         // Its random forces are seeded for the point (SweepPoints).
         const RR r = random_response(p.spec, o_.run);
-        auto params = [&](std::size_t k) -> const SupportParams& {
-            return p.spec.fe ? p.spec.fe->supports[k].params : p.spec.support;
-        };
-        fill_row(out.row, support_columns(), with_wear(r.stats, o_.wear, params(0)));
+        const std::vector<SupportSite> sites = p.spec.tube->supports(p.spec);
+        fill_row(out.row, support_columns(), with_wear(r.stats, o_.wear, sites.front().params));
         fill_row(out.row, run_columns(), r);
-        if (p.spec.fe)
+        if (p.spec.tube->supports_at_nodes())
             for (std::size_t k = 0; k < r.supports.size(); ++k) {
-                const SupportResult x = with_wear(r.supports[k], o_.wear, params(k));
-                append_rows(out, "random_supports", json::array({p.id, static_cast<std::int64_t>(k), p.spec.fe->supports[k].node}),
+                const SupportResult x = with_wear(r.supports[k], o_.wear, sites[k].params);
+                append_rows(out, "random_supports", json::array({p.id, static_cast<std::int64_t>(k), sites[k].node}),
                             support_columns(), std::span<const SupportResult>(&x, 1));
             }
         if (r.status != StepStatus::ok) out.failure = std::string("random response: ") + describe(r.status);

@@ -305,9 +305,7 @@ struct SweepPoints::Source {
         // Each point its own realisation of the random forces, from the config's seed and the
         // point's identity alone: the same whatever rank or thread runs it.
         const auto stream = static_cast<std::uint64_t>(p.id);
-        for (RandomForceSpec& r : p.spec.random_forces) r = r.reseeded(stream);
-        if (p.spec.fe)
-            for (RandomLoad& l : p.spec.fe->random_loads) l.force = l.force.reseeded(stream);
+        for (auto& l : p.spec.loads) l = l->reseeded(stream);
         return p;
     }
 };

@@ -72,7 +72,7 @@ public:
     }
     std::vector<TableSpec> active_table_specs(const std::vector<SweepPoint>& tube_heads) const override {
         std::vector<TableSpec> t = table_specs();
-        if (!any_fe_tube(tube_heads)) t.pop_back();
+        if (!any_supports_at_nodes(tube_heads)) t.pop_back();
         return t;
     }
     void validate(const SweepPoint& p) const override {
@@ -93,8 +93,9 @@ public:
         out.row["transient_steps"] = r.integration.steps;
         out.row["transient_step_rate"] = r.integration.max_step_rate;
         append_rows(out, "impacts", json::array({p.id}), impact_record_columns(), r.metrics.impacts);
+        const std::vector<SupportSite> sites = p.spec.tube->supports(p.spec);
         for (std::size_t i = 0; i < r.support_metrics.size(); ++i)
-            append_rows(out, "supports", json::array({p.id, static_cast<std::int64_t>(i), p.spec.fe->supports[i].node}),
+            append_rows(out, "supports", json::array({p.id, static_cast<std::int64_t>(i), sites[i].node}),
                         impact_metric_columns(), std::span<const ImpactMetrics>(&r.support_metrics[i], 1));
         if (!r.ok()) out.failure = std::string("transient: ") + describe(r.integration.status);
         else if (estimate_) error_estimate(p, r.metrics, out);

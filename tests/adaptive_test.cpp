@@ -29,7 +29,7 @@ TEST_CASE("dopri5_events: a free flight meets the roughness circle at the exact 
     // e = Cr - hs - hr; the event lands on it within event_time_tol_s although the largest step
     // is 50 us (15 um of travel).
     RunSpec s = test::case1();
-    s.tube.stiffness_N_per_m = 0;
+    test::tube_2dof(s).stiffness_N_per_m = 0;
     s.support.wet = false;
     s.initial << 0.0, 0.0, 0.3, 0.0;
     s.integration.duration_s = 1e-3;

@@ -131,7 +131,7 @@ TEST_CASE("ark4_imex_events: issue 12's film-inertia point, where every scheme c
     s.support.K_N_per_m = 2.75e8;
     s.fluid.viscosity_Pa_s = 2.3e-4;
     s.fluid.density_kg_per_m3 = 681;
-    s.excitation.harmonics = {Harmonic{0, 918.0, 120.0, 0.0}};
+    s.loads = test::harmonics({Harmonic{0, 918.0, 120.0, 0.0}});
     s.initial << 0.0, 0.0, 0.92, 0.0;
     s.integration.duration_s = 2e-3;
     auto peak = [&](Scheme scheme, double dt, double rtol) { return peak_Fn(s, scheme, dt, rtol); };

@@ -17,7 +17,7 @@ TEST_CASE("an empty config is the paper's Section 5 tube and support") {
     const RunConfig c = parse_run_config(json::object());
     CHECK(c.spec.support.clearance_m == 0.19e-3);
     CHECK(c.spec.support.K_N_per_m == 16e6);
-    CHECK(c.spec.tube.mass_kg == 0.24);
+    CHECK(test::tube_2dof(c.spec).mass_kg == 0.24);
     CHECK(c.resolved["support"]["friction"]["mu0"] == 0.4);
     CHECK(c.resolved["integration"]["scheme"] == "ark4_imex_events");
     CHECK(c.resolved["integration"]["dt_s"] == 8e-6);  // the adaptive scheme's largest step

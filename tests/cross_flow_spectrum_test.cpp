@@ -111,22 +111,22 @@ TEST_CASE("cross-flow config: the PSD from the flow, the tube's diameter and the
         {"excitation", {{{"type", "random"}, {"direction", "yz"}, {"loaded_length_m", 0.5}, {"correlation_length_m", 0.054},
                          {"cross_flow", {{"spectrum", "code_aster_long_cor_2"}, {"gap_velocity_m_per_s", 2.0},
                                          {"band_Hz", {5.0, 300.0}}}}}}}};
-    const RunSpec s = parse_run_config(j).spec;
-    REQUIRE(s.random_forces.size() == 2);
+    const std::vector<RandomForceSpec> forces = test::random_force_specs(parse_run_config(j).spec);
+    REQUIRE(forces.size() == 2);
     CrossFlow flow;
     flow.gap_velocity_m_per_s = 2.0;
     flow.tube_diameter_m = 15.9e-3 - 2 * 0.19e-3;  // the default hole less the clearance on each side
     const double J = correlated_length_squared(0.5, 0.054);
     for (const double f : {5.0, 300.0})  // table points: exact; between them, the table's accuracy
-        CHECK(s.random_forces[0].psd(f) == test::approx(J * flow.line_load_psd(f)).epsilon(1e-12));
-    CHECK(s.random_forces[0].psd(50.0) == test::approx(J * flow.line_load_psd(50.0)).epsilon(1e-4));
-    CHECK(s.random_forces[0].psd(4.9) == 0.0);
-    CHECK(s.random_forces[1].psd(120.0) == test::approx(s.random_forces[0].psd(120.0)));
+        CHECK(forces[0].psd(f) == test::approx(J * flow.line_load_psd(f)).epsilon(1e-12));
+    CHECK(forces[0].psd(50.0) == test::approx(J * flow.line_load_psd(50.0)).epsilon(1e-4));
+    CHECK(forces[0].psd(4.9) == 0.0);
+    CHECK(forces[1].psd(120.0) == test::approx(forces[0].psd(120.0)));
 
     // Model 1 from the Reynolds number of the flow: V D rho / mu, here 2 m/s, 15.52 mm, water: 3.1e4.
     j["excitation"][0]["cross_flow"]["spectrum"] = "code_aster_long_cor_1";
     flow.spectrum = CrossFlowSpectrum::reynolds_model(2.0 * flow.tube_diameter_m * 1000 / 1e-3);
-    CHECK(parse_run_config(j).spec.random_forces[0].psd(300.0) == test::approx(J * flow.line_load_psd(300.0)).epsilon(1e-12));
+    CHECK(test::random_force_specs(parse_run_config(j).spec)[0].psd(300.0) == test::approx(J * flow.line_load_psd(300.0)).epsilon(1e-12));
     CHECK(test::config_error_path([&] { auto k = j; k["excitation"][0]["cross_flow"]["phi0"] = 1e-3; return k; }())
           == "/excitation/0/cross_flow/phi0");  // model 1's coefficients are its own
 
@@ -136,12 +136,12 @@ TEST_CASE("cross-flow config: the PSD from the flow, the tube's diameter and the
                                           {"cross_flow", {{"gap_velocity_m_per_s", 3.0}, {"band_Hz", {5.0, 300.0}},
                                                           {"spectrum", "code_aster_long_cor_3"}, {"beta_high", 3.0}}}}}}};
     const RunSpec sf = parse_run_config(fe).spec;
-    REQUIRE(sf.fe->random_loads.size() == 1);
+    REQUIRE(test::random_force_specs(sf).size() == 1);
     CrossFlow line;
     line.spectrum = CrossFlowSpectrum::two_slopes_model();
     line.spectrum.beta_high = 3.0;
     line.gap_velocity_m_per_s = 3.0;  // the section's 15.88 mm
-    CHECK(sf.fe->random_loads[0].force.psd(100.0) == test::approx(line.line_load_psd(100.0)).epsilon(1e-12));
+    CHECK(test::random_force_specs(sf)[0].psd(100.0) == test::approx(line.line_load_psd(100.0)).epsilon(1e-12));
 
     auto with = [](nlohmann::json k, const std::string& pointer, const nlohmann::json& v) {
         const nlohmann::json::json_pointer p(pointer);

@@ -13,7 +13,8 @@
 #include <fstream>
 #include <numbers>
 
-#include "hxtube/fe_tube.hpp"
+#include "hxtube/fe_tube_model.hpp"
+#include "hxtube/harmonic_load.hpp"
 #include "hxtube/integrate.hpp"
 #include "hxtube/numerics.hpp"
 #include "results_file.hpp"
@@ -115,8 +116,7 @@ TEST_CASE("modal superposition with all modes equals direct integration of the f
     h.direction = 0;
     h.amplitude_N = 50;
     h.frequency_Hz = 300;
-    spec.forces = {{3, h}};
-    const FeTube modal(spec, InertiaScheme::exact_added_mass);
+    const FeTube modal(spec, {std::make_shared<HarmonicLoad>(h, 3)}, InertiaScheme::exact_added_mass);
     const double dt = 1e-6;
     const int steps = 2000;
     Trajectory<FeTube> tr = start_trajectory(modal, modal.rest_state(), 0.0);
@@ -152,8 +152,8 @@ TEST_CASE("modal superposition with all modes equals direct integration of the f
 
 TEST_CASE("Case 3 (configs/case3.json): three significant contacts at the support node") {
     const RunConfig c = parse_run_config(read_json_file(test::source_path("configs/case3.json")));
-    REQUIRE(c.spec.fe);
-    CHECK(assemble(c.spec.fe->beam).kept.size() == 80);
+    REQUIRE(c.spec.tube.as<FeTubeModel>());
+    CHECK(assemble(c.spec.tube.as<FeTubeModel>()->spec.beam).kept.size() == 80);
     RunSpec s = c.spec;
     s.keep_history = false;
     const RunResult r = run_single(s);
@@ -225,8 +225,8 @@ TEST_CASE("fe tube: friction on every DOF of the support node dissipates exactly
     Harmonic y, z;
     y.direction = 0; y.amplitude_N = 300.0; y.waveform = Harmonic::Waveform::cosine; y.frequency_Hz = 100; y.duration_s = 1e-3;
     z.direction = 1; z.amplitude_N = -600.0; z.frequency_Hz = 400; z.duration_s = 1e-3;
-    fe.forces = {{5, y}, {5, z}};
-    const FeTube sys(fe, InertiaScheme::exact_added_mass);
+    const FeTube sys(fe, {std::make_shared<HarmonicLoad>(y, 5), std::make_shared<HarmonicLoad>(z, 5)},
+                     InertiaScheme::exact_added_mass);
     const auto& w = sys.mode_data().omega_rad_per_s;
     const int nm = sys.modes();
     const double K = s.params.K_N_per_m, t_free = 1.1e-3, dt = 2.5e-7;
@@ -254,12 +254,12 @@ TEST_CASE("node histories: a support node's recorded y and z are the support's, 
     const RunConfig c = parse_run_config(read_json_file(test::source_path("configs/avb_span.json")));
     RunSpec s = c.spec;
     s.integration.duration_s = 0.02;
-    s.fe->history_nodes = {10, 30};
+    s.tube.edit<FeTubeModel>().spec.history_nodes = {10, 30};
     const RunResult r = run_single(s);
     REQUIRE(r.ok());
     REQUIRE(r.node_histories.size() == 2);
     for (std::size_t i = 0; i < 2; ++i) {
-        CHECK(r.node_histories[i].node() == s.fe->supports[i].node);
+        CHECK(r.node_histories[i].node() == s.tube->supports(s)[i].node);
         CHECK(r.node_histories[i].column(2) == r.support_histories[i].column(1));  // y
         CHECK(r.node_histories[i].column(3) == r.support_histories[i].column(2));  // z
     }

@@ -21,7 +21,7 @@ namespace {
 RunSpec diametral(double LD) {
     RunSpec s;
     s.initial << 0.0, 0.08e-3, 0.0, 0.0;
-    s.excitation.harmonics = {Harmonic{1, 3.0, 0.0, 0.5 * 3.141592653589793}};
+    s.loads = test::harmonics({Harmonic{1, 3.0, 0.0, 0.5 * 3.141592653589793}});
     s.support.length_over_diameter = LD;
     s.integration.duration_s = 0.01;
     s.keep_history = false;

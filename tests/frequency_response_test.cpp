@@ -16,10 +16,10 @@ TEST_CASE("stepped sine of a linear oscillator: the half-power damping ratio is 
     const double zeta = 0.02;
     RunSpec s;
     s.support.wet = false;
-    const double w = std::sqrt(s.tube.stiffness_N_per_m / s.tube.mass_kg);
-    s.tube.damping_N_s_per_m = 2 * zeta * s.tube.mass_kg * w;
+    const double w = std::sqrt(test::tube_2dof(s).stiffness_N_per_m / test::tube_2dof(s).mass_kg);
+    test::tube_2dof(s).damping_N_s_per_m = 2 * zeta * test::tube_2dof(s).mass_kg * w;
     // 0.1 N: a resonant amplitude of 36 um, far inside the clearance.
-    s.excitation.harmonics = {Harmonic{1, 0.1, 85.0}};
+    s.loads = test::harmonics({Harmonic{1, 0.1, 85.0}});
     s.keep_history = false;
     FrequencyResponseOptions o;
     o.f_start_Hz = 80;
@@ -44,7 +44,7 @@ TEST_CASE("stepped sine of a linear oscillator: the half-power damping ratio is 
         CHECK(fr.resonant_frequency_Hz == test::approx(f_peak).epsilon(5e-4));
         // Peak amplitude F / (2 zeta k sqrt(1 - zeta^2)).
         CHECK(fr.peak_amplitude_m ==
-              test::approx(0.1 / (2 * zeta * s.tube.stiffness_N_per_m * std::sqrt(1 - zeta * zeta))).epsilon(2e-3));
+              test::approx(0.1 / (2 * zeta * test::tube_2dof(s).stiffness_N_per_m * std::sqrt(1 - zeta * zeta))).epsilon(2e-3));
     }
 }
 
@@ -53,7 +53,7 @@ namespace {
 // Fig. 7's tube and support under a 0.3 N sine along z, from rest at the centre.
 RunSpec fig7_tube_at_0_3_N() {
     RunSpec s;
-    s.excitation.harmonics = {Harmonic{1, 0.3, 84.0}};
+    s.loads = test::harmonics({Harmonic{1, 0.3, 84.0}});
     s.keep_history = false;
     return s;
 }

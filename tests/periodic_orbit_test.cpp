@@ -29,16 +29,16 @@ constexpr double kZeta = 0.02;
 RunSpec linear_tube() {
     RunSpec s;
     s.support.wet = false;
-    const double w = std::sqrt(s.tube.stiffness_N_per_m / s.tube.mass_kg);
-    s.tube.damping_N_s_per_m = 2 * kZeta * s.tube.mass_kg * w;
-    s.excitation.harmonics = {Harmonic{1, 0.1, 85.0}};
+    const double w = std::sqrt(test::tube_2dof(s).stiffness_N_per_m / test::tube_2dof(s).mass_kg);
+    test::tube_2dof(s).damping_N_s_per_m = 2 * kZeta * test::tube_2dof(s).mass_kg * w;
+    s.loads = test::harmonics({Harmonic{1, 0.1, 85.0}});
     s.integration.scheme = Scheme::rk4_added_mass;
     s.integration.dt_s = 1e-5;
     s.keep_history = false;
     return s;
 }
 
-double natural_frequency_rad(const RunSpec& s) { return std::sqrt(s.tube.stiffness_N_per_m / s.tube.mass_kg); }
+double natural_frequency_rad(const RunSpec& s) { return std::sqrt(test::tube_2dof(s).stiffness_N_per_m / test::tube_2dof(s).mass_kg); }
 
 // Shooting over a band (70-100 Hz unless told) with `num` grid frequencies.
 FrequencyResponseOptions shooting_band(int num, double f_start_Hz = 70, double f_stop_Hz = 100) {
@@ -70,7 +70,7 @@ TEST_CASE("shooting, linear oscillator: the orbit is periodic to the tolerance, 
         const Eigen::Vector4d g = ((again.x_end - orbit.start.x).array() / map.scale().array()).matrix();
         CHECK(g.cwiseAbs().maxCoeff() <= o.newton_tol);
         // The amplitude is the forced response's, F / |k - m w^2 + i c w| (RK4 at w dt = 0.005).
-        const double w = 2 * std::numbers::pi * f, k = s.tube.stiffness_N_per_m, m = s.tube.mass_kg, c = s.tube.damping_N_s_per_m;
+        const double w = 2 * std::numbers::pi * f, k = test::tube_2dof(s).stiffness_N_per_m, m = test::tube_2dof(s).mass_kg, c = test::tube_2dof(s).damping_N_s_per_m;
         CHECK(orbit.period.amplitude_m == test::approx(0.1 / std::abs(std::complex<double>(k - m * w * w, c * w))).epsilon(1e-4));
         // y and z are one oscillator each: each multiplier of the pair twice.
         const double wn = natural_frequency_rad(s), T = 1 / f;
@@ -130,7 +130,7 @@ TEST_CASE("shooting, an orbit through the centre of a wet hole: the period map i
     // scale) against first differences of 2.2e-4 everywhere; with the memory reset to an
     // undeformed wall they were 6.5e-5 at the samples around each crossing's step change.
     RunSpec s;
-    s.excitation.harmonics = {Harmonic{1, 0.3, 85.0}};
+    s.loads = test::harmonics({Harmonic{1, 0.3, 85.0}});
     s.integration.scheme = Scheme::rk4_added_mass;
     s.keep_history = false;
     const int n = 735;  // 16 us steps
@@ -178,8 +178,8 @@ RunSpec hardening_tube() {
     s.support.clearance_m = 50e-6;
     s.support.K_N_per_m = 2e5;
     s.support.friction.mu0 = 0;
-    s.tube.damping_N_s_per_m = 2 * 0.01 * s.tube.mass_kg * std::sqrt(s.tube.stiffness_N_per_m / s.tube.mass_kg);
-    s.excitation.harmonics = {Harmonic{1, 0.1, 70.0}};
+    test::tube_2dof(s).damping_N_s_per_m = 2 * 0.01 * test::tube_2dof(s).mass_kg * std::sqrt(test::tube_2dof(s).stiffness_N_per_m / test::tube_2dof(s).mass_kg);
+    s.loads = test::harmonics({Harmonic{1, 0.1, 70.0}});
     s.integration.scheme = Scheme::rk4_added_mass;
     s.integration.dt_s = 16e-6;
     s.keep_history = false;
@@ -272,19 +272,19 @@ TEST_CASE("shooting, half-period symmetry: only a centrally symmetric support un
     s.support.geometry = SupportGeometry::circular;
     CHECK(half_period_symmetric(s, 0));
     RunSpec second = s;  // a second harmonic, even of the same frequency, is another force
-    second.excitation.harmonics.push_back(Harmonic{0, 0.05, 70.0});
+    second.loads.push_back(test::harmonics({Harmonic{0, 0.05, 70.0}}).front());
     CHECK_FALSE(half_period_symmetric(second, 0));
-    second.excitation.harmonics.back().amplitude_N = 0;  // off: no force
+    test::harmonic_to_edit(second.loads, 1).amplitude_N = 0;  // off: no force
     CHECK(half_period_symmetric(second, 0));
     RunSpec windowed = s;
-    windowed.excitation.harmonics[0].duration_s = 1.0;
+    test::harmonic_to_edit(windowed.loads, 0).duration_s = 1.0;
     CHECK_FALSE(half_period_symmetric(windowed, 0));
     RunSpec noisy = s;
-    noisy.random_forces.emplace_back();
+    noisy.loads.push_back(std::make_shared<RandomLoad>(point_load(RandomForceSpec{}, 0)));
     CHECK_FALSE(half_period_symmetric(noisy, 0));
     CHECK_FALSE(half_period_symmetric(s, 1));
     // Where it does not hold, the map is the whole period's whatever is asked.
-    second.excitation.harmonics.back().amplitude_N = 0.05;
+    test::harmonic_to_edit(second.loads, 1).amplitude_N = 0.05;
     CHECK(PeriodMap(second, 0, 70.0, 100, true).maps_per_period() == 1);
     CHECK(PeriodMap(s, 0, 70.0, 100, true).maps_per_period() == 2);
     CHECK(PeriodMap(s, 0, 70.0, 100, false).maps_per_period() == 1);
@@ -297,7 +297,7 @@ TEST_CASE("shooting, symmetry breaking: stiff bars hit hard hold the tube on one
     // irregular vibro-impact motion: measured by time marching at 70-76 Hz).
     RunSpec s = hardening_tube();
     s.support.K_N_per_m = 2e7;
-    s.excitation.harmonics = {Harmonic{1, 1.0, 60.0}};
+    s.loads = test::harmonics({Harmonic{1, 1.0, 60.0}});
     const FrequencyResponseOptions o = shooting_band(11, 60, 80);
     const FrequencyResponse branch = frequency_response(s, o);
     REQUIRE(branch.status == StepStatus::ok);
@@ -369,7 +369,7 @@ TEST_CASE("shooting, symmetry breaking: stiff bars hit hard hold the tube on one
 
 TEST_CASE("shooting, no force: the orbit is the rest state and zeta is not measurable") {
     RunSpec s = linear_tube();
-    s.excitation.harmonics[0].amplitude_N = 0;
+    test::harmonic_to_edit(s.loads, 0).amplitude_N = 0;
     const FrequencyResponse fr = frequency_response(s, shooting_band(7));
     REQUIRE(fr.status == StepStatus::ok);
     CHECK(fr.peak_amplitude_m == 0.0);

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "hxtube/archard_wear.hpp"
-#include "hxtube/fe_tube.hpp"
+#include "hxtube/fe_tube_model.hpp"
 #include "hxtube/modal_random_load.hpp"
 #include "hxtube/random_load.hpp"
 #include "hxtube/random_response.hpp"
@@ -40,7 +40,7 @@ RunSpec linear_tube(std::uint64_t seed) {
 
 // sqrt(integral of S |H|^2 df) for the linear tube, by the trapezoid on a fine grid.
 double analytic_rms_z(const RunSpec& s) {
-    const double m = s.tube.mass_kg, k = s.tube.stiffness_N_per_m, c = s.tube.damping_N_s_per_m;
+    const double m = test::tube_2dof(s).mass_kg, k = test::tube_2dof(s).stiffness_N_per_m, c = test::tube_2dof(s).damping_N_s_per_m;
     double sum = 0;
     const int n = 400000;
     const double f0 = 20, f1 = 200, df = (f1 - f0) / n;
@@ -255,8 +255,9 @@ TEST_CASE("random force, y and z correlated: each has its PSD, and their correla
                                           {"psd", {{"frequency_Hz", {20.0, 200.0}}, {"N2_per_Hz", {0.01, 0.01}}}}}}}};
         if (rho != 0) j["excitation"][0]["yz_correlation"] = rho;
         const RunSpec spec = parse_run_config(j).spec;
-        REQUIRE(spec.random_forces.size() == 2);
-        return std::pair{RandomForce(spec.random_forces[0], 200.0), RandomForce(spec.random_forces[1], 200.0)};
+        const std::vector<RandomForceSpec> f = test::random_force_specs(spec);
+        REQUIRE(f.size() == 2);
+        return std::pair{RandomForce(f[0], 200.0), RandomForce(f[1], 200.0)};
     };
     // Correlation coefficients of the series and of their first differences (which weigh the
     // band's top as the series weigh its bottom), and each variance against the PSD's 1.8 N^2.
@@ -363,7 +364,7 @@ TEST_CASE("random response, finite-element tube: the RMS at a support node is th
     j["integration"] = {{"dt_s", 1e-4}, {"rtol", 1e-6}};
     j.erase("output");
     const RunSpec s = parse_run_config(j).spec;
-    const FeTube tube(*s.fe, InertiaScheme::exact_added_mass);
+    const FeTube tube(s.tube.as<FeTubeModel>()->spec, s.loads, InertiaScheme::exact_added_mass);
     const Eigen::VectorXd w = tube.mode_data().omega_rad_per_s;
     const FeTube::Row6 at = tube.node_rows(10), from = tube.node_rows(5);  // z is row 2
     double var = 0;

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "hxtube/single_run.hpp"
+#include "spec_helpers.hpp"
 #include "hxtube/squeeze_film.hpp"
 
 namespace hxtube::test {
@@ -32,21 +33,21 @@ inline Draw draw(std::mt19937_64& rng) {
     s.support.friction.mu0 = uni(0, 1);
     s.support.length_over_diameter = uni(0.1, 2.0);
     const double F = uni(0, 1000), f = uni(5, 500);
-    s.excitation.harmonics = {Harmonic{0, F * uni(0, 1), f, uni(0, 6.3)}, Harmonic{1, F * uni(0, 1), f * uni(0.3, 3), uni(0, 6.3)}};
+    s.loads = test::harmonics({Harmonic{0, F * uni(0, 1), f, uni(0, 6.3)}, Harmonic{1, F * uni(0, 1), f * uni(0.3, 3), uni(0, 6.3)}});
     // Any state inside the clearance: radius up to 0.999 Cr, speed up to 1 m/s.
     const double r = s.support.clearance_m * std::sqrt(uni(0, 1)) * 0.999, a = uni(0, 6.3);
     const double v = uni(0, 1), b = uni(0, 6.3);
     s.initial << r * std::cos(a), r * std::sin(a), v * std::cos(b), v * std::sin(b);
     // The step the config validation asks for (w dt <= 0.5), and a few periods of the tube.
-    const double w = std::sqrt((s.tube.stiffness_N_per_m + s.support.K_N_per_m) / s.tube.mass_kg);
+    const double w = std::sqrt((test::tube_2dof(s).stiffness_N_per_m + s.support.K_N_per_m) / test::tube_2dof(s).mass_kg);
     s.integration.dt_s = std::min(1e-6, 0.5 / w);
     s.integration.duration_s = 1000 * s.integration.dt_s;
     s.keep_history = false;
-    const double m = s.tube.mass_kg, k = s.tube.stiffness_N_per_m;
+    const double m = test::tube_2dof(s).mass_kg, k = test::tube_2dof(s).stiffness_N_per_m;
     // Work of the force: at most |F| times the path, which the speed bound of this energy limits;
     // bounded crudely by |F| * (v0 + |F| T / m) * T.
-    const double T = s.integration.duration_s, Fmax = std::abs(s.excitation.harmonics[0].amplitude_N) +
-                                                      std::abs(s.excitation.harmonics[1].amplitude_N);
+    const double T = s.integration.duration_s, Fmax = std::abs(test::harmonic_to_edit(s.loads, 0).amplitude_N) +
+                                                      std::abs(test::harmonic_to_edit(s.loads, 1).amplitude_N);
     // The fluid moving with the tube carries kinetic energy too: its added mass near the wall
     // can exceed the tube's.
     const FilmGeometry g{s.support.R(), s.support.clearance_m, s.support.L()};

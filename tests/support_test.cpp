@@ -29,7 +29,7 @@ struct Trace {
 Trace trace(const RunSpec& spec) {
     const Tube2Dof sys = make_tube_2dof(spec);
     Trace tr;
-    const double m = spec.tube.mass_kg, k = spec.tube.stiffness_N_per_m, K = spec.support.K_N_per_m;
+    const double m = test::tube_2dof(spec).mass_kg, k = test::tube_2dof(spec).stiffness_N_per_m, K = spec.support.K_N_per_m;
     auto obs = [&](const auto& s) {
         tr.t.push_back(s.t);
         tr.Fn.push_back(s.ev.support.Fn);
@@ -114,12 +114,12 @@ TEST_CASE("stick-slip: a tangential pull below mu_s |Fn| sticks, above it slides
     // Tube pressed on the wall at +y by 100 N with no spring, pulled along z.
     auto pressed = [](double pull) {
         RunSpec s;
-        s.tube.stiffness_N_per_m = 0;
+        test::tube_2dof(s).stiffness_N_per_m = 0;
         s.fluid = {0.0, 0.0};
         // Start at the static balance, in full contact (p = 1).
         s.initial << s.support.clearance_m - s.support.hs() - s.support.hr() + 100.0 / s.support.K_N_per_m, 0, 0, 0;
-        s.excitation.harmonics = {Harmonic{0, 100.0, 0.0, 0.5 * 3.141592653589793, Harmonic::Waveform::sine},
-                                  Harmonic{1, pull, 0.0, 0.5 * 3.141592653589793, Harmonic::Waveform::sine}};
+        s.loads = test::harmonics({Harmonic{0, 100.0, 0.0, 0.5 * 3.141592653589793, Harmonic::Waveform::sine},
+                                  Harmonic{1, pull, 0.0, 0.5 * 3.141592653589793, Harmonic::Waveform::sine}});
         s.integration.duration_s = 5e-3;
         s.integration.dt_s = 1e-6;
         return s;

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "hxtube/beam_fe.hpp"
+#include "hxtube/tube_6dof_model.hpp"
 #include "run_config.hpp"
 #include "test_support.hpp"
 
@@ -50,7 +51,9 @@ TEST_CASE("6-DOF tube with x, rx, ry, rz held reproduces the 2-DOF tube bit for 
             two.integration.dt_s = 8e-6;
         }
         RunSpec six = two;
-        six.tube6 = frozen_like(two.tube);
+        Tube6DofModel frozen;
+        frozen.params = frozen_like(test::tube_2dof(two));
+        six.tube = frozen;
         const RunResult a = run_single(two), b = run_single(six);
         REQUIRE(a.ok());
         REQUIRE(b.ok());
@@ -161,8 +164,9 @@ TEST_CASE("6-DOF spin-down: a spinning or axially sliding tube pressed on a dry 
         s.integration.duration_s = 1.5e-3;
         s.keep_history = true;
         s.history_every = 1;
-        s.tube6 = simply_supported_midspan(TubeSection{}, 0.6, 0.0);
-        Tube6DofParams& p = *s.tube6;
+        s.tube = Tube6DofModel{};
+        Tube6DofParams& p = s.tube.edit<Tube6DofModel>().params;
+        p = simply_supported_midspan(TubeSection{}, 0.6, 0.0);
         // No springs but y's: once stuck, nothing pulls the contact point loose again.
         for (std::size_t i : {0u, 2u, 3u, 4u, 5u}) p.stiffness[i] = 0.0;
         const double F0 = 200.0, K = s.support.K_N_per_m, k = p.stiffness[1];
@@ -173,7 +177,7 @@ TEST_CASE("6-DOF spin-down: a spinning or axially sliding tube pressed on a dry 
         push.direction = 0;
         push.amplitude_N = F0;
         push.waveform = Harmonic::Waveform::cosine;  // at 0 Hz: constant
-        s.excitation.harmonics = {push};
+        s.loads = test::harmonics({push});
         const double r = sp.tube_radius(), s0 = 0.1;
         Tube6Dof::State x0 = Tube6Dof::State::Zero();
         x0[1] = e;

@@ -6,7 +6,8 @@
 
 namespace hxtube {
 
-FeTube::FeTube(const FeTubeSpec& spec, InertiaScheme scheme, SupportSkips skips, WallRate wall_rate, double duration_s)
+FeTube::FeTube(const FeTubeSpec& spec, const Loads& loads, InertiaScheme scheme, SupportSkips skips, WallRate wall_rate,
+               double duration_s)
     : spec_(spec) {
     if (spec.modes < 1 || spec.modes > kMaxModes)
         throw std::invalid_argument("modes must be 1.." + std::to_string(kMaxModes));
@@ -29,13 +30,10 @@ FeTube::FeTube(const FeTubeSpec& spec, InertiaScheme scheme, SupportSkips skips,
         if (E.isZero(0.0)) support_extra_.emplace_back();
         else support_extra_.push_back(ExtraRows{E, E * E.transpose(), R * E.transpose()});
     }
-    for (const NodalForce& f : spec.forces) force_rows_.push_back(node_rows(f.node).row(1 + f.harmonic.direction));
-    for (const RandomLoad& load : spec.random_loads) {
-        Eigen::MatrixXd rows(nm, static_cast<Eigen::Index>(load.nodes.size()));
-        for (std::size_t i = 0; i < load.nodes.size(); ++i)
-            rows.col(static_cast<Eigen::Index>(i)) = node_rows(load.nodes[i]).row(1 + load.force.direction).transpose();
-        random_loads_.emplace_back(load, rows * load.mix, duration_s);
-    }
+    const LoadTarget target{spec.beam.nodes(), &spec_.beam, [this](int node, int direction) -> Eigen::VectorXd {
+                                return node_rows(node).row(1 + direction).transpose();
+                            }};
+    loads_ = AppliedLoads(loads, target, duration_s);
     scale_ = modal_scale();
 }
 
@@ -55,9 +53,7 @@ FeTube::Evaluation FeTube::evaluate(double t, const State& x, const Memory& mem,
     // its mobility C = Phi_s Phi_s^T.
     Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxModes, 1> qdd =
         -(two_zeta_omega_.array() * qd.array() + omega_.array().square() * q.array()).matrix();
-    for (std::size_t i = 0; i < force_rows_.size(); ++i)
-        qdd += force_rows_[i].transpose() * spec_.forces[i].harmonic(t);
-    for (const ModalRandomLoad& load : random_loads_) load.add_to(t, qdd);
+    loads_.add_to(t, qdd);
     for (std::size_t s = 0; s < supports_.size(); ++s) {
         const Row2& R = support_rows_[s];
         ev.node_x[s] = R * q;

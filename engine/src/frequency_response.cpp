@@ -5,6 +5,7 @@
 #include <map>
 #include <vector>
 
+#include "hxtube/harmonic_load.hpp"
 #include "hxtube/numerics.hpp"
 
 namespace hxtube {
@@ -12,9 +13,8 @@ namespace hxtube {
 SettledFrequency settle_frequency(const RunSpec& base, const FrequencyResponseOptions& o, double f,
                                   Trajectory<Tube2Dof> tr, double t0) {
     RunSpec spec = base;
-    Harmonic& drive = spec.excitation.harmonics.at(static_cast<std::size_t>(o.excitation_index));
-    drive.frequency_Hz = f;
-    const int dir = drive.direction;
+    spec.loads = at_frequency(spec.loads, o.excitation_index, f);
+    const int dir = harmonic(spec.loads, o.excitation_index).direction;
     const Tube2Dof sys = make_tube_2dof(spec);
     // A whole number of steps per cycle, no coarser than the configured step.
     const double period = 1.0 / f;

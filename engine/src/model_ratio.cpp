@@ -3,15 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hxtube/integrator.hpp"
+#include "hxtube/squeeze_film.hpp"
+
 namespace hxtube {
 
 bool is_diametral(const RunSpec& spec) {
     if (spec.initial[0] != 0.0 || spec.initial[2] != 0.0) return false;
-    for (const Harmonic& h : spec.excitation.harmonics)
-        if (h.direction == 0 && h.amplitude_N != 0.0) return false;
-    for (const RandomForceSpec& r : spec.random_forces)
-        if (r.direction == 0) return false;
-    return true;
+    return std::none_of(spec.loads.begin(), spec.loads.end(), [](const auto& l) { return l->acts_in(0); });
 }
 
 ModelRatio model_ratio(const RunSpec& spec, const ModelRatioOptions& o) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "hxtube/harmonic_load.hpp"
 #include "hxtube/integrate.hpp"
 #include "hxtube/support_geometry.hpp"
 
@@ -14,7 +15,7 @@ namespace hxtube {
 namespace {
 
 RunSpec at_frequency(RunSpec spec, int excitation_index, double f) {
-    spec.excitation.harmonics.at(static_cast<std::size_t>(excitation_index)).frequency_Hz = f;
+    spec.loads = at_frequency(std::move(spec.loads), excitation_index, f);
     return spec;
 }
 
@@ -29,12 +30,12 @@ double crest_time(const Harmonic& h, double f) {
 }  // namespace
 
 bool half_period_symmetric(const RunSpec& base, int excitation_index) {
-    if (base.fe || base.tube6 || !base.random_forces.empty() || !centrally_symmetric(base.support.geometry)) return false;
-    const auto& h = base.excitation.harmonics;
-    for (std::size_t i = 0; i < h.size(); ++i)
-        if (static_cast<int>(i) == excitation_index ? std::isfinite(h[i].duration_s) : h[i].amplitude_N != 0)
-            return false;
-    return excitation_index >= 0 && static_cast<std::size_t>(excitation_index) < h.size();
+    if (!base.tube->capabilities().two_dof || !centrally_symmetric(base.support.geometry)) return false;
+    const HarmonicLoad* drive = harmonic_at(base.loads, excitation_index);
+    if (!drive || std::isfinite(drive->harmonic().duration_s)) return false;
+    for (std::size_t i = 0; i < base.loads.size(); ++i)
+        if (static_cast<int>(i) != excitation_index && (base.loads[i]->acts_in(0) || base.loads[i]->acts_in(1))) return false;
+    return true;
 }
 
 PeriodMap::PeriodMap(const RunSpec& base, int excitation_index, double frequency_Hz, int steps_per_period, bool half_period)
@@ -43,8 +44,8 @@ PeriodMap::PeriodMap(const RunSpec& base, int excitation_index, double frequency
       n_(half_ ? steps_per_period + steps_per_period % 2 : steps_per_period),
       f_(frequency_Hz),
       dt_(1.0 / (frequency_Hz * n_)),
-      t0_(crest_time(base.excitation.harmonics.at(static_cast<std::size_t>(excitation_index)), frequency_Hz)),
-      dir_(base.excitation.harmonics.at(static_cast<std::size_t>(excitation_index)).direction),
+      t0_(crest_time(harmonic(base.loads, excitation_index), frequency_Hz)),
+      dir_(harmonic(base.loads, excitation_index).direction),
       scale_(sys_.typical_scale()) {}
 
 PeriodResult PeriodMap::operator()(const OrbitStart& s) const {

@@ -6,6 +6,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hxtube/invariant.hpp"
+#include "hxtube/modal_random_load.hpp"
+#include "hxtube/numerics.hpp"
+
 namespace hxtube {
 
 RandomLoad point_load(const RandomForceSpec& f, int node) { return {f, {node}, Eigen::MatrixXd::Identity(1, 1)}; }
@@ -38,6 +42,60 @@ RandomLoad span_load(const BeamModel& beam, const RandomForceSpec& f, double x0,
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(C);
     out.mix = es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
     return out;
+}
+
+std::shared_ptr<const Load> RandomLoad::reseeded(std::uint64_t stream) const {
+    auto r = std::make_shared<RandomLoad>(*this);
+    r->force = force.reseeded(stream);
+    return r;
+}
+
+namespace {
+
+// A lumped tube: one realisation at its node.
+class AppliedRandomForce final : public AppliedLoad {
+public:
+    AppliedRandomForce(const RandomForce& f, Eigen::VectorXd column) : f_(f), column_(std::move(column)) {}
+    void add_to(double t, Eigen::Ref<Eigen::VectorXd> g) const override { g += column_ * f_(t); }
+
+private:
+    RandomForce f_;
+    Eigen::VectorXd column_;
+};
+
+class AppliedModalRandomLoad final : public AppliedLoad {
+public:
+    explicit AppliedModalRandomLoad(ModalRandomLoad l) : l_(std::move(l)) {}
+    void add_to(double t, Eigen::Ref<Eigen::VectorXd> g) const override { l_.add_to(t, g); }
+
+private:
+    ModalRandomLoad l_;
+};
+
+}  // namespace
+
+std::unique_ptr<AppliedLoad> RandomLoad::apply(const LoadTarget& tube, double duration_s) const {
+    if (!tube.beam) {
+        HXTUBE_INVARIANT(nodes.size() == 1 && nodes.front() == 0, "a random force on a lumped tube at its node");
+        return std::make_unique<AppliedRandomForce>(RandomForce(force, duration_s), tube.column(0, force.direction));
+    }
+    Eigen::MatrixXd rows(tube.column(nodes.front(), force.direction).size(), static_cast<Eigen::Index>(nodes.size()));
+    for (std::size_t i = 0; i < nodes.size(); ++i) rows.col(static_cast<Eigen::Index>(i)) = tube.column(nodes[i], force.direction);
+    return std::make_unique<AppliedModalRandomLoad>(ModalRandomLoad(*this, rows * mix, duration_s));
+}
+
+std::vector<const RandomLoad*> random_loads(const Loads& loads) {
+    std::vector<const RandomLoad*> out;
+    for (const auto& l : loads)
+        if (const auto* r = dynamic_cast<const RandomLoad*>(l.get())) out.push_back(r);
+    return out;
+}
+
+bool random_loads_realisable(const Loads& loads, double duration_s) {
+    const std::vector<const RandomLoad*> all = random_loads(loads);
+    return std::all_of(all.begin(), all.end(), [&](const RandomLoad* r) {
+        return RandomForce::sample_count(r->force.psd, duration_s) <= numerics::kMaxRandomSamples;
+    });
 }
 
 }  // namespace hxtube

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "hxtube/integrate.hpp"
 #include "hxtube/invariant.hpp"
 
 namespace hxtube {
@@ -198,29 +199,18 @@ RandomStatistics statistics(const std::vector<Batch>& base, std::size_t merge) {
     return out;
 }
 
-// `view(sample, k)` gives support k's node position (y, z) and evaluation.
-template <class System, class View>
-RandomResponse run_batches(const System& sys, const typename System::State& x0, int supports, const RunSpec& spec,
-                           const RandomResponseOptions& o, View view) {
+RandomResponse run_batches(TubeSimulation& sim, std::size_t supports, const RandomResponseOptions& o) {
     RandomResponse out;
-    IntegrationParams p = spec.integration;
-    p.duration_s = o.max_duration_s;
-    Integrator<System> integrator = make_integrator(sys, p, p.dt_s);
-    Trajectory<System> tr = start_trajectory(sys, x0, 0.0, p.initial_wall);
-    auto ignore = [](const auto&) {};
-    IntegrateResult r = integrator.advance_to(sys, tr, o.transient_s, ignore);
+    IntegrateResult r = sim.advance_to(o.transient_s, [](const TubeSample&) {});
     out.steps += r.steps;
     out.status = r.status;
-    std::vector<BatchObserver> obs(static_cast<std::size_t>(supports));
-    auto observe = [&](const auto& sm) {
-        for (std::size_t k = 0; k < obs.size(); ++k) {
-            const auto [u, ev] = view(sm, k);
-            obs[k].observe(sm.dt, u, *ev);
-        }
+    std::vector<BatchObserver> obs(supports);
+    const TubeObserver observe = [&](const TubeSample& sm) {
+        for (std::size_t k = 0; k < obs.size(); ++k) obs[k].observe(sm.dt, sm.supports[k].x, *sm.supports[k].ev);
     };
-    while (out.status == StepStatus::ok && tr.t + o.batch_s <= o.max_duration_s * (1 + 1e-12)) {
+    while (out.status == StepStatus::ok && sim.t() + o.batch_s <= o.max_duration_s * (1 + 1e-12)) {
         for (BatchObserver& x : obs) x.begin_batch();
-        r = integrator.advance_to(sys, tr, tr.t + o.batch_s, observe);
+        r = sim.advance_to(sim.t() + o.batch_s, observe);
         out.steps += r.steps;
         out.status = r.status;
         if (r.status != StepStatus::ok) {
@@ -242,7 +232,7 @@ RandomResponse run_batches(const System& sys, const typename System::State& x0, 
         if (out.converged) break;
     }
     for (BatchObserver& x : obs) x.finish();
-    out.simulated_s = tr.t;
+    out.simulated_s = sim.t();
     out.batches = static_cast<std::int64_t>(obs.front().batches.size());
     // Every statistic at the batch size the test settled on.
     for (const BatchObserver& x : obs) out.supports.push_back(statistics(x.batches, static_cast<std::size_t>(out.batch_merge)));
@@ -281,19 +271,9 @@ double student_t975(double dof) {
 RandomResponse random_response(const RunSpec& spec, const RandomResponseOptions& o) {
     RunSpec s = spec;
     s.integration.duration_s = o.max_duration_s;  // the forces' realisation covers the whole run
-    if (s.fe) {
-        const SchemeTraits& t = traits(s.integration.scheme);
-        const FeTube sys(*s.fe, t.inertia, s.skips, t.wall_rate, s.integration.duration_s);
-        return run_batches(sys, sys.rest_state(), sys.support_count(), s, o, [](const auto& sm, std::size_t k) {
-            return std::pair{sm.ev.node_x[k], &sm.ev.support[k]};
-        });
-    }
-    auto lumped = [](const Eigen::Vector2d& u, const SupportEval& ev) { return std::pair{u, &ev}; };
-    if (s.tube6)
-        return run_batches(make_tube_6dof(s), Tube6Dof::state_from_yz(s.initial), 1, s, o,
-                           [&](const auto& sm, std::size_t) { return lumped({sm.x[1], sm.x[2]}, sm.ev.support); });
-    return run_batches(make_tube_2dof(s), s.initial, 1, s, o,
-                       [&](const auto& sm, std::size_t) { return lumped(sm.x.template head<2>(), sm.ev.support); });
+    s.keep_history = false;
+    const std::unique_ptr<TubeSimulation> sim = s.tube->simulate(s);
+    return run_batches(*sim, s.tube->supports(s).size(), o);
 }
 
 }  // namespace hxtube

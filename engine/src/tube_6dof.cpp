@@ -33,8 +33,8 @@ Tube6DofParams simply_supported_midspan(const TubeSection& s, double l, double z
     return p;
 }
 
-Tube6Dof::Tube6Dof(const Tube6DofParams& p, Support support, Excitation excitation)
-    : p_(p), support_(std::move(support)), excitation_(std::move(excitation)) {
+Tube6Dof::Tube6Dof(const Tube6DofParams& p, Support support, AppliedLoads loads)
+    : p_(p), support_(std::move(support)), loads_(std::move(loads)) {
     for (std::size_t i = 0; i < 6; ++i) inv_mass_[i] = p.held[i] ? 0.0 : 1.0 / p.mass[i];
 }
 
@@ -59,7 +59,8 @@ Tube6Dof::State Tube6Dof::state_from_yz(const Eigen::Vector4d& yz) {
 }
 
 Tube6Dof::Evaluation Tube6Dof::evaluate(double t, const State& x, const Memory& mem, double h) const {
-    const Eigen::Vector2d F_exc = excitation_(t);
+    Eigen::Vector2d F_exc = Eigen::Vector2d::Zero();
+    loads_.add_to(t, F_exc);
     std::array<double, 6> a_free{};
     for (std::size_t i = 0; i < 6; ++i) {
         const double f = (i == 1 || i == 2 ? F_exc[static_cast<Eigen::Index>(i - 1)] : 0.0) -

@@ -38,13 +38,12 @@ public:
         return {{"test_start_energy", "", {{"start_energy_J", "float64", "J", "1/2 m |v0|^2 + 1/2 k |x0|^2, times scale"}}}};
     }
     void validate(const SweepPoint& p) const override {
-        if (p.spec.fe || p.spec.tube6)
-            throw ConfigError("/analyses/test_start_energy", "config error at /analyses/test_start_energy: 2-DOF only");
+        require(p, "/analyses/test_start_energy", {.two_dof = true});
     }
     void run(const SweepPoint& p, PointOutput& out) const override {
         const Eigen::Vector4d& x = p.spec.initial;
-        const double e = 0.5 * p.spec.tube.mass_kg * x.tail<2>().squaredNorm() +
-                         0.5 * p.spec.tube.stiffness_N_per_m * x.head<2>().squaredNorm();
+        const double e = 0.5 * test::tube_2dof(p.spec).mass_kg * x.tail<2>().squaredNorm() +
+                         0.5 * test::tube_2dof(p.spec).stiffness_N_per_m * x.head<2>().squaredNorm();
         out.row["start_energy_J"] = cell(scale_ * e);
     }
 

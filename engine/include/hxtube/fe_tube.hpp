@@ -1,7 +1,7 @@
 // Finite-element tube by modal superposition (the paper's VIBSIM step): the modes of the tube
-// without its loose supports, modal damping, forces at any node, and any number of loose
+// without its loose supports, modal damping, loads at any node or span, and any number of loose
 // supports at any nodes, each with its own parameters. A System like Tube2Dof. A step costs
-// O(modes x (supports + forces)), not O(DOF^2): nothing but the support nodes' mode-shape rows
+// O(modes x (supports + loads)), not O(DOF^2): nothing but the support nodes' mode-shape rows
 // is touched in the loop.
 #pragma once
 
@@ -12,9 +12,7 @@
 #include <vector>
 
 #include "hxtube/beam_fe.hpp"
-#include "hxtube/excitation.hpp"
-#include "hxtube/modal_random_load.hpp"
-#include "hxtube/random_load.hpp"
+#include "hxtube/load.hpp"
 #include "hxtube/support.hpp"
 
 namespace hxtube {
@@ -28,18 +26,11 @@ struct LooseSupport {
     FilmParams film;
 };
 
-struct NodalForce {
-    int node = 0;
-    Harmonic harmonic;   // direction 0: y, 1: z
-};
-
 struct FeTubeSpec {
     BeamModel beam;
     int modes = 14;
     double modal_damping = 0.0;  // damping ratio of every mode
     std::vector<LooseSupport> supports;
-    std::vector<NodalForce> forces;
-    std::vector<RandomLoad> random_loads;
     std::vector<int> history_nodes;  // nodes whose six displacements the run records
 };
 
@@ -68,7 +59,7 @@ public:
 
     // Builds the modes (throws std::invalid_argument on a bad model); the random loads are
     // realised over [0, duration_s].
-    FeTube(const FeTubeSpec& spec, InertiaScheme scheme, SupportSkips skips = {},
+    FeTube(const FeTubeSpec& spec, const Loads& loads, InertiaScheme scheme, SupportSkips skips = {},
            WallRate wall_rate = WallRate::backward_difference, double duration_s = 0);
 
     Evaluation evaluate(double t, const State& x, const Memory& mem, double h) const;
@@ -117,8 +108,7 @@ private:
     std::vector<Row2> support_rows_;   // (y, z) rows of the mode shapes at each support node
     std::vector<Eigen::Matrix2d> support_mobility_;
     std::vector<std::optional<ExtraRows>> support_extra_;
-    std::vector<Eigen::Matrix<double, 1, Eigen::Dynamic, 1, 1, kMaxModes>> force_rows_;
-    std::vector<ModalRandomLoad> random_loads_;
+    AppliedLoads loads_;
 };
 
 }  // namespace hxtube

@@ -15,7 +15,9 @@
 #include "hxtube/half_power.hpp"
 #include "hxtube/integrate.hpp"
 #include "hxtube/periodic_orbit.hpp"
-#include "hxtube/single_run.hpp"
+#include "hxtube/integrator.hpp"
+#include "hxtube/run_spec.hpp"
+#include "hxtube/tube_2dof_model.hpp"
 
 namespace hxtube {
 

@@ -10,7 +10,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "hxtube/single_run.hpp"
+#include "hxtube/run_spec.hpp"
+#include "hxtube/tube_2dof_model.hpp"
 
 namespace hxtube {
 

@@ -23,7 +23,8 @@
 #include <complex>
 #include <cstdint>
 
-#include "hxtube/single_run.hpp"
+#include "hxtube/run_spec.hpp"
+#include "hxtube/tube_2dof_model.hpp"
 
 namespace hxtube {
 

@@ -15,7 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "hxtube/single_run.hpp"
+#include "hxtube/run_spec.hpp"
+#include "hxtube/tube_model.hpp"
 
 namespace hxtube {
 

@@ -4,10 +4,10 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <span>
 #include <cmath>
+#include <span>
 
-#include "hxtube/excitation.hpp"
+#include "hxtube/load.hpp"
 #include "hxtube/support.hpp"
 
 namespace hxtube {
@@ -28,13 +28,15 @@ public:
         StepStatus status() const { return support.status; }
     };
 
-    Tube2Dof(const Tube2DofParams& p, Support support, Excitation excitation)
-        : p_(p), support_(std::move(support)), excitation_(std::move(excitation)) {}
+    Tube2Dof(const Tube2DofParams& p, Support support, AppliedLoads loads)
+        : p_(p), support_(std::move(support)), loads_(std::move(loads)) {}
 
     Evaluation evaluate(double t, const State& x, const Memory& mem, double h) const {
         const double m = p_.mass_kg;
+        Eigen::Vector2d F = Eigen::Vector2d::Zero();
+        loads_.add_to(t, F);
         TubeResponse r;
-        r.a_free = (excitation_(t) - p_.stiffness_N_per_m * x.head<2>() -
+        r.a_free = (F - p_.stiffness_N_per_m * x.head<2>() -
                     p_.damping_N_s_per_m * x.tail<2>()) / m;
         r.mobility = Eigen::Matrix2d::Identity() / m;
         Evaluation ev;
@@ -62,7 +64,7 @@ public:
 private:
     Tube2DofParams p_;
     Support support_;
-    Excitation excitation_;
+    AppliedLoads loads_;
 };
 
 }  // namespace hxtube

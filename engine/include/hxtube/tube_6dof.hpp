@@ -8,7 +8,7 @@
 #include <span>
 
 #include "hxtube/beam_fe.hpp"
-#include "hxtube/excitation.hpp"
+#include "hxtube/load.hpp"
 #include "hxtube/support.hpp"
 
 namespace hxtube {
@@ -35,7 +35,7 @@ public:
         StepStatus status() const { return support.status; }
     };
 
-    Tube6Dof(const Tube6DofParams& p, Support support, Excitation excitation);
+    Tube6Dof(const Tube6DofParams& p, Support support, AppliedLoads loads);
 
     Evaluation evaluate(double t, const State& x, const Memory& mem, double h) const;
     static Memory commit(const Evaluation& ev) {
@@ -51,12 +51,14 @@ public:
     // speed of such an orbit at the lateral frequency; zero at a held DOF.
     State typical_scale() const;
     static State state_from_yz(const Eigen::Vector4d& yz_state);
+    // The support node's (y, z, vy, vz): state_from_yz's inverse.
+    static Eigen::Vector4d yz_of(const State& x) { return {x[1], x[2], x[7], x[8]}; }
 
 private:
     Tube6DofParams p_;
     std::array<double, 6> inv_mass_{};  // 0 at held DOF
     Support support_;
-    Excitation excitation_;
+    AppliedLoads loads_;
 };
 
 }  // namespace hxtube

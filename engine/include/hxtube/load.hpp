@@ -1,0 +1,68 @@
+// A force source on a tube (a harmonic force, a random one, later motion-dependent ones): one
+// list of them drives any tube model. A load says where it acts and whether it is periodic;
+// put on a tube (`apply`) it becomes an AppliedLoad that adds its generalized forces at time t.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace hxtube {
+
+struct BeamModel;
+
+// What a tube offers the loads put on it: its nodes, and the generalized force that one newton
+// at a node makes in its equations (a unit vector of the node's (Fy, Fz) on a lumped tube, the
+// mode shapes' row on the finite-element tube).
+struct LoadTarget {
+    int nodes = 1;
+    // The tube's beam, for a load spread over a span; none on a lumped tube, whose equations are
+    // its one node's (y, z) and whose generalized forces are that node's (Fy, Fz).
+    const BeamModel* beam = nullptr;
+    std::function<Eigen::VectorXd(int node, int direction)> column;  // direction 0: y, 1: z
+};
+
+// A lumped tube's target: one node, its (Fy, Fz).
+LoadTarget lumped_load_target();
+
+// A load on one tube, for one run: adds its generalized forces at time t.
+class AppliedLoad {
+public:
+    virtual ~AppliedLoad() = default;
+    virtual void add_to(double t, Eigen::Ref<Eigen::VectorXd> generalized_force) const = 0;
+};
+
+class Load {
+public:
+    virtual ~Load() = default;
+    // Whether the load repeats with a period (a steady periodic response exists): the
+    // stepped sine and shooting need every load of a run so.
+    virtual bool periodic() const = 0;
+    // Whether it can push the tube in `direction` (0: y, 1: z): a diametral motion needs none in y.
+    virtual bool acts_in(int direction) const = 0;
+    // The same load for sweep point `stream` (a random load's own realisation); itself when
+    // the load has no randomness.
+    virtual std::shared_ptr<const Load> reseeded(std::uint64_t stream) const = 0;
+    // The load on a tube, realised over [0, duration_s] where it is random.
+    virtual std::unique_ptr<AppliedLoad> apply(const LoadTarget& tube, double duration_s) const = 0;
+};
+
+using Loads = std::vector<std::shared_ptr<const Load>>;
+
+// A run's loads on one tube: adds them all, in the order of the list.
+class AppliedLoads {
+public:
+    AppliedLoads() = default;
+    AppliedLoads(const Loads& loads, const LoadTarget& tube, double duration_s);
+    void add_to(double t, Eigen::Ref<Eigen::VectorXd> generalized_force) const {
+        for (const auto& l : loads_) l->add_to(t, generalized_force);
+    }
+
+private:
+    // Shared: a system is copied (a stepped sine's next frequency), its realisations are not.
+    std::vector<std::shared_ptr<const AppliedLoad>> loads_;
+};
+
+}  // namespace hxtube
