@@ -166,10 +166,13 @@ option(HXTUBE_FUZZ "Build the libFuzzer config-parser target (clang only)" OFF)
 if(HXTUBE_FUZZ)
   # The engine files the parsers reach (the link map of run_config's symbols): the rest of the
   # kernel, which the parsers never run, would only lengthen the fuzz build.
-  set(FUZZ_ENGINE_SOURCES beam_fe contact cross_flow_spectrum fe_tube impact_metrics modal_random_load random_force random_load scheme single_run
-      squeeze_film support support_geometry tube_6dof)
+  set(FUZZ_ENGINE_SOURCES beam_fe contact cross_flow_spectrum fe_tube fe_tube_model harmonic_load load modal_random_load
+      random_force random_load run_spec scheme step_trial squeeze_film support support_geometry tube_2dof_model
+      tube_6dof tube_6dof_model tube_model)
   list(TRANSFORM FUZZ_ENGINE_SOURCES REPLACE "(.+)" "engine/src/\\1.cpp")
-  add_executable(config_fuzzer tests/fuzz/config_fuzzer.cpp io/config_reader.cpp io/config_declarations.cpp io/run_config.cpp
+  # Every reader of the config language (the run config's, its tube models' and loads').
+  file(GLOB FUZZ_IO_SOURCES io/*_reader.cpp)
+  add_executable(config_fuzzer tests/fuzz/config_fuzzer.cpp ${FUZZ_IO_SOURCES} io/config_declarations.cpp io/run_config.cpp
                  ${FUZZ_ENGINE_SOURCES})
   target_include_directories(config_fuzzer PRIVATE engine/include io)
   target_link_libraries(config_fuzzer PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)

@@ -61,7 +61,7 @@ void register_bench_fe(CLI::App* bench) {
     add_command(fes, [fe] {
         RunSpec spec = fixed_rk4(parse_run_config(read_json_file(fe->config)).spec);
         if (!spec.tube.as<FeTubeModel>())
-            throw ConfigError("/tube/model", "config error at /tube/model: bench fe needs \"fe\"");
+            throw ConfigError::at("/tube/model", "bench fe needs \"fe\"");
         const FeTubeSpec& fe_tube = spec.tube.as<FeTubeModel>()->spec;
         spec.keep_history = false;
         // Long enough that building the modes (an 80-DOF eigensolve) does not count.

@@ -28,7 +28,7 @@ void register_modes(CLI::App& app) {
         const RunConfig cfg = parse_run_config(read_json_file(a->config));
         const FeTubeModel* fe = cfg.spec.tube.as<FeTubeModel>();
         if (!fe)
-            throw ConfigError("/tube/model", fmt::format("config error at /tube/model: modes needs \"fe\", got \"{}\"",
+            throw ConfigError::at("/tube/model", fmt::format("modes needs \"fe\", got \"{}\"",
                                                          cfg.spec.tube->name()));
         const AssembledBeam asm_ = assemble(fe->spec.beam);
         const EigenMethod method = a->solver == "dense"    ? EigenMethod::dense

@@ -36,7 +36,7 @@ void parse_slice(const std::string& text, SweepOptions& o) {
 SweepPlan load_plan(const SweepArgs& a) {
     nlohmann::json doc = a.config.empty() ? shipped_config("fig7.json") : read_json_file(a.config);
     if (!a.merges.empty() && doc.contains("base_config"))
-        throw ConfigError("/base_config", "config error at /base_config: --merge needs an inline \"base\"");
+        throw ConfigError::at("/base_config", "--merge needs an inline \"base\"");
     for (const std::string& m : a.merges) merge_fragment(doc["base"], m);
     apply_overrides(doc, a.sets);
     const std::string dir = std::filesystem::path(a.config).parent_path().string();

@@ -12,12 +12,16 @@
 
 namespace hxtube {
 
+ConfigError ConfigError::at(const std::string& path, const std::string& detail) {
+    return ConfigError(path, "config error at " + path + ": " + detail);
+}
+
 ConfigError ConfigError::under(const std::string& prefix, const std::string& context) const {
     const std::string at = "config error at " + path_ + ": ";
     std::string detail = what();
     if (detail.rfind(at, 0) == 0) detail = detail.substr(at.size());
     const std::string path = path_ == "/" ? prefix : prefix + path_;
-    return ConfigError(path, fmt::format("config error at {}: {}{}", path, context, detail));
+    return ConfigError::at(path, fmt::format("{}{}", context, detail));
 }
 
 std::string Range::describe() const {
@@ -52,9 +56,7 @@ ConfigNode::ConfigNode(const nlohmann::json* source, nlohmann::json& resolved, s
     : source_(source), resolved_(&resolved), path_(std::move(path)),
       units_(units ? std::move(units) : std::make_shared<UnitMap>()) {
     if (source_ && !source_->is_object())
-        throw ConfigError(path_.empty() ? "/" : path_,
-                          fmt::format("config error at {}: expected an object, got {}",
-                                      path_.empty() ? "/" : path_, source_->dump()));
+        throw ConfigError::at(path_.empty() ? "/" : path_, fmt::format("expected an object, got {}", source_->dump()));
     if (!resolved_->is_object()) *resolved_ = nlohmann::json::object();
 }
 
@@ -62,7 +64,7 @@ void ConfigNode::fail(const std::string& key, const std::string& expected) const
     const std::string p = path_of(key);
     std::string got = "nothing";
     if (source_ && source_->contains(key)) got = source_->at(key).dump();
-    throw ConfigError(p, fmt::format("config error at {}: expected {}, got {}", p, expected, got));
+    throw ConfigError::at(p, fmt::format("expected {}, got {}", expected, got));
 }
 
 const nlohmann::json* ConfigNode::lookup(const std::string& key) {
@@ -208,7 +210,7 @@ std::vector<ConfigNode> ConfigNode::objects(const std::string& key) {
         const nlohmann::json& el = (*v)[i];
         const std::string p = fmt::format("{}/{}", path_of(key), i);
         if (!el.is_object())
-            throw ConfigError(p, fmt::format("config error at {}: expected an object, got {}", p, el.dump()));
+            throw ConfigError::at(p, fmt::format("expected an object, got {}", el.dump()));
         out.emplace_back(&el, arr[i], p, units_);
     }
     return out;
@@ -243,7 +245,7 @@ void ConfigNode::finish() const {
         if (!seen_.count(it.key())) {
             const std::string p = path_of(it.key());
             const std::string near = nearest_spelling(it.key(), std::vector<std::string>(seen_.begin(), seen_.end()));
-            throw ConfigError(p, fmt::format("config error at {}: unknown key{}", p,
+            throw ConfigError::at(p, fmt::format("unknown key{}",
                                              near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near)));
         }
     }

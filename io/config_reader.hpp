@@ -21,6 +21,8 @@ class ConfigError : public std::runtime_error {
 public:
     ConfigError(std::string path, const std::string& what)
         : std::runtime_error(what), path_(std::move(path)) {}
+    // The error at a config key, its message "config error at PATH: detail".
+    static ConfigError at(const std::string& path, const std::string& detail);
     const std::string& path() const { return path_; }
     // The same error for a document embedded at `prefix` of another ("/base" of a sweep): the
     // path and the message's "config error at PATH" both name the outer key.

@@ -63,11 +63,11 @@ std::shared_ptr<const TubeModel> read_supports(const TubeModel& model, const nlo
     const nlohmann::json& common = doc.contains("support") ? doc["support"] : empty;
     const nlohmann::json* list = doc.contains("supports") ? &doc["supports"] : nullptr;
     if (!list || !list->is_array() || list->empty())
-        throw ConfigError("/supports", "config error at /supports: expected a list of loose supports for the fe tube");
+        throw ConfigError::at("/supports", "expected a list of loose supports for the fe tube");
     resolved["supports"] = nlohmann::json::array();
     for (std::size_t i = 0; i < list->size(); ++i) {
         const std::string path = fmt::format("/supports/{}", i);
-        if (!(*list)[i].is_object()) throw ConfigError(path, fmt::format("config error at {}: expected an object", path));
+        if (!(*list)[i].is_object()) throw ConfigError::at(path, "expected an object");
         nlohmann::json item = common;
         item.merge_patch((*list)[i]);
         // The resolved config keeps the item as given: its values over the resolved "support"
@@ -101,6 +101,7 @@ std::shared_ptr<const TubeModel> read_node_histories(const TubeModel& model, Con
 
 }  // namespace
 
-HXTUBE_REGISTER_TUBE_MODEL("fe", 2, read_fe, read_supports, read_node_histories, true);
+HXTUBE_REGISTER_TUBE_MODEL(.name = "fe", .order = 2, .read = read_fe, .read_supports = read_supports,
+                           .read_node_histories = read_node_histories, .starts_at_rest = true);
 
 }  // namespace hxtube

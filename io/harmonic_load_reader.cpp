@@ -36,6 +36,6 @@ Loads read_harmonic(ConfigNode& n, const RunSpec& spec) {
 
 }  // namespace
 
-HXTUBE_REGISTER_LOAD("harmonic", 0, read_harmonic);
+HXTUBE_REGISTER_LOAD(.name = "harmonic", .order = 0, .read = read_harmonic);
 
 }  // namespace hxtube

@@ -18,7 +18,7 @@ struct LoadReader {
     int order = 0;     // its place among the choices (the first is the default)
     // The loads of one excitation item (a random force in "yz" is two), on the run read so far
     // (its tube, support and fluid, and the loads before it).
-    std::function<Loads(ConfigNode& item, const RunSpec& spec)> read;
+    std::function<Loads(ConfigNode& item, const RunSpec& spec)> read = nullptr;
 };
 
 const LoadReader* find_load_type(const std::string& name);

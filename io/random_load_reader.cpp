@@ -92,34 +92,31 @@ ForcePsd read_cross_flow(ConfigNode n, const RunSpec& spec) {
     return psd;
 }
 
-// {"type": "random", "direction", "psd": {"frequency_Hz": [...], "N2_per_Hz": [...]}, "seed"}; on
-// a tube with nodes at a "node", or over "span_m": [x0, x1] with "correlation_length_m", the
-// PSD then per unit length ("N2_per_m2_per_Hz"). In place of "psd", a named "cross_flow"
-// spectrum: a line load, over a span of the fe tube, or on a lumped tube as its resultant over
-// "loaded_length_m".
-Loads read_random(ConfigNode& n, const RunSpec& spec) {
-    const LoadNodes where = spec.tube->load_nodes();
-    RandomForceSpec r;
-    // "yz": the same spectrum in both directions, two independent forces (turbulence buffets a
-    // tube in cross flow both ways: lift and drag).
-    const std::string direction = n.choice("direction", "z", {"y", "z", "yz"});
-    const bool flow = n.has("cross_flow");
-    if (flow && n.has("psd")) n.fail("cross_flow", "either a \"psd\" table or a \"cross_flow\" spectrum, not both");
+// Where a random force acts: a span of the tube (its line load per unit length), a node, or a
+// lumped tube's one node (a cross flow's line load there as its resultant over a length).
+struct Placement {
+    bool span = false;
     int node = 0;
-    double x0 = 0, x1 = 0, lambda = 0, resultant = 1;
-    const bool span = where.beam && n.has("span_m");
-    if (span) {
+    double x0 = 0, x1 = 0, lambda = 0;  // the span (m) and its correlation length (m)
+    double resultant = 1;               // the line load's PSD to the resultant's
+};
+
+Placement read_placement(ConfigNode& n, const RunSpec& spec, bool flow) {
+    const LoadNodes where = spec.tube->load_nodes();
+    Placement p;
+    p.span = where.beam && n.has("span_m");
+    if (p.span) {
         const double L = where.beam->length_m;
         const std::string expected = fmt::format("[x0, x1] with 0 <= x0 < x1 <= {:g} m (along the tube from node 0)", L);
         const std::vector<double> v = read_numbers(n, "span_m", "m", closed(0.0, L), expected);
         if (v.size() != 2 || !(v[0] < v[1])) n.fail("span_m", expected);
-        x0 = v[0];
-        x1 = v[1];
-        lambda = n.required_number("correlation_length_m", "m", positive());
+        p.x0 = v[0];
+        p.x1 = v[1];
+        p.lambda = n.required_number("correlation_length_m", "m", positive());
     } else if (where.nodes > 1) {
         if (flow) n.fail("span_m", "the span [x0, x1] (m) the cross flow's line load acts over");
-        node = static_cast<int>(n.integer("node", -1, 0, where.nodes - 1));
-        if (node < 0) n.fail("node", fmt::format("the node the force acts on, 0..{} (or a \"span_m\")", where.nodes - 1));
+        p.node = static_cast<int>(n.integer("node", -1, 0, where.nodes - 1));
+        if (p.node < 0) n.fail("node", fmt::format("the node the force acts on, 0..{} (or a \"span_m\")", where.nodes - 1));
     } else {
         for (const char* key : {"node", "span_m"})
             if (n.has(key))
@@ -128,18 +125,34 @@ Loads read_random(ConfigNode& n, const RunSpec& spec) {
             // The tube as a rigid length under the line load: its resultant's PSD is the line
             // load's times the correlated length squared (docs/RANDOM.md).
             const double Le = n.required_number("loaded_length_m", "m", positive());
-            resultant = correlated_length_squared(Le, n.required_number("correlation_length_m", "m", positive()));
+            p.resultant = correlated_length_squared(Le, n.required_number("correlation_length_m", "m", positive()));
         } else {
             for (const char* key : {"loaded_length_m", "correlation_length_m"})
                 if (n.has(key)) n.fail(key, fmt::format("no \"{}\" without a \"cross_flow\" spectrum", key));
         }
     }
+    return p;
+}
+
+// {"type": "random", "direction", "psd": {"frequency_Hz": [...], "N2_per_Hz": [...]}, "seed"}; on
+// a tube with nodes at a "node", or over "span_m": [x0, x1] with "correlation_length_m", the
+// PSD then per unit length ("N2_per_m2_per_Hz"). In place of "psd", a named "cross_flow"
+// spectrum: a line load, over a span of the fe tube, or on a lumped tube as its resultant over
+// "loaded_length_m".
+Loads read_random(ConfigNode& n, const RunSpec& spec) {
+    RandomForceSpec r;
+    // "yz": the same spectrum in both directions, two independent forces (turbulence buffets a
+    // tube in cross flow both ways: lift and drag).
+    const std::string direction = n.choice("direction", "z", {"y", "z", "yz"});
+    const bool flow = n.has("cross_flow");
+    if (flow && n.has("psd")) n.fail("cross_flow", "either a \"psd\" table or a \"cross_flow\" spectrum, not both");
+    const Placement at = read_placement(n, spec, flow);
     if (flow) {
         r.psd = read_cross_flow(n.object("cross_flow"), spec);
-        for (double& v : r.psd.N2_per_Hz) v *= resultant;
+        for (double& v : r.psd.N2_per_Hz) v *= at.resultant;
         if (!std::isfinite(r.psd.variance())) n.fail("loaded_length_m", "a loaded length whose resultant has a finite variance");
     } else {
-        r.psd = read_psd_table(n.object("psd"), span);
+        r.psd = read_psd_table(n.object("psd"), at.span);
     }
     // Each entry its own stream of the seed: two entries with one seed are independent forces.
     const auto seed = static_cast<std::uint64_t>(n.integer("seed", 0, 0, std::numeric_limits<std::int64_t>::max()));
@@ -159,12 +172,12 @@ Loads read_random(ConfigNode& n, const RunSpec& spec) {
         r.direction = d;
         r.shared_sign = d == 1 && rho < 0 ? -1.0 : 1.0;
         r.seed = derive_seed(seed, forces++);
-        if (!span) {
-            out.push_back(std::make_shared<RandomLoad>(point_load(r, node)));
+        if (!at.span) {
+            out.push_back(std::make_shared<RandomLoad>(point_load(r, at.node)));
             continue;
         }
         try {
-            out.push_back(std::make_shared<RandomLoad>(span_load(*where.beam, r, x0, x1, lambda)));
+            out.push_back(std::make_shared<RandomLoad>(span_load(*spec.tube->load_nodes().beam, r, at.x0, at.x1, at.lambda)));
         } catch (const std::invalid_argument&) {
             n.fail("span_m", "a span holding at least one node");
         }
@@ -174,6 +187,6 @@ Loads read_random(ConfigNode& n, const RunSpec& spec) {
 
 }  // namespace
 
-HXTUBE_REGISTER_LOAD("random", 1, read_random);
+HXTUBE_REGISTER_LOAD(.name = "random", .order = 1, .read = read_random);
 
 }  // namespace hxtube

@@ -51,8 +51,8 @@ void write_support(hid_t parent, const History* history, const ImpactMetrics& m)
 void check_history_size(const RunSpec& spec) {
     const double rows = planned_steps(spec.integration) / static_cast<double>(spec.history_every);
     if (spec.keep_history && rows > kMaxHistoryRows)
-        throw ConfigError("/output/history_every",
-                          fmt::format("config error at /output/history_every: the run would record {:.3g} history rows, "
+        throw ConfigError::at("/output/history_every",
+                          fmt::format("the run would record {:.3g} history rows, "
                                       "more than {:.3g}; record every {:.0f} steps or more", rows, kMaxHistoryRows,
                                       std::ceil(planned_steps(spec.integration) / kMaxHistoryRows)));
 }

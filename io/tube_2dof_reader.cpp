@@ -17,6 +17,6 @@ std::shared_ptr<const TubeModel> read_2dof(ConfigNode& n) {
 
 }  // namespace
 
-HXTUBE_REGISTER_TUBE_MODEL("2dof", 0, read_2dof);
+HXTUBE_REGISTER_TUBE_MODEL(.name = "2dof", .order = 0, .read = read_2dof);
 
 }  // namespace hxtube

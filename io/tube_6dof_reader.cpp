@@ -34,6 +34,6 @@ std::shared_ptr<const TubeModel> read_6dof(ConfigNode& n) {
 
 }  // namespace
 
-HXTUBE_REGISTER_TUBE_MODEL("6dof", 1, read_6dof);
+HXTUBE_REGISTER_TUBE_MODEL(.name = "6dof", .order = 1, .read = read_6dof);
 
 }  // namespace hxtube

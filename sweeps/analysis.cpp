@@ -12,7 +12,7 @@ bool register_analysis(const std::string& name, int order, AnalysisFactory make)
 
 void require(const SweepPoint& p, const std::string& path, const Requirements& r) {
     if (const std::string why = unmet(p.spec, r); !why.empty())
-        throw ConfigError(path, fmt::format("config error at {}: point {} has {}", path, p.id, why));
+        throw ConfigError::at(path, fmt::format("point {} has {}", p.id, why));
 }
 
 std::vector<AnalysisInfo> registered_analyses() { return Registry<AnalysisInfo>::instance().entries(); }

@@ -137,8 +137,8 @@ public:
         // A stepped sine on the 2-DOF tube's one mode.
         require(p, "/analyses/frequency_response", {.two_dof = true, .periodic = true});
         if (!harmonic_at(p.spec.loads, o_.excitation_index))
-            throw ConfigError("/analyses/frequency_response/excitation_index",
-                              "config error at /analyses/frequency_response/excitation_index: a point has no such harmonic");
+            throw ConfigError::at("/analyses/frequency_response/excitation_index",
+                              "a point has no such harmonic");
         if (o_.method == FrequencyMethod::shooting) validate_shooting(p);
     }
 
@@ -157,7 +157,7 @@ private:
     void validate_shooting(const SweepPoint& p) const {
         const std::string at = "/analyses/frequency_response/method";
         auto fail = [&](const std::string& why) {
-            throw ConfigError(at, fmt::format("config error at {}: point {}: \"shooting\" {}", at, p.id, why));
+            throw ConfigError::at(at, fmt::format("point {}: \"shooting\" {}", p.id, why));
         };
         if (traits(p.spec.integration.scheme).adaptive)
             fail("needs a fixed-step scheme (integration.scheme rk4_*): Newton differences whole periods, and an "

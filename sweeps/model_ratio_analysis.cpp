@@ -58,8 +58,8 @@ public:
     void validate(const SweepPoint& p) const override {
         require(p, "/analyses/model_ratio", {.two_dof = true});
         if (!is_diametral(p.spec))
-            throw ConfigError("/analyses/model_ratio",
-                              fmt::format("config error at /analyses/model_ratio: point {} is not a diametral motion "
+            throw ConfigError::at("/analyses/model_ratio",
+                              fmt::format("point {} is not a diametral motion "
                                           "(eq. 23 is 1-D: y_m = vy_m_per_s = 0 and no force in y)", p.id));
     }
 

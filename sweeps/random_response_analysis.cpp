@@ -32,42 +32,13 @@ SupportResult with_wear(const RandomStatistics& stats, const ArchardWearParams& 
             archard_wear(wear, std::max(0.0, e.mean - e.ci95), R, w)};
 }
 
-struct StatColumn {
-    const char* name;
-    const char* unit;
-    const char* description;
-    Estimate RandomStatistics::*field;
-};
-
-const std::vector<StatColumn>& stat_columns() {
-    static const std::vector<StatColumn> c{
-        {"rms_displacement_y_m", "m", "RMS displacement of the support node in y", &RandomStatistics::rms_displacement_y_m},
-        {"rms_displacement_z_m", "m", "RMS displacement of the support node in z", &RandomStatistics::rms_displacement_z_m},
-        {"rms_displacement_radial_m", "m", "RMS radial displacement sqrt(<y^2 + z^2>)",
-         &RandomStatistics::rms_displacement_radial_m},
-        {"impact_rate_per_s", "1/s", "contacts begun per second", &RandomStatistics::impact_rate_per_s},
-        {"mean_impact_force_N", "N", "mean peak contact force per impact", &RandomStatistics::mean_impact_force_N},
-        {"rms_impact_force_N", "N", "RMS of the impacts' peak contact forces", &RandomStatistics::rms_impact_force_N},
-        {"peak_impact_force_N", "N", "mean over batches of the batch's largest impact peak (batch_s long)",
-         &RandomStatistics::peak_impact_force_N},
-        {"contact_time_fraction", "1", "fraction of time in contact", &RandomStatistics::contact_time_fraction},
-        {"mean_contact_force_N", "N", "mean compressive contact force while in contact",
-         &RandomStatistics::mean_contact_force_N},
-        {"rms_sliding_velocity_m_per_s", "m/s", "RMS sliding speed while in contact",
-         &RandomStatistics::rms_sliding_velocity_m_per_s},
-        {"wear_work_rate_W", "W", "time mean of the contact force times the sliding speed",
-         &RandomStatistics::wear_work_rate_W},
-    };
-    return c;
-}
-
 // A support's statistics and wear: the /points row (the first support's) and each row of
 // /random_supports.
 const std::vector<ColumnOf<SupportResult>>& support_columns() {
     using Result = SupportResult;
     static const std::vector<ColumnOf<Result>> c = [] {
         std::vector<ColumnOf<Result>> v;
-        for (const StatColumn& s : stat_columns()) {
+        for (const RandomStatistic& s : random_statistics()) {
             const auto f = s.field;
             v.push_back(float_column<Result>(s.name, s.unit, s.description,
                                              [f](const Result& x) { return (x.stats.*f).mean; }));
@@ -185,8 +156,8 @@ public:
     void validate(const SweepPoint& p) const override {
         require(p, "/analyses/random_response", {.random_load = true, .a_support = true});
         if (!random_loads_realisable(p.spec.loads, o_.run.max_duration_s))
-            throw ConfigError("/analyses/random_response/max_duration_s",
-                              fmt::format("config error at /analyses/random_response/max_duration_s: a random "
+            throw ConfigError::at("/analyses/random_response/max_duration_s",
+                              fmt::format("a random "
                                           "force over {:g} s needs more than {} samples",
                                           o_.run.max_duration_s, numerics::kMaxRandomSamples));
     }

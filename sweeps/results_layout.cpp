@@ -54,7 +54,7 @@ void check_column_names(const SweepPlan& plan) {
     for (const ParameterColumn& p : plan.params)
         for (const Column& c : fixed)
             if (p.name == c.name)
-                throw ConfigError("/axes", fmt::format("config error at /axes: the swept parameter {} would be named \"{}\", "
+                throw ConfigError::at("/axes", fmt::format("the swept parameter {} would be named \"{}\", "
                                                        "a column the table already has; give its axis a \"name\"", p.path, p.name));
 }
 

@@ -234,7 +234,7 @@ std::vector<ParameterColumn> parameter_columns(const std::vector<Axis>& axes, co
     std::set<std::string> names;
     for (const auto& p : params)
         if (!names.insert(p.name).second)
-            throw ConfigError("/axes", fmt::format("config error at /axes: two axes are named \"{}\"; give one a \"name\"", p.name));
+            throw ConfigError::at("/axes", fmt::format("two axes are named \"{}\"; give one a \"name\"", p.name));
     for (const Tube& t : tubes)
         for (const auto& [path, value] : t.set) {
             if (!value.is_number()) continue;
@@ -258,7 +258,7 @@ std::size_t count_points(const std::vector<Axis>& axes, bool zip, std::size_t tu
     if (!zip)
         for (const Axis& a : axes) n *= static_cast<double>(a.values.size());
     if (n > static_cast<double>(kMaxSweepPoints))
-        throw ConfigError("/axes", fmt::format("config error at /axes: the sweep has {:.4g} points, more than the {} one "
+        throw ConfigError::at("/axes", fmt::format("the sweep has {:.4g} points, more than the {} one "
                                                "sweep may have; split it into several configs", n, kMaxSweepPoints));
     return static_cast<std::size_t>(n);
 }
@@ -319,9 +319,9 @@ SweepPoint SweepPoints::operator[](std::size_t id) const {
 
 void check_planned_steps(double steps, double cap, const std::string& path, const std::string& what) {
     if (!(steps <= cap))
-        throw ConfigError(path, fmt::format("config error at {}: {} plans {:.3g} integration steps, more than the cap of "
+        throw ConfigError::at(path, fmt::format("{} plans {:.3g} integration steps, more than the cap of "
                                             "{:.3g} (a slip in a duration, step or band?); raise the cap with --max-steps "
-                                            "if this is meant", path, what, steps, cap));
+                                            "if this is meant", what, steps, cap));
 }
 
 SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir, double max_planned_steps) {
@@ -345,8 +345,8 @@ SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir, doubl
     if (zip)
         for (std::size_t i = 1; i < axes.size(); ++i)
             if (axes[i].values.size() != axes[0].values.size())
-                throw ConfigError(fmt::format("/axes/{}", i), fmt::format("config error at /axes/{}: zipped axes "
-                                  "need equal lengths ({} vs {})", i, axes[i].values.size(), axes[0].values.size()));
+                throw ConfigError::at(fmt::format("/axes/{}", i), fmt::format("zipped axes need equal lengths ({} vs {})",
+                                                                          axes[i].values.size(), axes[0].values.size()));
     const std::vector<Tube> tubes = read_tubes(root, base);
     for (const Tube& t : tubes) plan.tube_names.push_back(t.name);
     plan.analyses = read_analyses(root, base.given);

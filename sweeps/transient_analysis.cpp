@@ -77,8 +77,8 @@ public:
     }
     void validate(const SweepPoint& p) const override {
         if (estimate_ && refined(p.spec.integration).rtol < numerics::kMinRtol)
-            throw ConfigError("/analyses/transient/error_estimate",
-                              fmt::format("config error at /analyses/transient/error_estimate: point {} has rtol {:g}, "
+            throw ConfigError::at("/analyses/transient/error_estimate",
+                              fmt::format("point {} has rtol {:g}, "
                                           "and the estimate's second run at rtol/10 would be below the tightest "
                                           "tolerance, {:g}", p.id, p.spec.integration.rtol, numerics::kMinRtol));
     }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "hxtube/contact_measures.hpp"
 #include "hxtube/numerics.hpp"
 
 namespace hxtube {
@@ -92,12 +93,9 @@ void SampledSignal::add(double t, double f, bool same_law) {
 
 void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
     if (t < o_.window_start_s) return;
-    // A contact is an interval of compressive solid force. The zone label alone would also count
-    // the moments after separation when suction holds the wall at exactly hx = hr + hs, where the
-    // two wall balances agree to rounding and the label flickers with no force change.
-    const bool contact = s.zone != Zone::fluid && s.Fn_contact < 0;
-    const double Fc = contact ? -s.Fn_contact : 0.0;
-    const double wear = contact ? std::abs(s.Fn_contact) * s.v_slip : 0.0;
+    const bool contact = in_contact(s);
+    const double Fc = contact_force_N(s);
+    const double wear = wear_power_W(s);
     if (std::isnan(t_first_)) t_first_ = t;
     // The zone too: with the paper's frozen tangential film, Ft jumps where full contact begins.
     const bool same_law = have_prev_ && s.mode == prev_mode_ && s.zone == prev_zone_ && s.stick == prev_stick_;
@@ -111,8 +109,7 @@ void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
 
     if (have_prev_) {
         const double step = std::min(dt, t - t_last_);
-        if (contact && prev_contact_) contact_time_ += step;
-        else if (contact != prev_contact_) contact_time_ += 0.5 * step;  // crossing inside the step
+        contact_time_ += contact_time_s(prev_contact_, contact, step);
         // Roughness circle crossed outward: interpolate the force linearly in e.
         if (std::isnan(m_.normal_force_at_roughness_entry_N) && prev_e_ < o_.roughness_entry_radius_m &&
             s.e >= o_.roughness_entry_radius_m) {

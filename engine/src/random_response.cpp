@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "hxtube/integrate.hpp"
+#include "hxtube/contact_measures.hpp"
 #include "hxtube/invariant.hpp"
 
 namespace hxtube {
@@ -20,31 +21,41 @@ struct Batch {
     double wear = 0;                      // J
 };
 
-// One statistic: sum a / sum b over batches, optionally its square root (an RMS).
+// One statistic: sum a / sum b over batches, optionally its square root (an RMS), with what it
+// is called and means. The one declaration of the statistics: the estimator pools them by it,
+// and the sweep's columns and the targets' names come from it (random_statistics()).
 struct Ratio {
     double Batch::*a;
     double Batch::*b;
     bool root;
-    Estimate RandomStatistics::*out;
-    const char* name;
+    RandomStatistic s;
 };
 
 constexpr double Batch::*kTime = &Batch::time;
+using RS = RandomStatistics;
 
 const std::array<Ratio, 11>& ratios() {
     static const std::array<Ratio, 11> r{{
-        {&Batch::y2, kTime, true, &RandomStatistics::rms_displacement_y_m, "rms_displacement_y_m"},
-        {&Batch::z2, kTime, true, &RandomStatistics::rms_displacement_z_m, "rms_displacement_z_m"},
-        {nullptr, kTime, true, &RandomStatistics::rms_displacement_radial_m, "rms_displacement_radial_m"},
-        {&Batch::impacts, kTime, false, &RandomStatistics::impact_rate_per_s, "impact_rate_per_s"},
-        {&Batch::peak, &Batch::impacts, false, &RandomStatistics::mean_impact_force_N, "mean_impact_force_N"},
-        {&Batch::peak2, &Batch::impacts, true, &RandomStatistics::rms_impact_force_N, "rms_impact_force_N"},
-        {&Batch::largest, nullptr, false, &RandomStatistics::peak_impact_force_N, "peak_impact_force_N"},
-        {&Batch::contact_time, kTime, false, &RandomStatistics::contact_time_fraction, "contact_time_fraction"},
-        {&Batch::impulse, &Batch::contact_time, false, &RandomStatistics::mean_contact_force_N, "mean_contact_force_N"},
-        {&Batch::slip2, &Batch::contact_time, true, &RandomStatistics::rms_sliding_velocity_m_per_s,
-         "rms_sliding_velocity_m_per_s"},
-        {&Batch::wear, kTime, false, &RandomStatistics::wear_work_rate_W, "wear_work_rate_W"},
+        {&Batch::y2, kTime, true, {"rms_displacement_y_m", "m", "RMS displacement of the support node in y", &RS::rms_displacement_y_m}},
+        {&Batch::z2, kTime, true, {"rms_displacement_z_m", "m", "RMS displacement of the support node in z", &RS::rms_displacement_z_m}},
+        {nullptr, kTime, true,
+         {"rms_displacement_radial_m", "m", "RMS radial displacement sqrt(<y^2 + z^2>)", &RS::rms_displacement_radial_m}},
+        {&Batch::impacts, kTime, false, {"impact_rate_per_s", "1/s", "contacts begun per second", &RS::impact_rate_per_s}},
+        {&Batch::peak, &Batch::impacts, false,
+         {"mean_impact_force_N", "N", "mean peak contact force per impact", &RS::mean_impact_force_N}},
+        {&Batch::peak2, &Batch::impacts, true,
+         {"rms_impact_force_N", "N", "RMS of the impacts' peak contact forces", &RS::rms_impact_force_N}},
+        {&Batch::largest, nullptr, false,
+         {"peak_impact_force_N", "N", "mean over batches of the batch's largest impact peak (batch_s long)",
+          &RS::peak_impact_force_N}},
+        {&Batch::contact_time, kTime, false,
+         {"contact_time_fraction", "1", "fraction of time in contact", &RS::contact_time_fraction}},
+        {&Batch::impulse, &Batch::contact_time, false,
+         {"mean_contact_force_N", "N", "mean compressive contact force while in contact", &RS::mean_contact_force_N}},
+        {&Batch::slip2, &Batch::contact_time, true,
+         {"rms_sliding_velocity_m_per_s", "m/s", "RMS sliding speed while in contact", &RS::rms_sliding_velocity_m_per_s}},
+        {&Batch::wear, kTime, false,
+         {"wear_work_rate_W", "W", "time mean of the contact force times the sliding speed", &RS::wear_work_rate_W}},
     }};
     return r;
 }
@@ -114,8 +125,8 @@ public:
 
     // One accepted step of length dt (0 for the first sample) ending at node position u.
     void observe(double dt, const Eigen::Vector2d& u, const SupportEval& s) {
-        const bool contact = s.zone != Zone::fluid && s.Fn_contact < 0;
-        const Now now{u[0] * u[0], u[1] * u[1], contact ? -s.Fn_contact : 0.0, contact ? s.v_slip : 0.0};
+        const bool contact = in_contact(s);
+        const Now now{u[0] * u[0], u[1] * u[1], contact_force_N(s), contact ? s.v_slip : 0.0, wear_power_W(s)};
         Batch& b = batches.back();
         if (have_prev_ && dt > 0) {
             const double h = dt;
@@ -123,10 +134,9 @@ public:
             b.y2 += 0.5 * h * (prev_.y2 + now.y2);
             b.z2 += 0.5 * h * (prev_.z2 + now.z2);
             b.impulse += 0.5 * h * (prev_.Fc + now.Fc);
-            b.wear += 0.5 * h * (prev_.Fc * prev_.slip + now.Fc * now.slip);
+            b.wear += 0.5 * h * (prev_.wear + now.wear);
             b.slip2 += 0.5 * h * (prev_.slip * prev_.slip + now.slip * now.slip);
-            if (contact && prev_contact_) b.contact_time += h;
-            else if (contact != prev_contact_) b.contact_time += 0.5 * h;
+            b.contact_time += contact_time_s(prev_contact_, contact, h);
         }
         if (contact && !prev_contact_) {
             open_ = batches.size() - 1;
@@ -147,7 +157,7 @@ public:
 
 private:
     struct Now {
-        double y2, z2, Fc, slip;
+        double y2, z2, Fc, slip, wear;
     };
     void close_impact() {
         Batch& b = batches[open_];
@@ -173,7 +183,7 @@ double worst_rel_ci95(const std::vector<BatchObserver>& supports, std::size_t me
     for (const BatchObserver& s : supports) merged_batches.push_back(merged(s.batches, merge));
     double w = 0;
     for (const Ratio& q : ratios()) {
-        if (std::find(targets.begin(), targets.end(), q.name) == targets.end()) continue;
+        if (std::find(targets.begin(), targets.end(), q.s.name) == targets.end()) continue;
         double worst = 0;
         bool seen = false;
         for (const std::vector<Batch>& b : merged_batches) {
@@ -194,7 +204,7 @@ RandomStatistics statistics(const std::vector<Batch>& base, std::size_t merge) {
     RandomStatistics out;
     const std::vector<Batch> b = merged(base, merge);
     for (const Ratio& q : ratios()) {
-        out.*q.out = reported(q, estimate(q, b), b.size());
+        out.*q.s.field = reported(q, estimate(q, b), b.size());
     }
     return out;
 }
@@ -242,10 +252,19 @@ RandomResponse run_batches(TubeSimulation& sim, std::size_t supports, const Rand
 
 }  // namespace
 
+const std::vector<RandomStatistic>& random_statistics() {
+    static const std::vector<RandomStatistic> all = [] {
+        std::vector<RandomStatistic> v;
+        for (const Ratio& r : ratios()) v.push_back(r.s);
+        return v;
+    }();
+    return all;
+}
+
 const std::vector<std::string>& random_statistic_names() {
     static const std::vector<std::string> n = [] {
         std::vector<std::string> v;
-        for (const Ratio& r : ratios()) v.emplace_back(r.name);
+        for (const RandomStatistic& s : random_statistics()) v.emplace_back(s.name);
         return v;
     }();
     return n;

@@ -90,7 +90,7 @@ std::shared_ptr<const TubeModel> read_one_dof(ConfigNode& n) {
     return std::make_shared<OneDofModel>(m);
 }
 
-HXTUBE_REGISTER_TUBE_MODEL("test_one_dof", 100, read_one_dof);
+HXTUBE_REGISTER_TUBE_MODEL(.name = "test_one_dof", .order = 100, .read = read_one_dof);
 
 // Case 1's tube along z only: from the centre at 0.34 m/s toward the wall, in a dry hole.
 json along_z(const std::string& model) {

@@ -49,7 +49,7 @@ Loads read_ramp(ConfigNode& n, const RunSpec& spec) {
     return {std::make_shared<RampLoad>(direction, rate, node)};
 }
 
-HXTUBE_REGISTER_LOAD("test_ramp", 100, read_ramp);
+HXTUBE_REGISTER_LOAD(.name = "test_ramp", .order = 100, .read = read_ramp);
 
 // The 2-DOF tube at rest in a dry hole, pushed slowly (against its 85 Hz) toward the wall.
 json ramped(double rate) {

@@ -55,7 +55,15 @@ struct RandomResponse {
     std::int64_t steps = 0;
 };
 
-// The statistic names a target may be (RandomStatistics' members).
+// What each of RandomStatistics' members is: its name (a target's, a column's), unit and meaning.
+struct RandomStatistic {
+    const char* name;
+    const char* unit;
+    const char* description;
+    Estimate RandomStatistics::*field;
+};
+const std::vector<RandomStatistic>& random_statistics();
+// The statistic names a target may be.
 const std::vector<std::string>& random_statistic_names();
 
 // The tube of `spec` (2-DOF, 6-DOF or finite-element, every loose support) under its forces;
