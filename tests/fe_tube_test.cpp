@@ -13,6 +13,7 @@
 #include <fstream>
 #include <numbers>
 
+#include "hxtube/rk4.hpp"
 #include "hxtube/fe_tube_model.hpp"
 #include "hxtube/harmonic_load.hpp"
 #include "hxtube/integrate.hpp"

@@ -99,7 +99,7 @@ TEST_CASE("the adaptive integrator's error follows its tolerance") {
         AdaptiveOptions o;
         o.rtol = rtol;
         o.max_step_s = 0.1;
-        return end_error(AdaptiveIntegrator<ForcedOscillator>(sys, o));
+        return end_error(AdaptiveIntegrator<ForcedOscillator, Dopri5<ForcedOscillator>>(sys, o));
     };
     const double e6 = error_at(1e-6), e8 = error_at(1e-8), e10 = error_at(1e-10);
     // About proportional to rtol (a 5(4) pair with local extrapolation): two decades of rtol

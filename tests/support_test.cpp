@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "config_reader.hpp"
+#include "hxtube/ark_imex.hpp"
 #include "hxtube/integrate.hpp"
 #include "hxtube/numerics.hpp"
 #include "hxtube/single_run.hpp"

@@ -10,6 +10,7 @@
 #include <random>
 #include <utility>
 
+#include "hxtube/rk4.hpp"
 #include "hxtube/beam_fe.hpp"
 #include "hxtube/tube_6dof_model.hpp"
 #include "run_config.hpp"

@@ -1,8 +1,7 @@
 #include "hxtube/fe_tube_model.hpp"
 
-#include "hxtube/node_history.hpp"
+#include "hxtube/model_outputs.hpp"
 #include "hxtube/run_spec.hpp"
-#include "hxtube/single_run.hpp"
 #include "hxtube/system_simulation.hpp"
 
 namespace hxtube {
@@ -18,7 +17,7 @@ public:
                 nodes_.emplace_back(system(), node, run.history_every, planned_steps(run.integration));
     }
 
-    void add_outputs(RunResult& out) const override {
+    void add_outputs(ModelOutputs& out) const override {
         out.modes = system().mode_data();
         out.node_histories = nodes_;
     }

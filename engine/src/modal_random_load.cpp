@@ -1,6 +1,6 @@
 #include "hxtube/modal_random_load.hpp"
 
-#include "hxtube/fe_tube.hpp"
+#include "hxtube/beam_fe.hpp"
 #include "hxtube/invariant.hpp"
 
 namespace hxtube {

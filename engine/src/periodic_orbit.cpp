@@ -1,3 +1,4 @@
+#include "hxtube/rk4.hpp"
 #include "hxtube/periodic_orbit.hpp"
 
 #include <Eigen/Dense>

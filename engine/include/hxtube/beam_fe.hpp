@@ -10,6 +10,9 @@
 
 namespace hxtube {
 
+// The most modes a modal model keeps: its state vectors' fixed capacity (no allocation in a step).
+inline constexpr int kMaxModes = 96;
+
 // A steam-generator-like tube: Inconel 690, 15.9 mm x 1.0 mm... the defaults are documented in
 // docs/FE_TUBE.md; every value is configuration.
 struct TubeSection {

@@ -17,8 +17,6 @@
 
 namespace hxtube {
 
-inline constexpr int kMaxModes = 96;
-
 struct LooseSupport {
     int node = 10;
     SupportParams params;

@@ -8,13 +8,11 @@
 #include <cstdint>
 #include <limits>
 
-#include "hxtube/ark_imex.hpp"
-#include "hxtube/dopri5.hpp"
 #include "hxtube/initial_wall.hpp"
 #include "hxtube/invariant.hpp"
 #include "hxtube/numerics.hpp"
-#include "hxtube/rk4.hpp"
 #include "hxtube/step_control.hpp"
+#include "hxtube/step_trial.hpp"
 
 namespace hxtube {
 
@@ -192,7 +190,7 @@ SwitchLocation<System> locate_switch(const System& sys, const Trajectory<System>
 // mode (System::mode), or that reports a switch inside (StepTrial::stage_switch), is cut back
 // (locate_switch) until the switch lies in a step of at most event_time_tol_s, which is then
 // taken if it meets the tolerance (else shortened). The observer sees every accepted step.
-template <class System, class Stepper = Dopri5<System>, class Controller = PiController>
+template <class System, class Stepper, class Controller = PiController>
 class AdaptiveIntegrator {
     static_assert(Stepper::has_error_estimate, "an adaptive integrator needs a stepper with an error estimate");
 

@@ -4,8 +4,11 @@
 
 #include <variant>
 
+#include "hxtube/ark_imex.hpp"
+#include "hxtube/dopri5.hpp"
 #include "hxtube/integrate.hpp"
 #include "hxtube/invariant.hpp"
+#include "hxtube/rk4.hpp"
 #include "hxtube/scheme.hpp"
 
 namespace hxtube {

@@ -10,11 +10,9 @@
 
 #include <cstdint>
 
+#include "hxtube/step_status.hpp"
+
 namespace hxtube {
-
-enum class StepStatus { ok, wall_newton_failed, wall_left_behind, unstable_step, non_finite_state, step_limit };
-
-const char* describe(StepStatus s);
 
 // The first failure among the stages' evaluations, in stage order (ok if none failed).
 template <class... Evaluation>

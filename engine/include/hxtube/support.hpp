@@ -8,7 +8,7 @@
 
 #include "hxtube/parameters.hpp"
 #include "hxtube/squeeze_film.hpp"
-#include "hxtube/step_trial.hpp"
+#include "hxtube/step_status.hpp"
 #include "hxtube/wall_deflection.hpp"
 
 namespace hxtube {

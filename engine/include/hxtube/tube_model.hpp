@@ -21,7 +21,7 @@
 namespace hxtube {
 
 struct RunSpec;
-struct RunResult;
+struct ModelOutputs;
 struct SupportEval;
 struct IntegrateResult;
 
@@ -48,8 +48,8 @@ public:
     virtual void observe_start(const TubeObserver& observe) = 0;
     // Integrates on to t1, handing every accepted state to `observe`.
     virtual IntegrateResult advance_to(double t1, const TubeObserver& observe) = 0;
-    // What the model adds to a run's result beyond its supports' metrics and histories.
-    virtual void add_outputs(RunResult&) const {}
+    // What the model records beyond its supports' metrics and histories (model_outputs.hpp).
+    virtual void add_outputs(ModelOutputs&) const {}
 };
 
 // Where a model's loose support is: `node` on a tube with nodes, -1 on a lumped tube (whose

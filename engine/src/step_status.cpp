@@ -1,4 +1,4 @@
-#include "hxtube/step_trial.hpp"
+#include "hxtube/step_status.hpp"
 
 namespace hxtube {
 
