@@ -44,7 +44,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 
 # The physics kernel: no I/O, no MPI, no JSON.
-file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS engine/src/*.cpp)
+file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS engine/src/*/*.cpp)
 add_library(hxtube_engine STATIC ${ENGINE_SOURCES})
 target_include_directories(hxtube_engine PUBLIC engine/include)
 target_link_libraries(hxtube_engine PUBLIC Eigen3::Eigen)
@@ -65,11 +65,12 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HXTUBE_CONFIG_F
 configure_file(io/embedded.hpp.in ${CMAKE_BINARY_DIR}/generated/embedded.hpp @ONLY)
 
 # Configuration, HDF5 files, sweeps: everything around the kernel. An object library, so that
-# every analysis' self-registration (sweeps/analysis.hpp) is linked in although nothing names it.
-file(GLOB IO_SOURCES CONFIGURE_DEPENDS io/*.cpp sweeps/*.cpp)
+# every self-registration (analyses, tube models, loads: io/registry.hpp) is linked in although
+# nothing names it.
+file(GLOB IO_SOURCES CONFIGURE_DEPENDS io/*.cpp sweeps/*/*.cpp)
 add_library(hxtube_io OBJECT ${IO_SOURCES})
 # Its SweepPoints::Source holds file-local types, which GCC warns about in an included file.
-set_source_files_properties(sweeps/sweep_config.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+set_source_files_properties(sweeps/run/sweep_config.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(hxtube_io PUBLIC io sweeps ${CMAKE_BINARY_DIR}/generated ${HDF5_INCLUDE_DIRS})
 target_link_libraries(hxtube_io PUBLIC hxtube_engine nlohmann_json::nlohmann_json fmt::fmt
                       ${HDF5_C_LIBRARIES} ${HDF5_C_HL_LIBRARIES} OpenMP::OpenMP_CXX MPI::MPI_CXX PkgConfig::MUPARSER)
@@ -166,9 +167,10 @@ option(HXTUBE_FUZZ "Build the libFuzzer config-parser target (clang only)" OFF)
 if(HXTUBE_FUZZ)
   # The engine files the parsers reach (the link map of run_config's symbols): the rest of the
   # kernel, which the parsers never run, would only lengthen the fuzz build.
-  set(FUZZ_ENGINE_SOURCES beam_fe contact cross_flow_spectrum fe_tube fe_tube_model harmonic_load load modal_random_load
-      random_force random_load run_spec scheme step_trial squeeze_film support support_geometry tube_2dof_model
-      tube_6dof tube_6dof_model tube_model)
+  set(FUZZ_ENGINE_SOURCES core/step_status physics/beam_fe physics/contact physics/squeeze_film physics/support
+      physics/support_geometry loads/cross_flow_spectrum loads/harmonic_load loads/load loads/modal_random_load
+      loads/random_force loads/random_load time/scheme tubes/fe_tube tubes/fe_tube_model tubes/run_spec
+      tubes/tube_2dof_model tubes/tube_6dof tubes/tube_6dof_model tubes/tube_model)
   list(TRANSFORM FUZZ_ENGINE_SOURCES REPLACE "(.+)" "engine/src/\\1.cpp")
   # Every reader of the config language (the run config's, its tube models' and loads').
   file(GLOB FUZZ_IO_SOURCES io/*_reader.cpp)

@@ -4,7 +4,7 @@
 #include <limits>
 #include <vector>
 
-#include "hxtube/rk4.hpp"
+#include "hxtube/time/rk4.hpp"
 #include "stopwatch.hpp"
 
 namespace hxtube {

@@ -1,8 +1,8 @@
 // Timing of the kernel itself: ns per support-force evaluation and RK4 steps per second.
 #pragma once
 
-#include "hxtube/single_run.hpp"
-#include "hxtube/tube_2dof_model.hpp"
+#include "hxtube/analyses/single_run.hpp"
+#include "hxtube/tubes/tube_2dof_model.hpp"
 
 namespace hxtube {
 

@@ -5,8 +5,8 @@
 #include <functional>
 #include <limits>
 
-#include "hxtube/frequency_response.hpp"
-#include "hxtube/single_run.hpp"
+#include "hxtube/analyses/frequency_response.hpp"
+#include "hxtube/analyses/single_run.hpp"
 #include "kernel_benchmark.hpp"
 #include "shipped_configs.hpp"
 #include "stopwatch.hpp"

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "hxtube/invariant.hpp"
+#include "hxtube/core/invariant.hpp"
 #include "stopwatch.hpp"
 
 namespace hxtube {

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "hxtube/frequency_response.hpp"
-#include "hxtube/scheme.hpp"
-#include "hxtube/single_run.hpp"
-#include "hxtube/tube_2dof_model.hpp"
+#include "hxtube/analyses/frequency_response.hpp"
+#include "hxtube/time/scheme.hpp"
+#include "hxtube/analyses/single_run.hpp"
+#include "hxtube/tubes/tube_2dof_model.hpp"
 
 namespace hxtube {
 

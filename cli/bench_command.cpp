@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "hxtube/fe_tube_model.hpp"
+#include "hxtube/tubes/fe_tube_model.hpp"
 #include "kernel_benchmark.hpp"
 #include "skip_benchmark.hpp"
 #include "work_precision.hpp"

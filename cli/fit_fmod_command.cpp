@@ -7,8 +7,8 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "fmod_refit.hpp"
-#include "hxtube/parameters.hpp"
+#include "analyses/fmod_refit.hpp"
+#include "hxtube/core/parameters.hpp"
 
 namespace hxtube {
 

@@ -7,7 +7,7 @@
 #include "commands.hpp"
 #include "config_reader.hpp"
 #include "output_lock.hpp"
-#include "results_merge.hpp"
+#include "storage/results_merge.hpp"
 
 namespace hxtube {
 

@@ -7,7 +7,7 @@
 
 #include "commands.hpp"
 #include "config_reader.hpp"
-#include "hxtube/fe_tube_model.hpp"
+#include "hxtube/tubes/fe_tube_model.hpp"
 #include "run_config.hpp"
 
 namespace hxtube {

@@ -14,7 +14,7 @@
 
 #include "commands.hpp"
 #include "config_reader.hpp"
-#include "results_file.hpp"
+#include "storage/results_file.hpp"
 
 namespace hxtube {
 

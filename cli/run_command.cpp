@@ -6,8 +6,8 @@
 
 #include "commands.hpp"
 #include "run_config.hpp"
-#include "run_job.hpp"
-#include "sweep_config.hpp"
+#include "run/run_job.hpp"
+#include "run/sweep_config.hpp"
 
 namespace hxtube {
 

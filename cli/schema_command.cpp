@@ -6,8 +6,8 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "config_schema.hpp"
-#include "results_layout.hpp"
+#include "run/config_schema.hpp"
+#include "storage/results_layout.hpp"
 
 namespace hxtube {
 

@@ -10,7 +10,7 @@
 #include "commands.hpp"
 #include "config_reader.hpp"
 #include "shipped_configs.hpp"
-#include "sweep_job.hpp"
+#include "run/sweep_job.hpp"
 
 namespace hxtube {
 

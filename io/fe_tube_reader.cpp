@@ -2,7 +2,7 @@
 // loose supports (`supports`) and the nodes whose histories a run records.
 #include <fmt/format.h>
 
-#include "hxtube/fe_tube_model.hpp"
+#include "hxtube/tubes/fe_tube_model.hpp"
 #include "support_reader.hpp"
 #include "tube_model_reader.hpp"
 #include "tube_section_reader.hpp"

@@ -2,7 +2,7 @@
 // `node` of a tube with many.
 #include <fmt/format.h>
 
-#include "hxtube/harmonic_load.hpp"
+#include "hxtube/loads/harmonic_load.hpp"
 #include "load_reader.hpp"
 
 namespace hxtube {

@@ -1,5 +1,5 @@
 // How a config names and reads a load: an `excitation` item's `type` chooses one of the
-// registered readers. A load type is its engine class (hxtube/load.hpp) and a reader that
+// registered readers. A load type is its engine class (hxtube/loads/load.hpp) and a reader that
 // registers itself (HXTUBE_REGISTER_LOAD).
 #pragma once
 
@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "config_reader.hpp"
-#include "hxtube/run_spec.hpp"
+#include "hxtube/tubes/run_spec.hpp"
 #include "registry.hpp"
 
 namespace hxtube {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "column.hpp"
-#include "hxtube/impact_metrics.hpp"
+#include "hxtube/observers/impact_metrics.hpp"
 
 namespace hxtube {
 

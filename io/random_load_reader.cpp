@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <fmt/format.h>
 
-#include "hxtube/cross_flow_spectrum.hpp"
-#include "hxtube/random_load.hpp"
+#include "hxtube/loads/cross_flow_spectrum.hpp"
+#include "hxtube/loads/random_load.hpp"
 #include "load_reader.hpp"
 
 namespace hxtube {

@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <fmt/format.h>
 
-#include "hxtube/numerics.hpp"
-#include "hxtube/random_load.hpp"
-#include "hxtube/support_geometry.hpp"
+#include "hxtube/core/numerics.hpp"
+#include "hxtube/loads/random_load.hpp"
+#include "hxtube/physics/support_geometry.hpp"
 #include "load_reader.hpp"
 #include "support_reader.hpp"
 #include "tube_model_reader.hpp"

@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "config_reader.hpp"
-#include "hxtube/run_spec.hpp"
+#include "hxtube/tubes/run_spec.hpp"
 
 namespace hxtube {
 

@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "hxtube/single_run.hpp"
+#include "hxtube/analyses/single_run.hpp"
 #include "run_config.hpp"
 
 namespace hxtube {

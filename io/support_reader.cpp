@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "hxtube/support_geometry.hpp"
+#include "hxtube/physics/support_geometry.hpp"
 
 namespace hxtube {
 

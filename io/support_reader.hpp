@@ -2,7 +2,7 @@
 #pragma once
 
 #include "config_reader.hpp"
-#include "hxtube/parameters.hpp"
+#include "hxtube/core/parameters.hpp"
 
 namespace hxtube {
 

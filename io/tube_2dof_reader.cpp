@@ -1,5 +1,5 @@
 // `tube.model = "2dof"` (the default): the paper's 2-DOF tube, eq. (19).
-#include "hxtube/tube_2dof_model.hpp"
+#include "hxtube/tubes/tube_2dof_model.hpp"
 #include "tube_model_reader.hpp"
 
 namespace hxtube {

@@ -1,6 +1,6 @@
 // `tube.model = "6dof"`: the paper's 6-DOF tube, eq. (21) (docs/MODEL.md): every DOF from a
 // simply supported span, then any DOF's own values; rotations take rotational units.
-#include "hxtube/tube_6dof_model.hpp"
+#include "hxtube/tubes/tube_6dof_model.hpp"
 #include "tube_model_reader.hpp"
 #include "tube_section_reader.hpp"
 

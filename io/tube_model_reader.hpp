@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "config_reader.hpp"
-#include "hxtube/run_spec.hpp"
+#include "hxtube/tubes/run_spec.hpp"
 #include "registry.hpp"
 
 namespace hxtube {

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "config_reader.hpp"
-#include "hxtube/beam_fe.hpp"
+#include "hxtube/physics/beam_fe.hpp"
 
 namespace hxtube {
 

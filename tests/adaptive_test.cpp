@@ -7,7 +7,7 @@
 #include <cmath>
 #include <vector>
 
-#include "hxtube/numerics.hpp"
+#include "hxtube/core/numerics.hpp"
 #include "run_config.hpp"
 #include "test_support.hpp"
 

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <new>
 
-#include "hxtube/rk4.hpp"
+#include "hxtube/time/rk4.hpp"
 #include "test_support.hpp"
 
 namespace {

@@ -9,7 +9,7 @@
 #include <iomanip>
 #include <vector>
 
-#include "hxtube/integrator.hpp"
+#include "hxtube/time/integrator.hpp"
 #include "run_config.hpp"
 #include "stress_draws.hpp"
 #include "test_support.hpp"

@@ -5,7 +5,7 @@
 
 #include <initializer_list>
 
-#include "hxtube/contact.hpp"
+#include "hxtube/physics/contact.hpp"
 
 using namespace hxtube;
 

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "hxtube/cross_flow_spectrum.hpp"
-#include "hxtube/random_load.hpp"
+#include "hxtube/loads/cross_flow_spectrum.hpp"
+#include "hxtube/loads/random_load.hpp"
 #include "run_config.hpp"
 #include "test_support.hpp"
 

@@ -13,12 +13,12 @@
 #include <fstream>
 #include <numbers>
 
-#include "hxtube/rk4.hpp"
-#include "hxtube/fe_tube_model.hpp"
-#include "hxtube/harmonic_load.hpp"
-#include "hxtube/integrate.hpp"
-#include "hxtube/numerics.hpp"
-#include "results_file.hpp"
+#include "hxtube/time/rk4.hpp"
+#include "hxtube/tubes/fe_tube_model.hpp"
+#include "hxtube/loads/harmonic_load.hpp"
+#include "hxtube/time/integrate.hpp"
+#include "hxtube/core/numerics.hpp"
+#include "storage/results_file.hpp"
 #include "run_config.hpp"
 #include "test_support.hpp"
 

@@ -9,8 +9,8 @@
 #include <fstream>
 #include <random>
 
-#include "hxtube/fmod_fit.hpp"
-#include "hxtube/model_ratio.hpp"
+#include "hxtube/analyses/fmod_fit.hpp"
+#include "hxtube/analyses/model_ratio.hpp"
 #include "run_config.hpp"
 #include "test_support.hpp"
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <iomanip>
 
-#include "hxtube/frequency_response.hpp"
+#include "hxtube/analyses/frequency_response.hpp"
 #include "test_support.hpp"
 
 using namespace hxtube;

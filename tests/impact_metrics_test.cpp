@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "hxtube/impact_metrics.hpp"
+#include "hxtube/observers/impact_metrics.hpp"
 
 using namespace hxtube;
 

@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "config_reader.hpp"
-#include "hxtube/frequency_response.hpp"
-#include "hxtube/periodic_orbit.hpp"
-#include "sweep_config.hpp"
+#include "hxtube/analyses/frequency_response.hpp"
+#include "hxtube/analyses/periodic_orbit.hpp"
+#include "run/sweep_config.hpp"
 #include "test_support.hpp"
 
 using namespace hxtube;

@@ -14,11 +14,11 @@
 #include <utility>
 #include <vector>
 
-#include "hxtube/archard_wear.hpp"
-#include "hxtube/fe_tube_model.hpp"
-#include "hxtube/modal_random_load.hpp"
-#include "hxtube/random_load.hpp"
-#include "hxtube/random_response.hpp"
+#include "hxtube/physics/archard_wear.hpp"
+#include "hxtube/tubes/fe_tube_model.hpp"
+#include "hxtube/loads/modal_random_load.hpp"
+#include "hxtube/loads/random_load.hpp"
+#include "hxtube/analyses/random_response.hpp"
 #include "run_config.hpp"
 #include "test_support.hpp"
 

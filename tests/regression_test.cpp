@@ -16,7 +16,7 @@
 
 #include "config_reader.hpp"
 #include "h5.hpp"
-#include "results_file.hpp"
+#include "storage/results_file.hpp"
 #include "test_support.hpp"
 
 using namespace hxtube;

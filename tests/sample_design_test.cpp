@@ -9,8 +9,8 @@
 #include <numbers>
 
 #include "config_reader.hpp"
-#include "sample_design.hpp"
-#include "sweep_config.hpp"
+#include "run/sample_design.hpp"
+#include "run/sweep_config.hpp"
 
 using namespace hxtube;
 using nlohmann::json;

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "hxtube/scheme.hpp"
+#include "hxtube/time/scheme.hpp"
 #include "stress_draws.hpp"
 #include "test_support.hpp"
 

@@ -3,10 +3,10 @@
 
 #include <initializer_list>
 
-#include "hxtube/harmonic_load.hpp"
-#include "hxtube/random_load.hpp"
-#include "hxtube/run_spec.hpp"
-#include "hxtube/tube_2dof_model.hpp"
+#include "hxtube/loads/harmonic_load.hpp"
+#include "hxtube/loads/random_load.hpp"
+#include "hxtube/tubes/run_spec.hpp"
+#include "hxtube/tubes/tube_2dof_model.hpp"
 
 namespace hxtube::test {
 

@@ -8,7 +8,7 @@
 #include <initializer_list>
 #include <numbers>
 
-#include "hxtube/squeeze_film.hpp"
+#include "hxtube/physics/squeeze_film.hpp"
 #include "test_support.hpp"
 
 using namespace hxtube;

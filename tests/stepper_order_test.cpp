@@ -10,7 +10,7 @@
 #include <cmath>
 #include <span>
 
-#include "hxtube/integrator.hpp"
+#include "hxtube/time/integrator.hpp"
 
 using namespace hxtube;
 

@@ -7,9 +7,9 @@
 #include <cstdlib>
 #include <random>
 
-#include "hxtube/single_run.hpp"
+#include "hxtube/analyses/single_run.hpp"
 #include "spec_helpers.hpp"
-#include "hxtube/squeeze_film.hpp"
+#include "hxtube/physics/squeeze_film.hpp"
 
 namespace hxtube::test {
 

@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "config_reader.hpp"
-#include "hxtube/ark_imex.hpp"
-#include "hxtube/integrate.hpp"
-#include "hxtube/numerics.hpp"
-#include "hxtube/single_run.hpp"
-#include "hxtube/support_geometry.hpp"
+#include "hxtube/time/ark_imex.hpp"
+#include "hxtube/time/integrate.hpp"
+#include "hxtube/core/numerics.hpp"
+#include "hxtube/analyses/single_run.hpp"
+#include "hxtube/physics/support_geometry.hpp"
 #include "run_config.hpp"
 #include "test_support.hpp"
 

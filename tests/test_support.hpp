@@ -15,7 +15,7 @@
 extern char** environ;
 
 #include "config_reader.hpp"
-#include "hxtube/single_run.hpp"
+#include "hxtube/analyses/single_run.hpp"
 #include "run_config.hpp"
 #include "spec_helpers.hpp"
 

@@ -10,9 +10,9 @@
 #include <random>
 #include <utility>
 
-#include "hxtube/rk4.hpp"
-#include "hxtube/beam_fe.hpp"
-#include "hxtube/tube_6dof_model.hpp"
+#include "hxtube/time/rk4.hpp"
+#include "hxtube/physics/beam_fe.hpp"
+#include "hxtube/tubes/tube_6dof_model.hpp"
 #include "run_config.hpp"
 #include "test_support.hpp"
 

@@ -6,8 +6,8 @@
 #include <initializer_list>
 #include <vector>
 
-#include "hxtube/support.hpp"
-#include "hxtube/wall_deflection.hpp"
+#include "hxtube/physics/support.hpp"
+#include "hxtube/physics/wall_deflection.hpp"
 
 using namespace hxtube;
 

@@ -6,8 +6,8 @@
 
 #include "config_reader.hpp"
 #include "provenance.hpp"
-#include "run_job.hpp"
-#include "sweep_job.hpp"
+#include "run/run_job.hpp"
+#include "run/sweep_job.hpp"
 
 namespace py = pybind11;
 using nlohmann::json;

@@ -10,8 +10,8 @@
 
 #include "config_reader.hpp"
 #include "metric_columns.hpp"
-#include "point_runner.hpp"
-#include "results_file.hpp"
+#include "run/point_runner.hpp"
+#include "storage/results_file.hpp"
 #include "run_output.hpp"
 #include "test_support.hpp"
 

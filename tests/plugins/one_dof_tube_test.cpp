@@ -7,10 +7,10 @@
 
 #include <filesystem>
 
-#include "hxtube/system_simulation.hpp"
-#include "point_runner.hpp"
-#include "results_file.hpp"
-#include "run_job.hpp"
+#include "hxtube/tubes/system_simulation.hpp"
+#include "run/point_runner.hpp"
+#include "storage/results_file.hpp"
+#include "run/run_job.hpp"
 #include "test_support.hpp"
 #include "tube_model_reader.hpp"
 

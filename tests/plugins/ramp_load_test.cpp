@@ -6,8 +6,8 @@
 #include "approx.hpp"
 
 #include "load_reader.hpp"
-#include "point_runner.hpp"
-#include "results_file.hpp"
+#include "run/point_runner.hpp"
+#include "storage/results_file.hpp"
 #include "test_support.hpp"
 
 using namespace hxtube;

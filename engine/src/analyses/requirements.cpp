@@ -1,0 +1,20 @@
+#include "hxtube/analyses/requirements.hpp"
+
+#include "hxtube/loads/random_load.hpp"
+
+namespace hxtube {
+
+std::string unmet(const RunSpec& spec, const Requirements& r) {
+    if (r.two_dof && !spec.tube->capabilities().two_dof)
+        return "tube.model \"" + spec.tube->name() + "\"; this analysis runs the 2-DOF tube";
+    if (r.periodic)
+        for (std::size_t i = 0; i < spec.loads.size(); ++i)
+            if (!spec.loads[i]->periodic())
+                return "excitation " + std::to_string(i) + ", a load that is not periodic; this analysis needs a "
+                       "periodic steady state (random_response is for random loads)";
+    if (r.random_load && random_loads(spec.loads).empty()) return "no excitation of type \"random\"";
+    if (r.a_support && spec.tube->supports(spec).empty()) return "no loose support to gather statistics at";
+    return "";
+}
+
+}  // namespace hxtube

@@ -1,0 +1,13 @@
+#include "hxtube/loads/load.hpp"
+
+namespace hxtube {
+
+LoadTarget lumped_load_target() {
+    return {1, nullptr, [](int, int direction) -> Eigen::VectorXd { return Eigen::Vector2d::Unit(direction); }};
+}
+
+AppliedLoads::AppliedLoads(const Loads& loads, const LoadTarget& tube, double duration_s) {
+    for (const auto& l : loads) loads_.push_back(l->apply(tube, duration_s));
+}
+
+}  // namespace hxtube

@@ -1,0 +1,23 @@
+#include "hxtube/physics/support_geometry.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace hxtube {
+
+const std::vector<SupportType>& support_types() {
+    static const std::vector<SupportType> t{
+        {"circular", SupportGeometry::circular, true, false, "drilled hole with a squeeze film"},
+        {"dry_circular", SupportGeometry::circular, false, false, "drilled hole, contact and friction only"},
+        {"flat_bar", SupportGeometry::flat_bar, false, true, "a pair of flat anti-vibration bars, contact only"},
+    };
+    return t;
+}
+
+const SupportType* find_support_type(const std::string& name) {
+    for (const SupportType& t : support_types())
+        if (name == t.name) return &t;
+    return nullptr;
+}
+
+}  // namespace hxtube

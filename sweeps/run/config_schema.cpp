@@ -1,0 +1,249 @@
+#include "run/config_schema.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <set>
+
+#include "config_declarations.hpp"
+#include "shipped_configs.hpp"
+#include "run/sweep_config.hpp"
+
+namespace hxtube {
+
+namespace {
+
+using nlohmann::json;
+
+// The declared keys of one kind of document as a tree: objects hold their keys, arrays of
+// objects their element, leaves their declaration.
+struct Key {
+    std::string kind;  // as KeyDeclaration, "" while only a parent of others
+    KeyDeclaration decl;
+    bool fallback_agrees = true;
+    bool lo_agrees = true, hi_agrees = true;
+    bool open = false;  // an object the parser also takes raw: any keys
+    bool unit_agrees = true;
+    std::map<std::string, Key> keys;
+    std::unique_ptr<Key> element;
+};
+
+// The keys of a JSON pointer, unescaped (RFC 6901: ~1 is '/', ~0 is '~').
+std::vector<std::string> segments(const std::string& pointer) {
+    std::vector<std::string> out;
+    for (std::size_t at = 1; at <= pointer.size();) {
+        const std::size_t next = std::min(pointer.find('/', at), pointer.size());
+        std::string key;
+        for (std::size_t i = at; i < next; ++i)
+            if (pointer[i] == '~' && i + 1 < next) key += pointer[++i] == '1' ? '/' : '~';
+            else key += pointer[i];
+        out.push_back(std::move(key));
+        at = next + 1;
+    }
+    return out;
+}
+
+bool is_index(const std::string& s) { return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos; }
+
+bool structured(const std::string& kind) { return kind == "object" || kind == "objects"; }
+
+// One key declared again (another document, another branch): what all declarations agree on.
+void merge(Key& k, const KeyDeclaration& d) {
+    if (k.kind.empty()) {
+        k.kind = d.kind;
+        k.decl = d;
+        return;
+    }
+    if ((k.kind == "raw" && structured(d.kind)) || (d.kind == "raw" && structured(k.kind))) {
+        if (k.kind == "raw") k.kind = d.kind;
+        k.open = true;
+        return;
+    }
+    if (k.kind != d.kind) {
+        k.kind = "raw";  // read as different things on different paths: any JSON
+        return;
+    }
+    if (k.decl.fallback != d.fallback) k.fallback_agrees = false;
+    if (k.decl.unit != d.unit) k.unit_agrees = false;  // a sweep axis' bounds: the swept key's unit
+    // A bound that differs between documents depends on other keys (a window inside the
+    // duration): the parser's to check.
+    if (k.decl.range.lo != d.range.lo || k.decl.range.lo_open != d.range.lo_open || k.decl.lo != d.lo) k.lo_agrees = false;
+    if (k.decl.range.hi != d.range.hi || k.decl.range.hi_open != d.range.hi_open || k.decl.hi != d.hi) k.hi_agrees = false;
+    for (const std::string& c : d.choices)
+        if (std::find(k.decl.choices.begin(), k.decl.choices.end(), c) == k.decl.choices.end()) k.decl.choices.push_back(c);
+}
+
+void insert(Key& root, const KeyDeclaration& d) {
+    const std::vector<std::string> s = segments(d.path);
+    Key* at = &root;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (is_index(s[i]) && (at->kind == "objects" || at->kind == "raw" || at->kind.empty())) {
+            // An element of an array the parser reads object by object.
+            if (at->kind != "objects") at->kind = "objects";
+            if (!at->element) at->element = std::make_unique<Key>();
+            at = at->element.get();
+            if (at->kind.empty()) at->kind = "object";
+            continue;
+        }
+        if (at->kind == "raw" || at->kind.empty()) at->kind = "object";  // a raw value read as an object elsewhere
+        at = &at->keys[s[i]];
+        if (i + 1 == s.size()) merge(*at, d);
+    }
+}
+
+// A value that may also be null (the parser's "absent").
+json nullable(json type) { return json::array({std::move(type), "null"}); }
+
+json schema_of(const Key& k) {
+    const KeyDeclaration& d = k.decl;
+    json s = json::object();
+    auto with_default = [&] {
+        if (k.fallback_agrees && !d.fallback.is_null()) s["default"] = d.fallback;
+    };
+    if (k.kind == "object" || k.kind == "objects") {
+        json o = {{"type", nullable("object")}, {"additionalProperties", k.open}};
+        json props = json::object();
+        const Key& fields = k.kind == "objects" && k.element ? *k.element : k;
+        for (const auto& [name, child] : fields.keys) props[name] = schema_of(child);
+        o["properties"] = props;
+        if (k.kind == "object") return o;
+        o["type"] = "object";
+        return {{"type", nullable("array")}, {"items", o}};
+    }
+    if (k.kind == "number") {
+        s["type"] = nullable("number");
+        const Range& r = d.range;
+        if (std::isfinite(r.lo) && k.lo_agrees) s[r.lo_open ? "exclusiveMinimum" : "minimum"] = r.lo;
+        if (std::isfinite(r.hi) && k.hi_agrees) s[r.hi_open ? "exclusiveMaximum" : "maximum"] = r.hi;
+        if (!k.unit_agrees) s["description"] = "in the unit of the swept parameter";
+        else if (!d.unit.empty()) s["description"] = d.unit == "1" ? std::string("dimensionless") : "in " + d.unit;
+        with_default();
+    } else if (k.kind == "integer") {
+        s["type"] = nullable("integer");
+        if (k.lo_agrees) s["minimum"] = d.lo;
+        if (k.hi_agrees) s["maximum"] = d.hi;
+        with_default();
+    } else if (k.kind == "boolean") {
+        s["type"] = nullable("boolean");
+        with_default();
+    } else if (k.kind == "choice") {
+        json e = json(d.choices);
+        e.push_back(nullptr);
+        s["enum"] = e;
+        with_default();
+    } else if (k.kind == "text") {
+        s["type"] = nullable("string");
+    }
+    return s;  // raw: any JSON
+}
+
+// Each document's declarations, the first (outermost) document's apart from the others'.
+struct Recorded {
+    std::vector<KeyDeclaration> outer, inner;
+};
+
+template <class Parse>
+void record(const json& doc, Parse parse, Recorded& into) {
+    DeclarationRecording rec;
+    try {
+        parse(doc);
+    } catch (const ConfigError&) {
+        // a variant the parser refuses: what it declared before refusing still counts
+    }
+    if (rec.keys().empty()) return;
+    const void* outer = rec.keys().front().document;
+    for (const KeyDeclaration& d : rec.keys()) (d.document == outer ? into.outer : into.inner).push_back(d);
+}
+
+// The seeds, and every variant of a seed that sets one choice key it declared to another of
+// its values (e.g. tube.model "fe", frequency_response.method "shooting").
+template <class Parse>
+Recorded explore(const std::vector<json>& seeds, Parse parse) {
+    Recorded all;
+    for (const json& seed : seeds) {
+        Recorded first;
+        record(seed, parse, first);
+        std::set<std::pair<std::string, std::string>> tried;
+        for (const KeyDeclaration& d : first.outer) {
+            if (d.kind != "choice") continue;
+            for (const std::string& value : d.choices) {
+                if (!tried.insert({d.path, value}).second) continue;
+                json variant = seed;
+                variant[json::json_pointer(d.path)] = value;
+                record(variant, parse, all);
+            }
+        }
+        all.outer.insert(all.outer.end(), first.outer.begin(), first.outer.end());
+        all.inner.insert(all.inner.end(), first.inner.begin(), first.inner.end());
+    }
+    return all;
+}
+
+bool is_sweep(const json& doc) {
+    return doc.contains("base") || doc.contains("base_config") || doc.contains("axes") || doc.contains("tubes") ||
+           doc.contains("analyses");
+}
+
+json document_schema(const std::vector<KeyDeclaration>& decls, const std::string& title) {
+    Key root;
+    root.kind = "object";
+    for (const KeyDeclaration& d : decls) insert(root, d);
+    json s = schema_of(root);
+    s["type"] = "object";
+    s["title"] = title;
+    return s;
+}
+
+std::vector<KeyDeclaration> run_declarations() {
+    std::vector<json> seeds{json::object()};
+    for (const std::string& name : shipped_config_names()) {
+        const json doc = shipped_config(name);
+        if (!is_sweep(doc)) seeds.push_back(doc);
+        else if (doc.contains("base")) seeds.push_back(doc["base"]);
+    }
+    Recorded r = explore(seeds, [](const json& d) { parse_run_config(d); });
+    r.outer.insert(r.outer.end(), r.inner.begin(), r.inner.end());
+    return r.outer;
+}
+
+const char* const kDialect = "https://json-schema.org/draft/2020-12/schema";
+
+}  // namespace
+
+json run_config_schema() {
+    json s = document_schema(run_declarations(), "hxtube run config");
+    s["$schema"] = kDialect;
+    s["description"] = "A run config of hxtube (docs/CONFIG.md), generated by `hxtube schema --config run` from what the "
+                       "parser reads. SI units, the unit in each key's name; null or a missing key takes the default.";
+    return s;
+}
+
+json sweep_config_schema() {
+    // Each axis cut to two values: the parser declares the same keys, without building and
+    // validating thousands of points per variant.
+    std::vector<json> seeds;
+    for (const std::string& name : shipped_config_names()) {
+        json doc = shipped_config(name);
+        if (!is_sweep(doc)) continue;
+        if (doc.contains("axes") && doc["axes"].is_array())
+            for (json& axis : doc["axes"]) {
+                if (axis.contains("num") && axis["num"].is_number()) axis["num"] = std::min(axis["num"].get<double>(), 2.0);
+                if (axis.contains("values") && axis["values"].is_array() && axis["values"].size() > 2)
+                    axis["values"].erase(axis["values"].begin() + 2, axis["values"].end());
+            }
+        seeds.push_back(doc);
+    }
+    const Recorded r = explore(seeds, [](const json& d) { parse_sweep_config(d, "."); });
+    json s = document_schema(r.outer, "hxtube sweep config");
+    // The base is a run config: its schema, once.
+    json run = document_schema(run_declarations(), "hxtube run config");
+    s["$defs"]["run_config"] = run;
+    s["properties"]["base"] = {{"$ref", "#/$defs/run_config"}};
+    s["$schema"] = kDialect;
+    s["description"] = "A sweep config of hxtube (docs/SWEEPS.md), generated by `hxtube schema --config sweep` from what "
+                       "the parser reads; its base is a run config.";
+    return s;
+}
+
+}  // namespace hxtube

@@ -1,0 +1,25 @@
+#include "run/run_job.hpp"
+
+#include "config_reader.hpp"
+#include "run_output.hpp"
+#include "run/sweep_config.hpp"
+
+namespace hxtube {
+
+double check_run_work(const RunSpec& spec, double max_steps) {
+    const double steps = planned_steps(spec.integration);
+    check_planned_steps(steps, max_steps, "/integration/duration_s", "the run");
+    check_history_size(spec);
+    return steps;
+}
+
+nlohmann::json run_job(const nlohmann::json& doc, const std::string& out, double max_steps) {
+    const RunConfig cfg = parse_run_config(doc);
+    check_run_work(cfg.spec, max_steps);
+    check_writable_output(out, "--out");
+    const RunResult r = run_single(cfg.spec);
+    write_run_file(out, cfg, r);
+    return run_summary(r);
+}
+
+}  // namespace hxtube
