@@ -38,21 +38,12 @@ void check_columns(const Table& t, const std::vector<Column>& cols, const std::s
                                             "(written by another version?)", name, part));
 }
 
-}  // namespace
-
-MergeSummary merge_results(const std::string& out, const std::vector<std::string>& parts) {
-    if (parts.empty()) throw ConfigError("parts", "error: merge needs the slices' files");
-    const std::string first = parts.front();
-    const std::string fingerprint = read_root_attribute(first, "fingerprint");
-    const std::int64_t count = integer_attribute(first, "slice_count");
-    const json config = parse_json_or_discarded(read_root_attribute(first, "config_json"));
-    if (!config.is_object()) throw ConfigError(first, fmt::format("error: {} holds no readable sweep config", first));
-    const SweepPlan plan = parse_sweep_config(config, ".");
-    if (plan.config_hash != fingerprint)
-        throw ConfigError(first, fmt::format("error: {} was written by another hxtube (its fingerprint is not its "
-                                             "config's here)", first));
+// The slices by index, each checked to be a complete slice of the same sweep as the first, with
+// the run facts they add up to.
+std::map<std::int64_t, std::string> check_slices(const std::vector<std::string>& parts, const std::string& fingerprint,
+                                                 std::int64_t count, SnapshotInfo& info) {
+    const std::string& first = parts.front();
     std::map<std::int64_t, std::string> slices;
-    SnapshotInfo info;
     info.ranks = 0;
     for (const std::string& part : parts) {
         if (read_root_attribute(part, "fingerprint") != fingerprint || integer_attribute(part, "slice_count") != count)
@@ -72,35 +63,54 @@ MergeSummary merge_results(const std::string& out, const std::vector<std::string
         if (!slices.count(k)) missing += fmt::format("{}{}", missing.empty() ? "" : ", ", k);
     if (!missing.empty())
         throw ConfigError("parts", fmt::format("error: slices {} of {} are missing", missing, count));
+    return slices;
+}
 
-    std::map<std::int64_t, PointResult> done;
+// Slice k's points and their tables' rows into `done`.
+void read_slice(const SweepPlan& plan, std::int64_t k, std::int64_t count, const std::string& part,
+                std::map<std::int64_t, PointResult>& done) {
     const std::vector<Column> point_cols = point_columns(plan);
-    const std::vector<TableSpec> tables = plan_tables(plan);
-    for (const auto& [k, part] : slices) {
-        const Table points = read_table(part, "points");
-        check_columns(points, point_cols, part, "points");
-        for (std::size_t r = 0; r < points.rows; ++r) {
-            PointResult p;
-            for (std::size_t c = 0; c < point_cols.size(); ++c) p.out.row[point_cols[c].name] = table_cell(points, c, r);
-            p.id = p.out.row["point_id"].get<std::int64_t>();
-            p.out.failure = p.out.row["failure"].get<std::string>();
-            if (p.id < 0 || p.id >= static_cast<std::int64_t>(plan.points.size()) || p.id % count != k)
-                throw ConfigError(part, fmt::format("error: {} holds point {}, which is not in slice {}/{}", part, p.id, k, count));
-            done[p.id] = std::move(p);
-        }
-        for (const TableSpec& spec : tables) {
-            const Table t = read_table(part, spec.name);
-            check_columns(t, spec.columns, part, spec.name);
-            for (std::size_t r = 0; r < t.rows; ++r) {
-                json row = json::array();
-                for (std::size_t c = 0; c < t.columns.size(); ++c) row.push_back(table_cell(t, c, r));
-                const auto it = done.find(row[0].get<std::int64_t>());
-                if (it == done.end())
-                    throw ConfigError(part, fmt::format("error: /{} of {} has a row of a point not in it", spec.name, part));
-                it->second.out.tables[spec.name].push_back(std::move(row));
-            }
+    const Table points = read_table(part, "points");
+    check_columns(points, point_cols, part, "points");
+    for (std::size_t r = 0; r < points.rows; ++r) {
+        PointResult p;
+        for (std::size_t c = 0; c < point_cols.size(); ++c) p.out.row[point_cols[c].name] = table_cell(points, c, r);
+        p.id = p.out.row["point_id"].get<std::int64_t>();
+        p.out.failure = p.out.row["failure"].get<std::string>();
+        if (p.id < 0 || p.id >= static_cast<std::int64_t>(plan.points.size()) || p.id % count != k)
+            throw ConfigError(part, fmt::format("error: {} holds point {}, which is not in slice {}/{}", part, p.id, k, count));
+        done[p.id] = std::move(p);
+    }
+    for (const TableSpec& spec : plan_tables(plan)) {
+        const Table t = read_table(part, spec.name);
+        check_columns(t, spec.columns, part, spec.name);
+        for (std::size_t r = 0; r < t.rows; ++r) {
+            json row = json::array();
+            for (std::size_t c = 0; c < t.columns.size(); ++c) row.push_back(table_cell(t, c, r));
+            const auto it = done.find(row[0].get<std::int64_t>());
+            if (it == done.end())
+                throw ConfigError(part, fmt::format("error: /{} of {} has a row of a point not in it", spec.name, part));
+            it->second.out.tables[spec.name].push_back(std::move(row));
         }
     }
+}
+
+}  // namespace
+
+MergeSummary merge_results(const std::string& out, const std::vector<std::string>& parts) {
+    if (parts.empty()) throw ConfigError("parts", "error: merge needs the slices' files");
+    const std::string first = parts.front();
+    const std::string fingerprint = read_root_attribute(first, "fingerprint");
+    const std::int64_t count = integer_attribute(first, "slice_count");
+    const json config = parse_json_or_discarded(read_root_attribute(first, "config_json"));
+    if (!config.is_object()) throw ConfigError(first, fmt::format("error: {} holds no readable sweep config", first));
+    const SweepPlan plan = parse_sweep_config(config, ".");
+    if (plan.config_hash != fingerprint)
+        throw ConfigError(first, fmt::format("error: {} was written by another hxtube (its fingerprint is not its "
+                                             "config's here)", first));
+    SnapshotInfo info;
+    std::map<std::int64_t, PointResult> done;
+    for (const auto& [k, part] : check_slices(parts, fingerprint, count, info)) read_slice(plan, k, count, part, done);
     info.complete = done.size() == plan.points.size();
     write_results_snapshot(out, plan, done, info);
     MergeSummary s;
