@@ -6,13 +6,11 @@
 
 #include "approx.hpp"
 
-#include <filesystem>
-
 #include "config_reader.hpp"
 #include "metric_columns.hpp"
-#include "run/point_runner.hpp"
 #include "storage/results_file.hpp"
 #include "run_output.hpp"
+#include "sweep_in_process.hpp"
 #include "test_support.hpp"
 
 using namespace hxtube;
@@ -71,13 +69,7 @@ TEST_CASE("a test-only analysis registered in its own file runs end to end") {
     j["analyses"] = {{"test_start_energy", {{"scale", 2.0}}}, {"transient", json::object()}};
     const SweepPlan plan = parse_sweep_config(j, ".");
     REQUIRE(plan.analysis_names() == std::vector<std::string>{"transient", "test_start_energy"});
-    std::map<std::int64_t, PointResult> done;
-    for (const SweepPoint& p : plan.points) {
-        const PointResult r = point_result_from_json(to_json(run_point(plan, p)));  // through the journal's form
-        done[r.id] = r;
-    }
-    const std::string out = (std::filesystem::temp_directory_path() / "hxtube_seams.h5").string();
-    write_results_snapshot(out, plan, done, SnapshotInfo{});
+    const std::string out = test::sweep_in_process(plan, "seams.h5");
     const Table t = read_table(out, "points");
     const int c = t.index("start_energy_J");
     REQUIRE(c >= 0);

@@ -5,12 +5,10 @@
 
 #include "approx.hpp"
 
-#include <filesystem>
-
 #include "hxtube/tubes/system_simulation.hpp"
-#include "run/point_runner.hpp"
 #include "storage/results_file.hpp"
 #include "run/run_job.hpp"
+#include "sweep_in_process.hpp"
 #include "test_support.hpp"
 #include "tube_model_reader.hpp"
 
@@ -134,13 +132,7 @@ TEST_CASE("a test-only tube model runs through sweep: an axis over its own key")
     j["axes"] = {{{"path", "/tube/mass_kg"}, {"values", {0.24, 0.96}}}};
     j["analyses"] = {{"transient", json::object()}};
     const SweepPlan plan = parse_sweep_config(j, ".");
-    std::map<std::int64_t, PointResult> done;
-    for (const SweepPoint& p : plan.points) {
-        const PointResult r = point_result_from_json(to_json(run_point(plan, p)));
-        done[r.id] = r;
-    }
-    const std::string out = test::scratch_in("hxtube_plugins", "one_dof_sweep.h5").string();
-    write_results_snapshot(out, plan, done, SnapshotInfo{});
+    const std::string out = test::sweep_in_process(plan, "one_dof_sweep.h5");
     const Table t = read_table(out, "points");
     const auto peak = t.numbers[static_cast<std::size_t>(t.index("max_normal_force_N"))];
     // Four times the mass at the same speed: twice the momentum into the same contact spring,

@@ -6,8 +6,8 @@
 #include "approx.hpp"
 
 #include "load_reader.hpp"
-#include "run/point_runner.hpp"
 #include "storage/results_file.hpp"
+#include "sweep_in_process.hpp"
 #include "test_support.hpp"
 
 using namespace hxtube;
@@ -23,18 +23,11 @@ public:
     bool acts_in(int direction) const override { return direction == direction_ && rate_ != 0; }
     std::shared_ptr<const Load> reseeded(std::uint64_t) const override { return std::make_shared<RampLoad>(*this); }
     std::unique_ptr<AppliedLoad> apply(const LoadTarget& tube, double) const override {
-        return std::make_unique<Applied>(tube.column(node_, direction_) * rate_);
+        const auto ramp = [rate = rate_](double t) { return rate * t; };
+        return std::make_unique<AppliedNodalForce<decltype(ramp)>>(ramp, tube.column(node_, direction_));
     }
 
 private:
-    class Applied final : public AppliedLoad {
-    public:
-        explicit Applied(Eigen::VectorXd per_second) : per_second_(std::move(per_second)) {}
-        void add_to(double t, Eigen::Ref<Eigen::VectorXd> g) const override { g += per_second_ * t; }
-
-    private:
-        Eigen::VectorXd per_second_;
-    };
     int direction_;
     double rate_;
     int node_;
@@ -92,13 +85,7 @@ TEST_CASE("a test-only load runs through sweep: an axis over its own key") {
     j["axes"] = {{{"path", "/excitation/0/rate_N_per_s"}, {"values", {0.0, 60.0, 100.0}}}};
     j["analyses"] = {{"transient", json::object()}};
     const SweepPlan plan = parse_sweep_config(j, ".");
-    std::map<std::int64_t, PointResult> done;
-    for (const SweepPoint& p : plan.points) {
-        const PointResult r = point_result_from_json(to_json(run_point(plan, p)));
-        done[r.id] = r;
-    }
-    const std::string out = test::scratch_in("hxtube_plugins", "ramp_sweep.h5").string();
-    write_results_snapshot(out, plan, done, SnapshotInfo{});
+    const std::string out = test::sweep_in_process(plan, "ramp_sweep.h5");
     const Table t = read_table(out, "points");
     const auto& peak = t.numbers[static_cast<std::size_t>(t.index("max_normal_force_N"))];
     REQUIRE(peak.size() == 3);

@@ -5,22 +5,8 @@
 
 namespace hxtube {
 
-namespace {
-
-class AppliedHarmonic final : public AppliedLoad {
-public:
-    AppliedHarmonic(const Harmonic& h, Eigen::VectorXd column) : h_(h), column_(std::move(column)) {}
-    void add_to(double t, Eigen::Ref<Eigen::VectorXd> g) const override { g += column_ * h_(t); }
-
-private:
-    Harmonic h_;
-    Eigen::VectorXd column_;
-};
-
-}  // namespace
-
 std::unique_ptr<AppliedLoad> HarmonicLoad::apply(const LoadTarget& tube, double) const {
-    return std::make_unique<AppliedHarmonic>(h_, tube.column(node_, h_.direction));
+    return std::make_unique<AppliedNodalForce<Harmonic>>(h_, tube.column(node_, h_.direction));
 }
 
 const HarmonicLoad* harmonic_at(const Loads& loads, int index) {

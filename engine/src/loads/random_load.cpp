@@ -52,17 +52,6 @@ std::shared_ptr<const Load> RandomLoad::reseeded(std::uint64_t stream) const {
 
 namespace {
 
-// A lumped tube: one realisation at its node.
-class AppliedRandomForce final : public AppliedLoad {
-public:
-    AppliedRandomForce(const RandomForce& f, Eigen::VectorXd column) : f_(f), column_(std::move(column)) {}
-    void add_to(double t, Eigen::Ref<Eigen::VectorXd> g) const override { g += column_ * f_(t); }
-
-private:
-    RandomForce f_;
-    Eigen::VectorXd column_;
-};
-
 class AppliedModalRandomLoad final : public AppliedLoad {
 public:
     explicit AppliedModalRandomLoad(ModalRandomLoad l) : l_(std::move(l)) {}
@@ -77,7 +66,8 @@ private:
 std::unique_ptr<AppliedLoad> RandomLoad::apply(const LoadTarget& tube, double duration_s) const {
     if (!tube.beam) {
         HXTUBE_INVARIANT(nodes.size() == 1 && nodes.front() == 0, "a random force on a lumped tube at its node");
-        return std::make_unique<AppliedRandomForce>(RandomForce(force, duration_s), tube.column(0, force.direction));
+        // One realisation at its node.
+        return std::make_unique<AppliedNodalForce<RandomForce>>(RandomForce(force, duration_s), tube.column(0, force.direction));
     }
     Eigen::MatrixXd rows(tube.column(nodes.front(), force.direction).size(), static_cast<Eigen::Index>(nodes.size()));
     for (std::size_t i = 0; i < nodes.size(); ++i) rows.col(static_cast<Eigen::Index>(i)) = tube.column(nodes[i], force.direction);

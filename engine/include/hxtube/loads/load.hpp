@@ -51,6 +51,18 @@ public:
 
 using Loads = std::vector<std::shared_ptr<const Load>>;
 
+// A force f(t) (N) at one node, applied: its generalized force is the node's column times f(t).
+template <class Force>
+class AppliedNodalForce final : public AppliedLoad {
+public:
+    AppliedNodalForce(Force f, Eigen::VectorXd column) : f_(std::move(f)), column_(std::move(column)) {}
+    void add_to(double t, Eigen::Ref<Eigen::VectorXd> g) const override { g += column_ * f_(t); }
+
+private:
+    Force f_;
+    Eigen::VectorXd column_;
+};
+
 // A run's loads on one tube: adds them all, in the order of the list.
 class AppliedLoads {
 public:
