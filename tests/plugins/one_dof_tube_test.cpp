@@ -32,7 +32,8 @@ public:
 
     Evaluation evaluate(double t, const State& x, const Memory& mem, double h) const {
         Eigen::Vector2d F = Eigen::Vector2d::Zero();
-        loads_.add_to(t, F);
+        const Eigen::Vector2d u(0.0, x[0]), v(0.0, x[1]);
+        loads_.add_to(t, {u, v}, F);
         TubeResponse r;
         r.a_free = {0.0, (F[1] - k_ * x[0]) / m_};
         r.mobility(1, 1) = 1 / m_;  // y is held: the support's y force moves nothing

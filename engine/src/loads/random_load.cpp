@@ -55,7 +55,7 @@ namespace {
 class AppliedModalRandomLoad final : public AppliedLoad {
 public:
     explicit AppliedModalRandomLoad(ModalRandomLoad l) : l_(std::move(l)) {}
-    void add_to(double t, Eigen::Ref<Eigen::VectorXd> g) const override { l_.add_to(t, g); }
+    void add_to(double t, const TubeMotion&, Eigen::Ref<Eigen::VectorXd> g) const override { l_.add_to(t, g); }
 
 private:
     ModalRandomLoad l_;

@@ -53,7 +53,7 @@ FeTube::Evaluation FeTube::evaluate(double t, const State& x, const Memory& mem,
     // its mobility C = Phi_s Phi_s^T.
     Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxModes, 1> qdd =
         -(two_zeta_omega_.array() * qd.array() + omega_.array().square() * q.array()).matrix();
-    loads_.add_to(t, qdd);
+    loads_.add_to(t, {q, qd}, qdd);
     for (std::size_t s = 0; s < supports_.size(); ++s) {
         const Row2& R = support_rows_[s];
         ev.node_x[s] = R * q;

@@ -60,7 +60,7 @@ Tube6Dof::State Tube6Dof::state_from_yz(const Eigen::Vector4d& yz) {
 
 Tube6Dof::Evaluation Tube6Dof::evaluate(double t, const State& x, const Memory& mem, double h) const {
     Eigen::Vector2d F_exc = Eigen::Vector2d::Zero();
-    loads_.add_to(t, F_exc);
+    loads_.add_to(t, {x.segment<2>(1), x.segment<2>(7)}, F_exc);
     std::array<double, 6> a_free{};
     for (std::size_t i = 0; i < 6; ++i) {
         const double f = (i == 1 || i == 2 ? F_exc[static_cast<Eigen::Index>(i - 1)] : 0.0) -

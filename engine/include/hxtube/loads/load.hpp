@@ -27,11 +27,18 @@ struct LoadTarget {
 // A lumped tube's target: one node, its (Fy, Fz).
 LoadTarget lumped_load_target();
 
+// The tube's motion where its loads are evaluated, in the coordinates of its generalized forces
+// (a lumped tube's node (y, z), the fe tube's modal amplitudes): what a load that depends on
+// the tube's motion reads. A node's displacement is its column's dot product with q.
+struct TubeMotion {
+    Eigen::Ref<const Eigen::VectorXd> q, qd;
+};
+
 // A load on one tube, for one run: adds its generalized forces at time t.
 class AppliedLoad {
 public:
     virtual ~AppliedLoad() = default;
-    virtual void add_to(double t, Eigen::Ref<Eigen::VectorXd> generalized_force) const = 0;
+    virtual void add_to(double t, const TubeMotion& motion, Eigen::Ref<Eigen::VectorXd> generalized_force) const = 0;
 };
 
 class Load {
@@ -56,7 +63,7 @@ template <class Force>
 class AppliedNodalForce final : public AppliedLoad {
 public:
     AppliedNodalForce(Force f, Eigen::VectorXd column) : f_(std::move(f)), column_(std::move(column)) {}
-    void add_to(double t, Eigen::Ref<Eigen::VectorXd> g) const override { g += column_ * f_(t); }
+    void add_to(double t, const TubeMotion&, Eigen::Ref<Eigen::VectorXd> g) const override { g += column_ * f_(t); }
 
 private:
     Force f_;
@@ -68,8 +75,8 @@ class AppliedLoads {
 public:
     AppliedLoads() = default;
     AppliedLoads(const Loads& loads, const LoadTarget& tube, double duration_s);
-    void add_to(double t, Eigen::Ref<Eigen::VectorXd> generalized_force) const {
-        for (const auto& l : loads_) l->add_to(t, generalized_force);
+    void add_to(double t, const TubeMotion& motion, Eigen::Ref<Eigen::VectorXd> generalized_force) const {
+        for (const auto& l : loads_) l->add_to(t, motion, generalized_force);
     }
 
 private:

@@ -34,7 +34,7 @@ public:
     Evaluation evaluate(double t, const State& x, const Memory& mem, double h) const {
         const double m = p_.mass_kg;
         Eigen::Vector2d F = Eigen::Vector2d::Zero();
-        loads_.add_to(t, F);
+        loads_.add_to(t, {x.head<2>(), x.tail<2>()}, F);
         TubeResponse r;
         r.a_free = (F - p_.stiffness_N_per_m * x.head<2>() -
                     p_.damping_N_s_per_m * x.tail<2>()) / m;
