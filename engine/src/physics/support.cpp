@@ -15,6 +15,10 @@
 
 namespace hxtube {
 
+// The wall balance's inner steps, run every Newton iteration: inlined, as calls they cost an
+// evaluation a tenth of its time (docs/PERFORMANCE.md, "The kernel").
+#define HXTUBE_HOT_INLINE [[gnu::always_inline]] inline
+
 Support::Support(const SupportParams& s, const FluidParams& f, const FilmParams& film,
                  InertiaScheme scheme, SupportSkips skips, WallRate wall_rate)
     // Only a wet support type has a film (support_types()).
@@ -147,7 +151,7 @@ Support::FilmContext Support::film_context(const Kinematics& k, const TubeRespon
 
 // The normal force c + k (F0n - Mn (a_n - wall_ddot)), found with the tube's acceleration it
 // causes, and its slope in wall_ddot.
-std::pair<double, double> Support::film_normal(const FilmContext& m, const FilmForce& F, double c, double k,
+HXTUBE_HOT_INLINE std::pair<double, double> Support::film_normal(const FilmContext& m, const FilmForce& F, double c, double k,
                                                double wall_ddot) const {
     if (m.lagged) return std::pair{c + k * F.normal(m.aln - wall_ddot), k * F.Mn};
     // Solve Fn = c + k (F0n - Mn (a_n - wall_ddot)), Ft = F0t - Mt a_t with a = a_free + C F.
@@ -168,7 +172,7 @@ std::pair<double, double> Support::film_normal(const FilmContext& m, const FilmF
 // centre's, fixed during the Newton iteration: from the effective centre e - Xw it would move
 // with the trial deflection, and in a violent motion that deflects the wall past the centre the
 // residual's kink there would pass for a root.
-Support::FilmTrial Support::film_trial(const FilmContext& c, double Xw, double Xw_dot, double Xw_ddot) const {
+HXTUBE_HOT_INLINE Support::FilmTrial Support::film_trial(const FilmContext& c, double Xw, double Xw_dot, double Xw_ddot) const {
     const double ee = c.e - Xw;
     const FilmForce F = film(ee, c.vn - Xw_dot, c.vt);
     const double near_share = c.near_share;
@@ -195,7 +199,7 @@ Support::FilmTrial Support::film_trial(const FilmContext& c, double Xw, double X
 // without cancellation (X'' = q / h^2 for backward differences), where differencing the
 // deflection itself leaves X'' no finer than X's last bit over h^2: times the film's added mass,
 // a force noise that grows as the step shrinks, which no tolerance could get below.
-Support::FilmTrial Support::predicted_trial(const FilmContext& c, const WallStep& w, double q) const {
+HXTUBE_HOT_INLINE Support::FilmTrial Support::predicted_trial(const FilmContext& c, const WallStep& w, double q) const {
     const SupportMemory& mem = w.mem;
     const double h = w.h;
     const double Xw = w.predicted + q;

@@ -4,8 +4,9 @@
 
 #include <array>
 
-#include "hxtube/time/integrator.hpp"
+#include "hxtube/core/invariant.hpp"
 #include "hxtube/physics/support.hpp"
+#include "hxtube/time/integrator.hpp"
 #include "hxtube/tubes/tube_model.hpp"
 
 namespace hxtube {
@@ -19,7 +20,9 @@ public:
         : sys_(std::move(sys)),
           integrator_(make_integrator(sys_, p, p.dt_s)),
           tr_(start_trajectory(sys_, x0, 0.0, p.initial_wall)),
-          supports_(static_cast<std::size_t>(supports)) {}
+          supports_(static_cast<std::size_t>(supports)) {
+        HXTUBE_INVARIANT(supports >= 0 && supports <= kMaxSupports, "no more supports than kMaxSupports");
+    }
     // The integrator refers to the system it was made for.
     SystemSimulation(const SystemSimulation&) = delete;
     SystemSimulation& operator=(const SystemSimulation&) = delete;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <concepts>
 #include <functional>
 #include <memory>
 #include <span>
@@ -59,7 +60,7 @@ struct SupportSite {
     SupportParams params;
 };
 
-// What a model offers an analysis beyond a time run (capabilities.hpp checks them).
+// What a model offers an analysis beyond a time run (analyses/requirements.hpp checks it).
 struct TubeCapabilities {
     // The paper's 2-DOF tube, eq. (19) (make_tube_2dof): the stepped sine, shooting and the
     // model ratio integrate it themselves.
@@ -103,7 +104,7 @@ public:
 class TubeSpec {
 public:
     TubeSpec();  // the 2-DOF tube with the paper's values
-    template <class Model>
+    template <std::derived_from<TubeModel> Model>
     TubeSpec(Model m) : m_(std::make_shared<Model>(std::move(m))) {}
     explicit TubeSpec(std::shared_ptr<const TubeModel> m) : m_(std::move(m)) {}
 
