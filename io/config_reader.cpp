@@ -74,7 +74,10 @@ const nlohmann::json* ConfigNode::lookup(const std::string& key) {
     return it == source_->end() || it->is_null() ? nullptr : &*it;
 }
 
-bool ConfigNode::has(const std::string& key) const { return source_ && source_->contains(key); }
+bool ConfigNode::has(const std::string& key) const {
+    asked_.insert(key);
+    return source_ && source_->contains(key);
+}
 
 const nlohmann::json* ConfigNode::raw(const std::string& key) {
     declare(*this, key, "raw");
@@ -244,7 +247,9 @@ void ConfigNode::finish() const {
     for (auto it = source_->begin(); it != source_->end(); ++it) {
         if (!seen_.count(it.key())) {
             const std::string p = path_of(it.key());
-            const std::string near = nearest_spelling(it.key(), std::vector<std::string>(seen_.begin(), seen_.end()));
+            std::vector<std::string> known(seen_.begin(), seen_.end());
+            known.insert(known.end(), asked_.begin(), asked_.end());
+            const std::string near = nearest_spelling(it.key(), known);
             throw ConfigError::at(p, fmt::format("unknown key{}",
                                              near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near)));
         }
@@ -318,6 +323,8 @@ nlohmann::json parse_json_or_discarded(const std::string& text) {
 nlohmann::json read_json_file(const std::string& file) {
     std::error_code ec;
     const auto status = std::filesystem::status(file, ec);
+    if (!std::filesystem::exists(status))
+        throw ConfigError("/", fmt::format("config error: cannot read {}: no such file", file));
     if (ec || !std::filesystem::is_regular_file(status))
         throw ConfigError("/", fmt::format("config error: cannot read {}: not a regular file", file));
     if (std::filesystem::file_size(file, ec) > kMaxConfigBytes)

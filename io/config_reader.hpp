@@ -88,6 +88,8 @@ private:
     nlohmann::json* resolved_;
     std::string path_;
     std::set<std::string> seen_;
+    // Keys asked for by has() without being read: known too, for a misspelling's suggestion.
+    mutable std::set<std::string> asked_;
     std::shared_ptr<UnitMap> units_;
 };
 

@@ -61,6 +61,13 @@ void read_excitation(std::vector<ConfigNode> items, RunSpec& spec) {
 }  // namespace
 
 RunConfig parse_run_config(const nlohmann::json& doc) {
+    // A sweep config given where a run config is expected: say so, not "unknown key".
+    if (doc.is_object())
+        for (const char* key : {"analyses", "axes", "base", "base_config", "tubes"})
+            if (doc.contains(key))
+                throw ConfigError::at(std::string("/") + key,
+                                      "a run config has no \"" + std::string(key) +
+                                          "\": this looks like a sweep config, which `hxtube sweep` runs");
     RunConfig out;
     RunSpec& s = out.spec;
     ConfigNode root(&doc, out.resolved, "");

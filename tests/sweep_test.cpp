@@ -604,3 +604,20 @@ TEST_CASE("hostile documents: deep nesting, a device file, a huge file are confi
     std::ofstream(sweep_scratch("device.json")) << R"({"base_config": "/dev/zero", "analyses": {"transient": {}}})";
     CHECK(sh(binary() + " sweep " + sweep_scratch("device.json").string() + " --out " + sweep_scratch("device.h5").string() + " -q 2>/dev/null") == 2);
 }
+
+TEST_CASE("a config of the other kind, a misspelt analysis and a missing base file: each error says what it is") {
+    const json sweep = read_json_file(test::source_path("configs/fig7.json"));
+    const json run = read_json_file(test::source_path("configs/case1.json"));
+    // A sweep config where a run config is expected names the command that takes it.
+    CHECK_THROWS_WITH_AS(parse_run_config(sweep), doctest::Contains("`hxtube sweep`"), ConfigError);
+    // ... and a run config where a sweep config is expected.
+    CHECK_THROWS_WITH_AS(parse_sweep_config(run, "."), doctest::Contains("`hxtube run`"), ConfigError);
+    json misspelt = sweep;
+    misspelt["analyses"] = {{"frequency_responce", misspelt["analyses"]["frequency_response"]}};
+    CHECK_THROWS_WITH_AS(parse_sweep_config(misspelt, "."), doctest::Contains("did you mean \"frequency_response\""),
+                         ConfigError);
+    json missing = sweep;
+    missing.erase("base");
+    missing["base_config"] = "no_such_base.json";
+    CHECK_THROWS_WITH_AS(parse_sweep_config(missing, "."), doctest::Contains("no_such_base.json: no such file"), ConfigError);
+}

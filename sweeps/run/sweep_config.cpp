@@ -328,6 +328,13 @@ SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir, doubl
     SweepPlan plan;
     json resolved_sweep;
     ConfigNode root(&doc, resolved_sweep, "");
+    // A run config given where a sweep config is expected: say so, not "an analysis is missing".
+    if (doc.is_object() && !doc.contains("analyses") && !doc.contains("base") && !doc.contains("base_config"))
+        for (const char* key : {"tube", "support", "supports", "fluid", "film", "initial", "excitation", "integration"})
+            if (doc.contains(key))
+                throw ConfigError::at("/", fmt::format("a sweep config has a \"base\" (or \"base_config\") and "
+                                                       "\"analyses\", and this has \"{}\": it looks like a run config, "
+                                                       "which `hxtube run` runs", key));
     root.text("description", "");
     const Base base = read_base(root, base_dir);
     // Sampling designs draw every axis' values at once; their points go in step, as zip's.
