@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "hxtube/analyses/frequency_response.hpp"
-#include "hxtube/time/scheme.hpp"
 #include "hxtube/analyses/single_run.hpp"
+#include "hxtube/time/scheme.hpp"
 #include "hxtube/tubes/tube_2dof_model.hpp"
 
 namespace hxtube {

@@ -6,13 +6,13 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "config_reader.hpp"
 #include "hxtube/tubes/fe_tube_model.hpp"
 #include "kernel_benchmark.hpp"
-#include "skip_benchmark.hpp"
-#include "work_precision.hpp"
-#include "config_reader.hpp"
 #include "run_config.hpp"
 #include "shipped_configs.hpp"
+#include "skip_benchmark.hpp"
+#include "work_precision.hpp"
 
 namespace hxtube {
 

@@ -6,8 +6,8 @@
 #include <iostream>
 #include <memory>
 
-#include "commands.hpp"
 #include "analyses/fmod_refit.hpp"
+#include "commands.hpp"
 #include "hxtube/core/parameters.hpp"
 
 namespace hxtube {

@@ -5,9 +5,9 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "run_config.hpp"
 #include "run/run_job.hpp"
 #include "run/sweep_config.hpp"
+#include "run_config.hpp"
 
 namespace hxtube {
 

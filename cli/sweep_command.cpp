@@ -9,8 +9,8 @@
 
 #include "commands.hpp"
 #include "config_reader.hpp"
-#include "shipped_configs.hpp"
 #include "run/sweep_job.hpp"
+#include "shipped_configs.hpp"
 
 namespace hxtube {
 

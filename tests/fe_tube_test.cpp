@@ -13,13 +13,13 @@
 #include <fstream>
 #include <numbers>
 
-#include "hxtube/time/rk4.hpp"
-#include "hxtube/tubes/fe_tube_model.hpp"
+#include "hxtube/core/numerics.hpp"
 #include "hxtube/loads/harmonic_load.hpp"
 #include "hxtube/time/integrate.hpp"
-#include "hxtube/core/numerics.hpp"
-#include "storage/results_file.hpp"
+#include "hxtube/time/rk4.hpp"
+#include "hxtube/tubes/fe_tube_model.hpp"
 #include "run_config.hpp"
+#include "storage/results_file.hpp"
 #include "test_support.hpp"
 
 using namespace hxtube;

@@ -14,11 +14,11 @@
 #include <utility>
 #include <vector>
 
-#include "hxtube/physics/archard_wear.hpp"
-#include "hxtube/tubes/fe_tube_model.hpp"
+#include "hxtube/analyses/random_response.hpp"
 #include "hxtube/loads/modal_random_load.hpp"
 #include "hxtube/loads/random_load.hpp"
-#include "hxtube/analyses/random_response.hpp"
+#include "hxtube/physics/archard_wear.hpp"
+#include "hxtube/tubes/fe_tube_model.hpp"
 #include "run_config.hpp"
 #include "test_support.hpp"
 

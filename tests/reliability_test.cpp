@@ -15,8 +15,8 @@
 #include <fmt/format.h>
 
 #include "h5.hpp"
-#include "storage/results_file.hpp"
 #include "run/sweep_config.hpp"
+#include "storage/results_file.hpp"
 #include "test_support.hpp"
 
 using namespace hxtube;

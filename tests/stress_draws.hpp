@@ -8,8 +8,8 @@
 #include <random>
 
 #include "hxtube/analyses/single_run.hpp"
-#include "spec_helpers.hpp"
 #include "hxtube/physics/squeeze_film.hpp"
+#include "spec_helpers.hpp"
 
 namespace hxtube::test {
 

@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "config_reader.hpp"
+#include "hxtube/analyses/single_run.hpp"
+#include "hxtube/core/numerics.hpp"
+#include "hxtube/physics/support_geometry.hpp"
 #include "hxtube/time/ark_imex.hpp"
 #include "hxtube/time/integrate.hpp"
-#include "hxtube/core/numerics.hpp"
-#include "hxtube/analyses/single_run.hpp"
-#include "hxtube/physics/support_geometry.hpp"
 #include "run_config.hpp"
 #include "test_support.hpp"
 

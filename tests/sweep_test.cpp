@@ -18,10 +18,10 @@
 
 #include "config_reader.hpp"
 #include "h5.hpp"
-#include "storage/journal.hpp"
 #include "run/point_runner.hpp"
-#include "storage/results_file.hpp"
 #include "run/sweep_config.hpp"
+#include "storage/journal.hpp"
+#include "storage/results_file.hpp"
 #include "test_support.hpp"
 
 extern char** environ;

@@ -10,8 +10,8 @@
 #include <random>
 #include <utility>
 
-#include "hxtube/time/rk4.hpp"
 #include "hxtube/physics/beam_fe.hpp"
+#include "hxtube/time/rk4.hpp"
 #include "hxtube/tubes/tube_6dof_model.hpp"
 #include "run_config.hpp"
 #include "test_support.hpp"

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "analyses/analysis.hpp"
-#include "hxtube/loads/harmonic_load.hpp"
 #include "hxtube/analyses/frequency_response.hpp"
+#include "hxtube/loads/harmonic_load.hpp"
 
 namespace hxtube {
 

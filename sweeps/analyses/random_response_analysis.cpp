@@ -7,10 +7,10 @@
 #include <span>
 
 #include "analyses/analysis.hpp"
+#include "hxtube/analyses/random_response.hpp"
+#include "hxtube/core/numerics.hpp"
 #include "hxtube/loads/random_load.hpp"
 #include "hxtube/physics/archard_wear.hpp"
-#include "hxtube/core/numerics.hpp"
-#include "hxtube/analyses/random_response.hpp"
 
 namespace hxtube {
 

@@ -7,8 +7,8 @@
 #include <set>
 
 #include "config_declarations.hpp"
-#include "shipped_configs.hpp"
 #include "run/sweep_config.hpp"
+#include "shipped_configs.hpp"
 
 namespace hxtube {
 

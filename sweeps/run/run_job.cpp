@@ -1,8 +1,8 @@
 #include "run/run_job.hpp"
 
 #include "config_reader.hpp"
-#include "run_output.hpp"
 #include "run/sweep_config.hpp"
+#include "run_output.hpp"
 
 namespace hxtube {
 

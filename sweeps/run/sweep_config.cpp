@@ -10,9 +10,9 @@
 
 #include "config_reader.hpp"
 #include "hxtube/core/invariant.hpp"
-#include "storage/results_layout.hpp"
-#include "run_config.hpp"
 #include "run/sample_design.hpp"
+#include "run_config.hpp"
+#include "storage/results_layout.hpp"
 
 namespace hxtube {
 

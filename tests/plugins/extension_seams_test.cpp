@@ -8,8 +8,8 @@
 
 #include "config_reader.hpp"
 #include "metric_columns.hpp"
-#include "storage/results_file.hpp"
 #include "run_output.hpp"
+#include "storage/results_file.hpp"
 #include "sweep_in_process.hpp"
 #include "test_support.hpp"
 

@@ -6,8 +6,8 @@
 #include "approx.hpp"
 
 #include "hxtube/tubes/system_simulation.hpp"
-#include "storage/results_file.hpp"
 #include "run/run_job.hpp"
+#include "storage/results_file.hpp"
 #include "sweep_in_process.hpp"
 #include "test_support.hpp"
 #include "tube_model_reader.hpp"

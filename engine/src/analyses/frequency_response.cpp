@@ -5,8 +5,8 @@
 #include <map>
 #include <vector>
 
-#include "hxtube/loads/harmonic_load.hpp"
 #include "hxtube/core/numerics.hpp"
+#include "hxtube/loads/harmonic_load.hpp"
 
 namespace hxtube {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "hxtube/time/integrator.hpp"
 #include "hxtube/physics/squeeze_film.hpp"
+#include "hxtube/time/integrator.hpp"
 
 namespace hxtube {
 

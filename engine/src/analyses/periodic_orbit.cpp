@@ -8,8 +8,8 @@
 #include <numbers>
 
 #include "hxtube/loads/harmonic_load.hpp"
-#include "hxtube/time/integrate.hpp"
 #include "hxtube/physics/support_geometry.hpp"
+#include "hxtube/time/integrate.hpp"
 
 namespace hxtube {
 

@@ -4,9 +4,9 @@
 #include <array>
 #include <cmath>
 
-#include "hxtube/time/integrate.hpp"
-#include "hxtube/observers/contact_measures.hpp"
 #include "hxtube/core/invariant.hpp"
+#include "hxtube/observers/contact_measures.hpp"
+#include "hxtube/time/integrate.hpp"
 
 namespace hxtube {
 
@@ -216,6 +216,7 @@ RandomResponse run_batches(TubeSimulation& sim, std::size_t supports, const Rand
     out.status = r.status;
     std::vector<BatchObserver> obs(supports);
     const TubeObserver observe = [&](const TubeSample& sm) {
+        HXTUBE_INVARIANT(sm.supports.size() == obs.size(), "a sample of every support the model lists");
         for (std::size_t k = 0; k < obs.size(); ++k) obs[k].observe(sm.dt, sm.supports[k].x, *sm.supports[k].ev);
     };
     while (out.status == StepStatus::ok && sim.t() + o.batch_s <= o.max_duration_s * (1 + 1e-12)) {

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "hxtube/core/invariant.hpp"
 #include "hxtube/core/numerics.hpp"
 
 namespace hxtube {
@@ -32,6 +33,7 @@ RunResult run_single(const RunSpec& spec) {
     }
     const std::unique_ptr<TubeSimulation> sim = spec.tube->simulate(spec);
     const TubeObserver observe = [&](const TubeSample& sm) {
+        HXTUBE_INVARIANT(sm.supports.size() == metrics.size(), "a sample of every support the model lists");
         for (std::size_t k = 0; k < sm.supports.size(); ++k) {
             const SupportState& s = sm.supports[k];
             metrics[k].observe(sm.t, sm.dt, *s.ev);

@@ -1,7 +1,7 @@
 #include "hxtube/loads/modal_random_load.hpp"
 
-#include "hxtube/physics/beam_fe.hpp"
 #include "hxtube/core/invariant.hpp"
+#include "hxtube/physics/beam_fe.hpp"
 
 namespace hxtube {
 

@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "hxtube/core/invariant.hpp"
-#include "hxtube/loads/modal_random_load.hpp"
 #include "hxtube/core/numerics.hpp"
+#include "hxtube/loads/modal_random_load.hpp"
 
 namespace hxtube {
 

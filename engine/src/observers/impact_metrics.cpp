@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "hxtube/observers/contact_measures.hpp"
 #include "hxtube/core/numerics.hpp"
+#include "hxtube/observers/contact_measures.hpp"
 
 namespace hxtube {
 

@@ -8,9 +8,9 @@
 #include <tuple>
 #include <utility>
 
-#include "hxtube/physics/contact.hpp"
 #include "hxtube/core/invariant.hpp"
 #include "hxtube/core/numerics.hpp"
+#include "hxtube/physics/contact.hpp"
 #include "hxtube/physics/support_geometry.hpp"
 
 namespace hxtube {

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "hxtube/analyses/half_power.hpp"
-#include "hxtube/time/integrate.hpp"
 #include "hxtube/analyses/periodic_orbit.hpp"
+#include "hxtube/time/integrate.hpp"
 #include "hxtube/time/integrator.hpp"
 #include "hxtube/tubes/run_spec.hpp"
 #include "hxtube/tubes/tube_2dof_model.hpp"

@@ -13,9 +13,9 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "hxtube/physics/beam_fe.hpp"
 #include "hxtube/loads/load.hpp"
 #include "hxtube/loads/random_force.hpp"
+#include "hxtube/physics/beam_fe.hpp"
 
 namespace hxtube {
 

@@ -7,8 +7,8 @@
 #include <utility>
 
 #include "hxtube/core/parameters.hpp"
-#include "hxtube/physics/squeeze_film.hpp"
 #include "hxtube/core/step_status.hpp"
+#include "hxtube/physics/squeeze_film.hpp"
 #include "hxtube/physics/wall_deflection.hpp"
 
 namespace hxtube {

@@ -27,8 +27,8 @@
 #include <array>
 #include <cmath>
 
-#include "hxtube/time/step_trial.hpp"
 #include "hxtube/physics/support.hpp"
+#include "hxtube/time/step_trial.hpp"
 
 namespace hxtube {
 

@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <limits>
 
-#include "hxtube/time/initial_wall.hpp"
 #include "hxtube/core/invariant.hpp"
 #include "hxtube/core/numerics.hpp"
+#include "hxtube/time/initial_wall.hpp"
 #include "hxtube/time/step_control.hpp"
 #include "hxtube/time/step_trial.hpp"
 

@@ -4,10 +4,10 @@
 
 #include <variant>
 
+#include "hxtube/core/invariant.hpp"
 #include "hxtube/time/ark_imex.hpp"
 #include "hxtube/time/dopri5.hpp"
 #include "hxtube/time/integrate.hpp"
-#include "hxtube/core/invariant.hpp"
 #include "hxtube/time/rk4.hpp"
 #include "hxtube/time/scheme.hpp"
 

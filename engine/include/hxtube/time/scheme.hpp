@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "hxtube/physics/support.hpp"
 #include "hxtube/time/initial_wall.hpp"
 #include "hxtube/time/step_control.hpp"
-#include "hxtube/physics/support.hpp"
 
 namespace hxtube {
 

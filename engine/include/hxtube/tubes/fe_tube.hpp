@@ -11,8 +11,8 @@
 #include <span>
 #include <vector>
 
-#include "hxtube/physics/beam_fe.hpp"
 #include "hxtube/loads/load.hpp"
+#include "hxtube/physics/beam_fe.hpp"
 #include "hxtube/physics/support.hpp"
 
 namespace hxtube {

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "hxtube/tubes/fe_tube.hpp"
 #include "hxtube/observers/history.hpp"
+#include "hxtube/tubes/fe_tube.hpp"
 
 namespace hxtube {
 

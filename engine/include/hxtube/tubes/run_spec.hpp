@@ -4,10 +4,10 @@
 #include <Eigen/Core>
 #include <cstdint>
 
-#include "hxtube/loads/load.hpp"
 #include "hxtube/core/parameters.hpp"
-#include "hxtube/time/scheme.hpp"
+#include "hxtube/loads/load.hpp"
 #include "hxtube/physics/support.hpp"
+#include "hxtube/time/scheme.hpp"
 #include "hxtube/tubes/tube_model.hpp"
 
 namespace hxtube {

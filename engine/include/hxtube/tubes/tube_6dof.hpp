@@ -7,8 +7,8 @@
 #include <array>
 #include <span>
 
-#include "hxtube/physics/beam_fe.hpp"
 #include "hxtube/loads/load.hpp"
+#include "hxtube/physics/beam_fe.hpp"
 #include "hxtube/physics/support.hpp"
 
 namespace hxtube {

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "hxtube/loads/load.hpp"
 #include "hxtube/core/parameters.hpp"
+#include "hxtube/loads/load.hpp"
 
 namespace hxtube {
 
