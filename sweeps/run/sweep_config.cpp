@@ -324,17 +324,25 @@ void check_planned_steps(double steps, double cap, const std::string& path, cons
                                             "if this is meant", what, steps, cap));
 }
 
+namespace {
+
+// A run config given where a sweep config is expected: say so, not "an analysis is missing".
+void reject_run_config(const json& doc) {
+    if (!doc.is_object() || doc.contains("analyses") || doc.contains("base") || doc.contains("base_config")) return;
+    for (const char* key : {"tube", "support", "supports", "fluid", "film", "initial", "excitation", "integration"})
+        if (doc.contains(key))
+            throw ConfigError::at("/", fmt::format("a sweep config has a \"base\" (or \"base_config\") and \"analyses\", "
+                                                   "and this has \"{}\": it looks like a run config, which `hxtube run` runs",
+                                                   key));
+}
+
+}  // namespace
+
 SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir, double max_planned_steps) {
     SweepPlan plan;
     json resolved_sweep;
     ConfigNode root(&doc, resolved_sweep, "");
-    // A run config given where a sweep config is expected: say so, not "an analysis is missing".
-    if (doc.is_object() && !doc.contains("analyses") && !doc.contains("base") && !doc.contains("base_config"))
-        for (const char* key : {"tube", "support", "supports", "fluid", "film", "initial", "excitation", "integration"})
-            if (doc.contains(key))
-                throw ConfigError::at("/", fmt::format("a sweep config has a \"base\" (or \"base_config\") and "
-                                                       "\"analyses\", and this has \"{}\": it looks like a run config, "
-                                                       "which `hxtube run` runs", key));
+    reject_run_config(doc);
     root.text("description", "");
     const Base base = read_base(root, base_dir);
     // Sampling designs draw every axis' values at once; their points go in step, as zip's.
