@@ -12,12 +12,12 @@
 
 namespace hxtube {
 
-ConfigError ConfigError::at(const std::string& path, const std::string& detail) {
-    return ConfigError(path, "config error at " + path + ": " + detail);
-}
+std::string ConfigError::prefix(const std::string& path) { return "config error at " + path + ": "; }
+
+ConfigError ConfigError::at(const std::string& path, const std::string& detail) { return ConfigError(path, prefix(path) + detail); }
 
 ConfigError ConfigError::under(const std::string& prefix, const std::string& context) const {
-    const std::string at = "config error at " + path_ + ": ";
+    const std::string at = ConfigError::prefix(path_);
     std::string detail = what();
     if (detail.rfind(at, 0) == 0) detail = detail.substr(at.size());
     const std::string path = path_ == "/" ? prefix : prefix + path_;

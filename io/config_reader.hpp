@@ -23,6 +23,7 @@ public:
         : std::runtime_error(what), path_(std::move(path)) {}
     // The error at a config key, its message "config error at PATH: detail".
     static ConfigError at(const std::string& path, const std::string& detail);
+    static std::string prefix(const std::string& path);  // "config error at PATH: "
     const std::string& path() const { return path_; }
     // The same error for a document embedded at `prefix` of another ("/base" of a sweep): the
     // path and the message's "config error at PATH" both name the outer key.

@@ -6,10 +6,6 @@
 
 namespace hxtube {
 
-bool register_analysis(const std::string& name, int order, AnalysisFactory make) {
-    return Registry<AnalysisInfo>::instance().add({name, std::move(make), order}, "analysis");
-}
-
 void require(const SweepPoint& p, const std::string& path, const Requirements& r) {
     if (const std::string why = unmet(p.spec, r); !why.empty())
         throw ConfigError::at(path, fmt::format("point {} has {}", p.id, why));

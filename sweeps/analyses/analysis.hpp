@@ -17,6 +17,7 @@
 #include "config_reader.hpp"
 #include "hxtube/analyses/requirements.hpp"
 #include "hxtube/analyses/single_run.hpp"
+#include "registry.hpp"
 
 namespace hxtube {
 
@@ -121,18 +122,13 @@ struct AnalysisInfo {
     int order;  // run and column order: the built-ins' documented order, others after
 };
 
-// Registers at static initialisation; returns true so it can initialise a namespace constant.
-bool register_analysis(const std::string& name, int order, AnalysisFactory make);
 // Every registered analysis, in order.
 std::vector<AnalysisInfo> registered_analyses();
 // A fully described instance of each with default options (the schema, query help).
 std::vector<std::unique_ptr<Analysis>> default_analyses();
 
-#define HXTUBE_REGISTER_ANALYSIS_CAT2(a, b) a##b
-#define HXTUBE_REGISTER_ANALYSIS_CAT(a, b) HXTUBE_REGISTER_ANALYSIS_CAT2(a, b)
 // In an analysis' own file: HXTUBE_REGISTER_ANALYSIS("name", order, factory);
 #define HXTUBE_REGISTER_ANALYSIS(name, order, factory) \
-    [[maybe_unused]] static const bool HXTUBE_REGISTER_ANALYSIS_CAT(hxtube_analysis_, __LINE__) = \
-        ::hxtube::register_analysis(name, order, factory)
+    HXTUBE_REGISTER_ENTRY(::hxtube::AnalysisInfo, "analysis", name, factory, order)
 
 }  // namespace hxtube

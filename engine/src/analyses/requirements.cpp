@@ -1,5 +1,7 @@
 #include "hxtube/analyses/requirements.hpp"
 
+#include <algorithm>
+
 #include "hxtube/loads/random_load.hpp"
 
 namespace hxtube {
@@ -7,11 +9,10 @@ namespace hxtube {
 std::string unmet(const RunSpec& spec, const Requirements& r) {
     if (r.two_dof && !spec.tube->capabilities().two_dof)
         return "tube.model \"" + spec.tube->name() + "\"; this analysis runs the 2-DOF tube";
-    if (r.periodic)
-        for (std::size_t i = 0; i < spec.loads.size(); ++i)
-            if (!spec.loads[i]->periodic())
-                return "excitation " + std::to_string(i) + ", a load that is not periodic; this analysis needs a "
-                       "periodic steady state (random_response is for random loads)";
+    // No excitation index: a random force in "yz" is two loads from one excitation item.
+    if (r.periodic && std::any_of(spec.loads.begin(), spec.loads.end(), [](const auto& l) { return !l->periodic(); }))
+        return "a load that is not periodic; this analysis needs a periodic steady state (random_response is for "
+               "random loads)";
     if (r.random_load && random_loads(spec.loads).empty()) return "no excitation of type \"random\"";
     if (r.a_support && spec.tube->supports(spec).empty()) return "no loose support to gather statistics at";
     return "";

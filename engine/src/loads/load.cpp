@@ -3,7 +3,7 @@
 namespace hxtube {
 
 LoadTarget lumped_load_target() {
-    return {1, nullptr, [](int, int direction) -> Eigen::VectorXd { return Eigen::Vector2d::Unit(direction); }};
+    return {{}, [](int, int direction) -> Eigen::VectorXd { return Eigen::Vector2d::Unit(direction); }};
 }
 
 AppliedLoads::AppliedLoads(const Loads& loads, const LoadTarget& tube, double duration_s) {

@@ -30,7 +30,7 @@ FeTube::FeTube(const FeTubeSpec& spec, const Loads& loads, InertiaScheme scheme,
         if (E.isZero(0.0)) support_extra_.emplace_back();
         else support_extra_.push_back(ExtraRows{E, E * E.transpose(), R * E.transpose()});
     }
-    const LoadTarget target{spec.beam.nodes(), &spec_.beam, [this](int node, int direction) -> Eigen::VectorXd {
+    const LoadTarget target{{spec.beam.nodes(), &spec_.beam}, [this](int node, int direction) -> Eigen::VectorXd {
                                 return node_rows(node).row(1 + direction).transpose();
                             }};
     loads_ = AppliedLoads(loads, target, duration_s);

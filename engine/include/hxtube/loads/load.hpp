@@ -13,14 +13,18 @@ namespace hxtube {
 
 struct BeamModel;
 
-// What a tube offers the loads put on it: its nodes, and the generalized force that one newton
-// at a node makes in its equations (a unit vector of the node's (Fy, Fz) on a lumped tube, the
-// mode shapes' row on the finite-element tube).
-struct LoadTarget {
+// The nodes a tube offers its loads (what a config's reader checks a load's place against).
+struct LoadNodes {
     int nodes = 1;
     // The tube's beam, for a load spread over a span; none on a lumped tube, whose equations are
     // its one node's (y, z) and whose generalized forces are that node's (Fy, Fz).
     const BeamModel* beam = nullptr;
+};
+
+// What a tube offers the loads put on it: its nodes, and the generalized force that one newton
+// at a node makes in its equations (a unit vector of the node's (Fy, Fz) on a lumped tube, the
+// mode shapes' row on the finite-element tube).
+struct LoadTarget : LoadNodes {
     std::function<Eigen::VectorXd(int node, int direction)> column;  // direction 0: y, 1: z
 };
 

@@ -67,12 +67,6 @@ struct TubeCapabilities {
     bool two_dof = false;
 };
 
-// The nodes loads may act on (LoadTarget without its columns): for a config's checks.
-struct LoadNodes {
-    int nodes = 1;
-    const BeamModel* beam = nullptr;  // for a load over a span; none on a lumped tube
-};
-
 class TubeModel {
 public:
     virtual ~TubeModel() = default;
