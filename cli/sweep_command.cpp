@@ -1,5 +1,6 @@
 // `hxtube sweep [CONFIG] [--out FILE.h5] [--resume]`: a parametric sweep on all threads and,
 // under mpirun, all ranks. Without CONFIG it runs the built-in default (configs/fig7.json).
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fmt/format.h>
@@ -9,6 +10,7 @@
 
 #include "commands.hpp"
 #include "config_reader.hpp"
+#include "run/stop_signals.hpp"
 #include "run/sweep_job.hpp"
 #include "shipped_configs.hpp"
 
@@ -70,6 +72,7 @@ void register_sweep(CLI::App& app) {
                     "`hxtube merge` joins the slices' files");
     add_command(sub, [a, out] {
         MpiSession mpi;
+        const StopOnSignals stop_on_signals;
         try {
             if (!a->slice.empty()) parse_slice(a->slice, a->opt);
             const SweepPlan plan = load_plan(*a);
@@ -81,6 +84,15 @@ void register_sweep(CLI::App& app) {
             if (job.was_complete) {
                 if (s.is_root) fmt::print("{}: complete already ({} points, {} failed); nothing to do\n", a->opt.out, s.done, s.failed);
                 return s.failed == 0 ? 0 : 1;
+            }
+            if (s.interrupted) {
+                const int sig = StopOnSignals::received();
+                if (s.is_root)
+                    std::cerr << fmt::format("hxtube sweep: interrupted by {}: {} of {} points are in {} ({} failed); "
+                                             "the same command with --resume computes the other {}\n",
+                                             StopOnSignals::name(sig), s.done, s.total, a->opt.out, s.failed,
+                                             s.total - s.done);
+                return 128 + (sig != 0 ? sig : SIGINT);
             }
             if (s.is_root && !a->opt.quiet)
                 fmt::print("{}: {} points ({} computed now, {} failed) on {} rank(s) x {} thread(s) in {:.2f} s\n",

@@ -369,6 +369,69 @@ TEST_CASE("damaged journals, a full disk, kill -9 at random moments: the final t
     for (const auto& [k, v] : family) fmt::print("  {}: {}\n", k, v);
 }
 
+TEST_CASE("SIGINT and SIGTERM at random moments: every journalled point in the file, the lock gone, --resume exact") {
+    // Points of about 0.1 s; under mpirun of 0.3 s, as mpirun passes a signal on to the ranks
+    // about a second after it has it.
+    struct Sweep {
+        std::string cfg;
+        Dump truth;
+    };
+    auto make = [](const std::string& name, double duration_s) {
+        json j = small_sweep(duration_s);
+        j["axes"][0]["num"] = 5;
+        Sweep s{reliability_scratch(name + ".json").string(), {}};
+        std::ofstream(s.cfg) << j.dump();
+        const std::string ref = reliability_scratch(name + "_ref.h5").string();
+        REQUIRE(spawn({binary(), "sweep", s.cfg, "--out", ref, "--force", "-q"}).code == 0);
+        s.truth = dump(ref, {"points", "impacts"});
+        return s;
+    };
+    const Sweep alone = make("sig", 1.0), ranked = make("sig_mpi", 3.0);
+    const std::string out = reliability_scratch("sig.h5").string(), log = reliability_scratch("sig.log").string();
+    std::mt19937_64 rng(16);
+    std::map<std::string, int> family;
+    auto trial = [&](const Sweep& sw, bool ranks, int sig, std::chrono::milliseconds delay) {
+        for (const char* ext : {"", ".journal", ".partial", ".lock"}) fs::remove(out + ext);
+        std::vector<std::string> args{binary(), "sweep", sw.cfg, "--out", out, "-q", "--snapshot-interval", "1000"};
+        if (ranks) {
+            args.insert(args.begin(), {"mpirun", "--oversubscribe", "-n", "2"});
+            args.insert(args.end(), {"--threads", "1"});
+        } else {
+            args.insert(args.end(), {"--threads", std::to_string(1 + rng() % 2)});
+        }
+        const Ended e = spawn(args, log, delay, sig);
+        const std::string kind = fmt::format("{} after {} ms{}", sig == SIGINT ? "SIGINT" : "SIGTERM", delay.count(),
+                                             ranks ? " under mpirun" : "");
+        REQUIRE_MESSAGE(e.exited(), kind << ": signal " << e.signal << (e.hung ? " (hung)" : ""));
+        CHECK_MESSAGE(!fs::exists(out + ".lock"), kind);
+        if (!fs::exists(out + ".journal")) {
+            CHECK_MESSAGE(e.code == 0, kind);
+            ++family["finished before the signal"];
+        } else {
+            // Interrupted: a non-zero exit that says so (mpirun's own is 1), the file holding
+            // every journalled point.
+            CHECK_MESSAGE(e.code == (ranks ? 1 : 128 + sig), kind);
+            CHECK_MESSAGE(slurp(log).find("--resume computes the other") != std::string::npos, kind);
+            const std::string journal = slurp(out + ".journal");
+            const auto journalled = std::count(journal.begin(), journal.end(), '\n') - 1;  // less the header
+            const Dump partial = dump(out, {"points"});
+            REQUIRE_MESSAGE(partial.ended.code == 0, kind);
+            CHECK_MESSAGE(std::count(partial.text.begin(), partial.text.end(), '\n') - 1 == journalled, kind);
+            ++family["interrupted"];
+        }
+        const Ended resumed = spawn({binary(), "sweep", sw.cfg, "--out", out, "--resume", "-q"});
+        REQUIRE_MESSAGE(resumed.exited(), kind);
+        CHECK_MESSAGE(resumed.code == 0, kind);
+        CHECK_MESSAGE(dump(out, {"points", "impacts"}).text == sw.truth.text, kind);
+    };
+    for (int i = 0; i < process_cases(6); ++i)
+        trial(alone, false, i % 2 == 0 ? SIGINT : SIGTERM, std::chrono::milliseconds(30 + rng() % 600));
+    for (int i = 0; i < process_cases(2); ++i)
+        trial(ranked, true, i % 2 == 0 ? SIGTERM : SIGINT, std::chrono::milliseconds(300 + rng() % 600));
+    for (const auto& [k, v] : family) fmt::print("  {}: {}\n", k, v);
+    CHECK(family["interrupted"] > 0);
+}
+
 TEST_CASE("hostile --where strings: exit 0 or 2, never a signal or a hang") {
     const std::string cfg = reliability_scratch("where.json").string(), file = reliability_scratch("where.h5").string();
     std::ofstream(cfg) << small_sweep(0.004).dump();

@@ -63,9 +63,11 @@ struct Ended {
 };
 
 // Runs argv (no shell, so a crash is seen as the signal it is) with stdout and stderr to
-// `out` (or /dev/null), ending it after `timeout`.
+// `out` (or /dev/null), ending it after `timeout` by SIGKILL, or by `stop` (SIGINT, SIGTERM),
+// which it then has `grace` to act on before it counts as hung.
 inline Ended spawn(std::vector<std::string> args, const std::string& out = "/dev/null",
-                   std::chrono::milliseconds timeout = std::chrono::seconds(60)) {
+                   std::chrono::milliseconds timeout = std::chrono::seconds(60), int stop = SIGKILL,
+                   std::chrono::milliseconds grace = std::chrono::seconds(10)) {
     setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
     setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
     std::vector<char*> argv;
@@ -80,10 +82,17 @@ inline Ended spawn(std::vector<std::string> args, const std::string& out = "/dev
     const int rc = posix_spawnp(&pid, argv[0], &fa, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&fa);
     if (rc != 0) return e;
-    const auto until = std::chrono::steady_clock::now() + timeout;
+    auto until = std::chrono::steady_clock::now() + timeout;
+    bool stopped = false;
     int status = 0;
     while (waitpid(pid, &status, WNOHANG) == 0) {
         if (std::chrono::steady_clock::now() > until) {
+            if (stop != SIGKILL && !stopped) {
+                kill(pid, stop);
+                stopped = true;
+                until = std::chrono::steady_clock::now() + grace;
+                continue;
+            }
             kill(pid, SIGKILL);
             waitpid(pid, &status, 0);
             e.hung = true;

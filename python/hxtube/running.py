@@ -10,7 +10,9 @@ from __future__ import annotations
 
 import json
 import os
+import sys
 import tempfile
+from collections.abc import Callable
 from os import PathLike
 
 from . import _core
@@ -46,15 +48,33 @@ def run(config, out: str | PathLike | None = None, *, overrides: dict | None = N
         return read_run(path)
 
 
+def _progress_bar(done: int, failed: int, total: int) -> None:
+    """A one-line bar on stderr, rewritten in place."""
+    width = 30
+    filled = width * done // max(total, 1)
+    sys.stderr.write(f"\rsweep [{'#' * filled}{'.' * (width - filled)}] {done}/{total} points, {failed} failed")
+    if done == total:
+        sys.stderr.write("\n")
+    sys.stderr.flush()
+
+
 def sweep(config, out: str | PathLike, *, overrides: dict | None = None, threads: int = 0,
-          resume: bool = False, force: bool = False, max_steps: float = _core.default_max_steps):
+          resume: bool = False, force: bool = False, max_steps: float = _core.default_max_steps,
+          progress: bool | Callable[[int, int, int], None] = False):
     """Run a sweep (a sweep config: a file path or a dict) into ``out`` on this process's
     threads (``threads`` 0: OpenMP's default) as ``hxtube sweep`` does, and return its
     ``/points`` table (:func:`read_points`). ``resume`` and ``force`` as on the command line;
-    the run summary (points, computed, failed, wall time) is in ``df.attrs["sweep"]``."""
+    the run summary (points, computed, failed, wall time) is in ``df.attrs["sweep"]``.
+
+    ``progress``: True for a bar on stderr, or a callable ``f(done, failed, total)`` called
+    about every 0.1 s and at the end (off by default). Ctrl-C (KeyboardInterrupt) stops the
+    sweep within about a step of each point under way and is raised once the points done so far
+    are in ``out``; ``resume=True`` then computes the rest. So does an exception from the
+    callable."""
     text, is_file, base = _config(config)
+    report = _progress_bar if progress is True else (progress or None)
     summary = json.loads(_core.sweep(text, is_file, base, _sets(overrides), os.fspath(out), threads, resume, force,
-                                     max_steps))
+                                     max_steps, report))
     df = read_points(out)
     df.attrs["sweep"] = summary
     return df

@@ -4,7 +4,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <optional>
+
 #include "config_reader.hpp"
+#include "hxtube/core/stop_request.hpp"
 #include "provenance.hpp"
 #include "run/run_job.hpp"
 #include "run/sweep_job.hpp"
@@ -28,9 +31,13 @@ std::string run(const std::string& config, bool is_file, const std::vector<std::
     return hxtube::run_job(load(config, is_file, sets), out, max_steps).dump();
 }
 
+// The sweep on this thread, the interpreter's lock released but for `progress` and the check
+// for KeyboardInterrupt every hxtube::kProgressInterval_s: an interrupt (or an exception from
+// `progress`) stops the sweep as SIGINT stops the command line's, the journalled points written,
+// and is raised once it has.
 std::string sweep(const std::string& config, bool is_file, const std::string& base_dir,
                   const std::vector<std::string>& sets, const std::string& out, int threads, bool resume, bool force,
-                  double max_steps) {
+                  double max_steps, const py::object& progress) {
     const hxtube::SweepPlan plan = hxtube::parse_sweep_config(load(config, is_file, sets), base_dir, max_steps);
     hxtube::SweepOptions opt;
     opt.out = out;
@@ -38,11 +45,30 @@ std::string sweep(const std::string& config, bool is_file, const std::string& ba
     opt.resume = resume;
     opt.force = force;
     opt.quiet = true;
+    std::optional<py::error_already_set> raised;
+    opt.on_progress = [&](std::int64_t done, std::int64_t failed, std::int64_t total) {
+        const py::gil_scoped_acquire gil;
+        if (raised) return;
+        try {
+            if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+            if (!progress.is_none()) progress(done, failed, total);
+        } catch (py::error_already_set& e) {
+            raised = std::move(e);
+            hxtube::request_stop();
+        }
+    };
     const hxtube::MpiSession alone(false);
-    const hxtube::SweepJob job = hxtube::run_sweep_job(plan, opt, alone);
-    const hxtube::SweepSummary& s = job.summary;
+    hxtube::clear_stop_request();
+    std::optional<hxtube::SweepJob> job;
+    {
+        const py::gil_scoped_release released;
+        job = hxtube::run_sweep_job(plan, opt, alone);
+    }
+    hxtube::clear_stop_request();
+    if (raised) throw std::move(*raised);
+    const hxtube::SweepSummary& s = job->summary;
     return json{{"points", s.done},     {"computed", s.computed}, {"failed", s.failed},
-                {"wall_time_s", s.wall_time_s}, {"threads", s.threads_per_rank}, {"was_complete", job.was_complete}}
+                {"wall_time_s", s.wall_time_s}, {"threads", s.threads_per_rank}, {"was_complete", job->was_complete}}
         .dump();
 }
 
@@ -55,7 +81,6 @@ PYBIND11_MODULE(_core, m) {
     m.def("run", &run, py::arg("config"), py::arg("is_file"), py::arg("sets"), py::arg("out"), py::arg("max_steps"),
           py::call_guard<py::gil_scoped_release>());
     m.def("sweep", &sweep, py::arg("config"), py::arg("is_file"), py::arg("base_dir"), py::arg("sets"), py::arg("out"),
-          py::arg("threads"), py::arg("resume"), py::arg("force"), py::arg("max_steps"),
-          py::call_guard<py::gil_scoped_release>());
+          py::arg("threads"), py::arg("resume"), py::arg("force"), py::arg("max_steps"), py::arg("progress") = py::none());
     m.attr("default_max_steps") = hxtube::kDefaultMaxPlannedSteps;
 }

@@ -1,6 +1,10 @@
 """The kernel through the bindings: the command line's results and errors, without the GIL."""
 
 import json
+import os
+import signal
+import subprocess
+import sys
 import threading
 import time
 
@@ -42,6 +46,59 @@ def test_sweep_gives_the_command_lines_table(tmp_path, small_sweep_file):
     assert again.attrs["sweep"]["was_complete"] and again.attrs["sweep"]["computed"] == 0
     with pytest.raises(hxtube.ConfigError, match="exists; use --force"):
         hxtube.sweep(SMALL_SWEEP, out=tmp_path / "py.h5")
+
+
+def test_progress_reports_every_point_and_its_exception_stops_the_sweep(tmp_path):
+    config = json.loads(json.dumps(SMALL_SWEEP))
+    config["base"]["integration"]["duration_s"] = 0.3  # points of some tens of ms
+    seen = []
+    hxtube.sweep(config, out=tmp_path / "p.h5", threads=1, progress=lambda *a: seen.append(a))
+    assert seen[-1] == (12, 0, 12)
+    assert [d for d, _, _ in seen] == sorted(d for d, _, _ in seen)
+
+    class Enough(Exception):
+        pass
+
+    def stop_after_two(done, failed, total):
+        if done >= 2:
+            raise Enough
+
+    with pytest.raises(Enough):
+        hxtube.sweep(config, out=tmp_path / "q.h5", threads=1, progress=stop_after_two)
+    partial = hxtube.read_points(tmp_path / "q.h5")
+    assert 2 <= len(partial) < 12
+    assert (tmp_path / "q.h5.journal").exists() and not (tmp_path / "q.h5.lock").exists()
+    done = hxtube.sweep(config, out=tmp_path / "q.h5", resume=True)
+    whole = hxtube.read_points(tmp_path / "p.h5")
+    assert (done.drop(columns="wall_time_s").to_numpy() == whole.drop(columns="wall_time_s").to_numpy()).all()
+
+
+def test_ctrl_c_stops_a_sweep_within_a_second(tmp_path):
+    """SIGINT to a Python process inside hxtube.sweep: KeyboardInterrupt soon after, with the
+    points done so far in the file."""
+    config = json.loads(json.dumps(SMALL_SWEEP))
+    config["base"]["integration"]["duration_s"] = 3.0  # points of about 0.5 s: 3 s on one thread
+    script = tmp_path / "interrupt.py"
+    script.write_text(f"""
+import json, sys, time, hxtube
+start = time.perf_counter()
+try:
+    hxtube.sweep(json.loads({json.dumps(json.dumps(config))}), out=sys.argv[1], threads=1)
+    print("finished")
+except KeyboardInterrupt:
+    print("interrupted", time.perf_counter() - start)
+""")
+    process = subprocess.Popen([sys.executable, str(script), str(tmp_path / "i.h5")], stdout=subprocess.PIPE, text=True,
+                               env={**os.environ})
+    time.sleep(1.5)
+    process.send_signal(signal.SIGINT)
+    sent = time.perf_counter()
+    output, _ = process.communicate(timeout=30)
+    assert output.startswith("interrupted"), output
+    assert time.perf_counter() - sent < 1.5  # the interpreter's start is not in it
+    assert not (tmp_path / "i.h5.lock").exists()
+    journal = (tmp_path / "i.h5.journal").read_text().count("\n") - 1
+    assert len(hxtube.read_points(tmp_path / "i.h5")) == journal < 12
 
 
 def test_a_bad_config_raises_config_error_naming_the_key(tmp_path):

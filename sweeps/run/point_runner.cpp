@@ -3,6 +3,8 @@
 #include <chrono>
 #include <exception>
 
+#include "hxtube/core/stop_request.hpp"
+
 namespace hxtube {
 
 PointResult run_point(const SweepPlan& plan, const SweepPoint& p) {
@@ -30,6 +32,7 @@ PointResult run_point(const SweepPlan& plan, const SweepPoint& p) {
     out.row["status"] = out.failure.empty() ? "ok" : "failed";
     out.row["failure"] = out.failure;
     out.row["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.interrupted = stop_requested();
     return r;
 }
 

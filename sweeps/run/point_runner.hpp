@@ -12,6 +12,9 @@ namespace hxtube {
 struct PointResult {
     std::int64_t id = 0;
     PointOutput out;
+    // A stop was requested while it ran: its analyses may have ended early, so the sweep keeps
+    // no part of it (a resumed sweep computes it again).
+    bool interrupted = false;
 };
 
 PointResult run_point(const SweepPlan& plan, const SweepPoint& point);

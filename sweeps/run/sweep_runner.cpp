@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "config_reader.hpp"
+#include "hxtube/core/stop_request.hpp"
 #include "storage/journal.hpp"
 #include "storage/results_file.hpp"
 
@@ -37,6 +38,10 @@ constexpr auto kIdleWait = std::chrono::milliseconds(2);
 // kPrefetchSpan_s of work per thread.
 constexpr double kPrefetchBelow_s = 0.1;
 constexpr double kPrefetchSpan_s = 0.02;
+// After a stop request rank 0 waits this long for the points the other ranks finish (theirs
+// end within a step when mpirun passed the signal on, as it does) before it writes the file:
+// well inside the seconds mpirun and batch systems leave between SIGTERM and SIGKILL.
+constexpr auto kStopGrace = std::chrono::milliseconds(500);
 
 // Work handed to this rank's compute threads and the results they hand back.
 class LocalQueues {
@@ -246,7 +251,17 @@ SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiS
     ComputeTeam compute(plan, q, threads);
 
     Progress progress(opt.quiet, sum.total, static_cast<std::int64_t>(done.size()));
+    auto last_report = Clock::now();
+    auto report = [&](bool final) {
+        const auto n = static_cast<std::int64_t>(done.size());
+        progress.update(n, sum.failed, final);
+        if (opt.on_progress && (final || seconds(Clock::now() - last_report) >= kProgressInterval_s)) {
+            last_report = Clock::now();
+            opt.on_progress(n, sum.failed, sum.total);
+        }
+    };
     auto record = [&](PointResult r) {
+        if (r.interrupted) return;
         journal.append(r);
         sum.failed += !r.out.failure.empty();
         ++sum.computed;
@@ -254,10 +269,13 @@ SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiS
     };
     int workers = mpi.size() - 1;
     auto last_snapshot = Clock::now();
-    while (true) {
+    auto collect = [&] {
         if (mpi.active()) workers -= receive_from_workers(q, mpi.size(), threads, record);
         for (PointResult& r : q.take_results()) record(std::move(r));
-        progress.update(static_cast<std::int64_t>(done.size()), sum.failed);
+    };
+    while (!stop_requested()) {
+        collect();
+        report(false);
         if (seconds(Clock::now() - last_snapshot) >= opt.snapshot_interval_s) {
             snapshot(false);
             last_snapshot = Clock::now();
@@ -265,12 +283,25 @@ SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiS
         if (workers == 0 && q.idle() && everything()) break;
         q.wait_main();
     }
+    sum.interrupted = stop_requested();
+    if (sum.interrupted) {
+        // No more points for anyone; the ones under way end within a step, the other ranks'
+        // results are taken while they come.
+        q.abandon();
+        const auto until = Clock::now() + kStopGrace;
+        while (!(workers == 0 && q.idle()) && Clock::now() < until) {
+            collect();
+            q.wait_main();
+        }
+        collect();
+    }
     compute.join();
-    snapshot(true);
-    journal.remove();
+    sum.interrupted = sum.interrupted && !everything();
+    snapshot(everything());
+    if (everything()) journal.remove();
     sum.done = static_cast<std::int64_t>(done.size());
     sum.wall_time_s = seconds(Clock::now() - start);
-    progress.update(sum.done, sum.failed, true);
+    report(true);
     return sum;
 }
 
@@ -284,7 +315,13 @@ SweepSummary run_worker(const SweepPlan& plan, int threads) {
     bool waiting = false, exhausted = false;
     double busy_s = 0;
     std::int64_t finished = 0;
+    std::optional<Clock::time_point> stopped;
     while (true) {
+        if (stop_requested() && !stopped) {
+            stopped = Clock::now();
+            exhausted = true;
+            q.abandon();
+        }
         const double mean = finished > 0 ? busy_s / static_cast<double>(finished) : INFINITY;
         const double depth = mean < kPrefetchBelow_s ? std::min(256.0, 1.0 + std::ceil(kPrefetchSpan_s / mean)) : 1.0;
         const auto room = static_cast<std::size_t>(depth) * static_cast<std::size_t>(threads);
@@ -301,19 +338,23 @@ SweepSummary run_worker(const SweepPlan& plan, int threads) {
             MPI_Get_count(&st, MPI_INT64_T, &n);
             std::vector<std::int64_t> ids(static_cast<std::size_t>(n));
             MPI_Recv(ids.data(), n, MPI_INT64_T, 0, kWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-            for (std::int64_t id : ids) q.push_work(id);
+            if (!stopped)
+                for (std::int64_t id : ids) q.push_work(id);
             waiting = false;
-            if (n == 0) {
+            if (n == 0 && !stopped) {
                 exhausted = true;
                 q.close_work();
             }
         }
         for (PointResult& r : q.take_results()) {
+            if (r.interrupted) continue;
             busy_s += r.out.row.value("wall_time_s", 0.0);
             ++finished;
             send_string(to_json(r).dump(), 0, kResult);
         }
-        if (exhausted && q.idle()) break;
+        // Stopping, a request still unanswered is waited for only as long as rank 0 waits.
+        const bool gave_up = stopped && Clock::now() - *stopped > kStopGrace;
+        if (exhausted && q.idle() && (!waiting || gave_up)) break;
         q.wait_main();
     }
     compute.join();
@@ -321,6 +362,7 @@ SweepSummary run_worker(const SweepPlan& plan, int threads) {
     MPI_Send(&dummy, 1, MPI_INT, 0, kDone, MPI_COMM_WORLD);
     SweepSummary s;
     s.is_root = false;
+    s.interrupted = stopped.has_value();
     return s;
 }
 

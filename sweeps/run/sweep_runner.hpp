@@ -1,8 +1,10 @@
 // Runs a sweep plan on this process's OpenMP threads and, under mpirun, on all ranks: points
 // are handed out one at a time by rank 0 (dynamic balance), rank 0 journals every finished
-// point at once and rewrites the results file from time to time and at the end.
+// point at once and rewrites the results file from time to time and at the end. A stop request
+// (a signal, KeyboardInterrupt) ends it within about a step of every point under way.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "run/sweep_config.hpp"
@@ -24,13 +26,22 @@ struct SweepOptions {
     std::int64_t slice_size(std::int64_t all) const { return all / slice_count + (all % slice_count > slice_index ? 1 : 0); }
     // What the journal is of: the sweep, and the slice of it.
     std::string journal_fingerprint(const SweepPlan& plan) const;
+    // Called on rank 0's main thread about every kProgressInterval_s and once at the end, with
+    // the points done so far (of this slice): the Python bindings report progress and look for
+    // KeyboardInterrupt there (request_stop).
+    std::function<void(std::int64_t done, std::int64_t failed, std::int64_t total)> on_progress;
 };
+
+inline constexpr double kProgressInterval_s = 0.1;
 
 struct SweepSummary {
     std::int64_t total = 0, done = 0, failed = 0, computed = 0;
     double wall_time_s = 0;
     int ranks = 1, threads_per_rank = 1;
     bool is_root = true;
+    // A stop was requested (hxtube/core/stop_request.hpp): the points under way were dropped, the
+    // results file holds the journalled ones and the journal stays for --resume.
+    bool interrupted = false;
 };
 
 // MPI is initialised only when the process was started by mpirun (or srun); a plain start runs

@@ -21,6 +21,7 @@ const char* describe(StepStatus s) {
             // The key first: a results table keeps the first 96 bytes of a reason.
             return "fluidelastic runaway past flow.max_displacement_m at a node in the flow: the instability grew "
                    "with no support in reach to bound it";
+        case StepStatus::interrupted: return "interrupted: a stop was requested (a signal) before the run ended";
     }
     return "unknown";
 }

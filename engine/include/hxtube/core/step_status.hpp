@@ -4,7 +4,7 @@
 namespace hxtube {
 
 enum class StepStatus { ok, wall_newton_failed, wall_left_behind, unstable_step, non_finite_state, step_limit,
-                        fluidelastic_runaway };
+                        fluidelastic_runaway, interrupted };
 
 const char* describe(StepStatus s);
 

@@ -10,6 +10,7 @@
 
 #include "hxtube/core/invariant.hpp"
 #include "hxtube/core/numerics.hpp"
+#include "hxtube/core/stop_request.hpp"
 #include "hxtube/time/initial_wall.hpp"
 #include "hxtube/time/step_control.hpp"
 #include "hxtube/time/step_trial.hpp"
@@ -68,9 +69,10 @@ void restart(const System& sys, Trajectory<System>& tr, double t, double h0) {
 }
 
 // Tells a system with a past of its own (a delayed load's history) that the trajectory's state
-// is accepted; anything but ok ends the run there (a fluidelastic runaway).
+// is accepted; anything but ok ends the run there (a fluidelastic runaway, or a stop request).
 template <class System>
 StepStatus accepted(const System& sys, const Trajectory<System>& tr) {
+    if (stop_requested()) return StepStatus::interrupted;
     if constexpr (requires { sys.accept(tr.t, tr.x); }) return sys.accept(tr.t, tr.x);
     else return StepStatus::ok;
 }
