@@ -184,7 +184,7 @@ TEST_CASE("fe tube config errors") {
     CHECK(path({{"supports", {{{"node", 1}}}}}) == "/supports");  // 2-DOF has one support
 }
 
-TEST_CASE("multi-span sweep: one /supports row per loose support, with its node") {
+TEST_CASE("multi-span sweep: one /supports row per loose support, with its node, and every support's impacts") {
     nlohmann::json j = read_json_file(test::source_path("configs/multispan.json"));
     j["base"]["integration"]["duration_s"] = 0.03;
     j["base"]["metrics"]["window_start_s"] = 0.0;
@@ -205,6 +205,20 @@ TEST_CASE("multi-span sweep: one /supports row per loose support, with its node"
         CAPTURE(r);
         CHECK((t.numbers[wear][r] > 0) == (t.numbers[contacts][r] > 0));
     }
+    // /impacts holds each support's impacts under its index: as many as its contacts.
+    const Table im = read_table(out, "impacts");
+    const int im_point = im.index("point_id"), im_support = im.index("support_index");
+    const int point = t.index("point_id"), support = t.index("support_index");
+    double supports_with_impacts = 0;
+    for (std::size_t r = 0; r < t.rows; ++r) {
+        CAPTURE(r);
+        std::size_t n = 0;
+        for (std::size_t k = 0; k < im.rows; ++k)
+            n += im.numbers[im_point][k] == t.numbers[point][r] && im.numbers[im_support][k] == t.numbers[support][r];
+        CHECK(static_cast<double>(n) == t.numbers[contacts][r]);
+        supports_with_impacts += t.numbers[support][r] > 0 && n > 0;
+    }
+    CHECK(supports_with_impacts > 0);  // not support 0's alone
 }
 
 TEST_CASE("fe tube: friction on every DOF of the support node dissipates exactly mu_k |Fn| |v_slip|") {

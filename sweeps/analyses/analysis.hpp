@@ -52,10 +52,12 @@ struct ColumnGroup {
 // The first column of every extra table.
 inline Column point_id_column() { return {"point_id", "int64", "1", "row of /points"}; }
 
+// Which support a row of an extra table is of (0 for a tube with one support).
+inline Column support_index_column() { return {"support_index", "int64", "1", "index in the config's supports list"}; }
+
 // A per-support table of finite-element tubes: one row per (point, support) with these keys.
 inline std::vector<Column> support_key_columns() {
-    return {{"support_index", "int64", "1", "index in the config's supports list"},
-            {"node", "int64", "1", "node of the support (0-based)"}};
+    return {support_index_column(), {"node", "int64", "1", "node of the support (0-based)"}};
 }
 // Whether a sweep has a finite-element tube (`tube_heads`: each tube's first point), and with
 // it the per-support tables.

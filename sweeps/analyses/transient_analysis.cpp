@@ -63,8 +63,10 @@ public:
     }
 
     std::vector<TableSpec> table_specs() const override {
-        return {table_spec("impacts", "every impact of the transient analysis, one row per (point, impact)",
-                           impact_record_columns()),
+        return {table_spec("impacts",
+                           "every impact of the transient analysis at every support, one row per (point, support, "
+                           "impact), in time order per support",
+                           impact_record_columns(), {support_index_column()}),
                 table_spec("supports",
                            "every loose support of a finite-element tube (transient analysis), one row per (point, "
                            "support); sort by wear_work_rate_W to rank them",
@@ -92,11 +94,15 @@ public:
         fill_row(out.row, impact_metric_columns(), r.metrics);
         out.row["transient_steps"] = r.integration.steps;
         out.row["transient_step_rate"] = r.integration.max_step_rate;
-        append_rows(out, "impacts", json::array({p.id}), impact_record_columns(), r.metrics.impacts);
+        const std::span<const ImpactMetrics> each =
+            r.support_metrics.empty() ? std::span<const ImpactMetrics>(&r.metrics, 1) : std::span(r.support_metrics);
+        for (std::size_t i = 0; i < each.size(); ++i)
+            append_rows(out, "impacts", json::array({p.id, static_cast<std::int64_t>(i)}), impact_record_columns(),
+                        each[i].impacts);
         const std::vector<SupportSite> sites = p.spec.tube->supports(p.spec);
         for (std::size_t i = 0; i < r.support_metrics.size(); ++i)
             append_rows(out, "supports", json::array({p.id, static_cast<std::int64_t>(i), sites[i].node}),
-                        impact_metric_columns(), std::span<const ImpactMetrics>(&r.support_metrics[i], 1));
+                        impact_metric_columns(), each.subspan(i, 1));
         if (!r.ok()) out.failure = std::string("transient: ") + describe(r.integration.status);
         else if (estimate_) error_estimate(p, r.metrics, out);
     }
