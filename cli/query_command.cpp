@@ -1,11 +1,12 @@
-// `hxtube query FILE`: filter, select, sort and print a results table. Expressions are parsed
-// by muparser; "and"/"or" are accepted for "&&"/"||".
+// `hxtube query FILE`: filter, select, sort and print a table of a sweep's results file or of a
+// run file. Expressions are parsed by muparser; "and"/"or" are accepted for "&&"/"||".
 #include <algorithm>
 #include <cstring>
 #include <deque>
 #include <cmath>
 #include <fmt/format.h>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <muParser.h>
 #include <numeric>
@@ -15,15 +16,23 @@
 #include "commands.hpp"
 #include "config_reader.hpp"
 #include "storage/results_file.hpp"
+#include "storage/run_file_tables.hpp"
 
 namespace hxtube {
 
 namespace {
 
 struct QueryArgs {
-    std::string file, table = "points", where, select, sort, format = "table";
-    bool describe = false;
+    std::string file, table, where, select, sort, format = "table";
+    bool describe = false, units = false;
     long limit = -1;
+};
+
+// A table and how many of its columns are its own: a sweep's extra table is followed by the
+// /points columns it lacks (by point_id), which --where, --select and --sort may name.
+struct QueryTable {
+    Table t;
+    std::size_t own = 0;
 };
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -111,9 +120,15 @@ std::vector<std::size_t> filter(const Table& t, const std::string& where) {
             if (p.Eval() != 0.0) keep.push_back(r);
         }
     } catch (const mu::Parser::exception_type& e) {
-        if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN)
+        if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN) {
+            const int c = t.index(e.GetToken());
+            if (c >= 0)
+                throw ConfigError("--where", fmt::format("error in --where: \"{0}\" is a string column: compare it with "
+                                                         "\"==\" or \"!=\" to a quoted text, e.g. --where '{0} == \"{1}\"'",
+                                                         e.GetToken(), t.rows > 0 ? t.strings[c][0] : "ok"));
             throw ConfigError("--where", fmt::format("error in --where: unknown column \"{}\"; numeric columns are: {}",
                                                      e.GetToken(), names_of(t, true)));
+        }
         throw ConfigError("--where", fmt::format("error in --where: malformed expression \"{}\": {}", where, e.GetMsg()));
     }
     return keep;
@@ -141,21 +156,62 @@ std::string cell(const Table& t, std::size_t c, std::size_t r) {
     return std::isnan(x) ? "nan" : fmt::format("{:.6g}", x);
 }
 
-// Anything but a results table is bad input (exit 2), not a failure of hxtube's.
-Table read_results_table(const std::string& file, const std::string& table) {
+// The /points columns an extra table lacks, appended to it row by row through point_id.
+void join_points(QueryTable& q, const Table& points) {
+    Table& t = q.t;
+    const int id = t.index("point_id"), pid = points.index("point_id");
+    if (id < 0 || pid < 0) return;
+    std::map<double, std::size_t> row_of;
+    for (std::size_t r = 0; r < points.rows; ++r) row_of[points.numbers[pid][r]] = r;
+    for (std::size_t c = 0; c < points.columns.size(); ++c) {
+        if (t.index(points.columns[c].name) >= 0) continue;
+        t.columns.push_back(points.columns[c]);
+        t.numbers.emplace_back();
+        t.strings.emplace_back();
+        for (std::size_t r = 0; r < t.rows; ++r) {
+            const auto it = row_of.find(t.numbers[id][r]);
+            if (points.is_string(c)) t.strings.back().push_back(it == row_of.end() ? "" : points.strings[c][it->second]);
+            else t.numbers.back().push_back(it == row_of.end() ? NAN : points.numbers[c][it->second]);
+        }
+    }
+}
+
+// The table asked for: a sweep's (by default /points; an extra table joined with /points) or a
+// run file's (by default its history). Anything but a results table is bad input (exit 2).
+QueryTable read_query_table(QueryArgs& a) {
     try {
-        return read_table(file, table);
+        QueryTable q;
+        if (is_run_file(a.file)) {
+            if (a.table.empty()) a.table = run_file_tables(a.file).front();
+            q.t = read_run_table(a.file, a.table);
+            q.own = q.t.columns.size();
+            return q;
+        }
+        if (a.table.empty()) a.table = "points";
+        q.t = read_table(a.file, a.table);
+        q.own = q.t.columns.size();
+        if (a.table != "points") join_points(q, read_table(a.file, "points"));
+        return q;
     } catch (const std::runtime_error& e) {
         throw ConfigError("file", fmt::format("error: {}", e.what()));
     }
 }
 
-void describe(const Table& t, const QueryArgs& a) {
-    fmt::print("{}: /{} with {} rows (points done {} of {}, complete: {})\n", a.file, a.table, t.rows,
-               read_root_attribute(a.file, "points_done"), read_root_attribute(a.file, "points_total"),
-               read_root_attribute(a.file, "complete"));
-    for (const Column& c : t.columns)
+void describe(const QueryTable& q, const QueryArgs& a) {
+    if (is_run_file(a.file)) {
+        std::string tables;
+        for (const std::string& n : run_file_tables(a.file)) tables += (tables.empty() ? "" : ", ") + n;
+        fmt::print("{}: run file; table {} with {} rows (tables: {})\n", a.file, a.table, q.t.rows, tables);
+    } else {
+        fmt::print("{}: /{} with {} rows (points done {} of {}, complete: {})\n", a.file, a.table, q.t.rows,
+                   read_root_attribute(a.file, "points_done"), read_root_attribute(a.file, "points_total"),
+                   read_root_attribute(a.file, "complete"));
+    }
+    for (std::size_t i = 0; i < q.t.columns.size(); ++i) {
+        if (i == q.own) fmt::print("  joined from /points by point_id:\n");
+        const Column& c = q.t.columns[i];
         fmt::print("  {:<36} {:<9} {:<8} {}\n", c.name, c.dtype, c.unit.empty() ? "-" : c.unit, c.description);
+    }
 }
 
 // --sort: by a column, descending with a leading '-'; rows that compare equal keep their order.
@@ -170,11 +226,12 @@ void sort_rows(const Table& t, const std::string& sort, std::vector<std::size_t>
     });
 }
 
-// --select's columns in its order, or every column.
-std::vector<std::size_t> selected_columns(const Table& t, const std::string& select) {
+// --select's columns in its order, or the table's own columns.
+std::vector<std::size_t> selected_columns(const QueryTable& q, const std::string& select) {
+    const Table& t = q.t;
     std::vector<std::size_t> cols;
     if (select.empty()) {
-        cols.resize(t.columns.size());
+        cols.resize(q.own);
         std::iota(cols.begin(), cols.end(), 0);
         return cols;
     }
@@ -203,9 +260,16 @@ void print_json(const Table& t, const std::vector<std::size_t>& rows, const std:
     std::cout << out.dump() << '\n';
 }
 
-void print_csv(const Table& t, const std::vector<std::size_t>& rows, const std::vector<std::size_t>& cols) {
+// The unit of a column as a header cell ("-" for text).
+std::string unit_of(const Column& c) { return c.unit.empty() ? "-" : c.unit; }
+
+void print_csv(const Table& t, const std::vector<std::size_t>& rows, const std::vector<std::size_t>& cols, bool units) {
     for (std::size_t i = 0; i < cols.size(); ++i) fmt::print("{}{}", i ? "," : "", csv_field(t.columns[cols[i]].name));
     fmt::print("\n");
+    if (units) {
+        for (std::size_t i = 0; i < cols.size(); ++i) fmt::print("{}{}", i ? "," : "", csv_field(unit_of(t.columns[cols[i]])));
+        fmt::print("\n");
+    }
     for (std::size_t r : rows) {
         for (std::size_t i = 0; i < cols.size(); ++i) {
             const std::size_t c = cols[i];
@@ -216,15 +280,19 @@ void print_csv(const Table& t, const std::vector<std::size_t>& rows, const std::
 }
 
 // Right-aligned columns as wide as their widest cell.
-void print_aligned(const Table& t, const std::vector<std::size_t>& rows, const std::vector<std::size_t>& cols) {
+void print_aligned(const Table& t, const std::vector<std::size_t>& rows, const std::vector<std::size_t>& cols, bool units) {
     std::vector<std::size_t> width;
     for (std::size_t c : cols) {
-        std::size_t w = t.columns[c].name.size();
+        std::size_t w = std::max(t.columns[c].name.size(), units ? unit_of(t.columns[c]).size() + 2 : 0);
         for (std::size_t r : rows) w = std::max(w, cell(t, c, r).size());
         width.push_back(w);
     }
     for (std::size_t i = 0; i < cols.size(); ++i) fmt::print("{:>{}} ", t.columns[cols[i]].name, width[i]);
     fmt::print("\n");
+    if (units) {
+        for (std::size_t i = 0; i < cols.size(); ++i) fmt::print("{:>{}} ", "(" + unit_of(t.columns[cols[i]]) + ")", width[i]);
+        fmt::print("\n");
+    }
     for (std::size_t r : rows) {
         for (std::size_t i = 0; i < cols.size(); ++i) fmt::print("{:>{}} ", cell(t, cols[i], r), width[i]);
         fmt::print("\n");
@@ -235,31 +303,37 @@ void print_aligned(const Table& t, const std::vector<std::size_t>& rows, const s
 
 void register_query(CLI::App& app) {
     auto a = std::make_shared<QueryArgs>();
-    CLI::App* sub = app.add_subcommand("query", "Filter, select, sort and print a sweep results table");
-    sub->add_option("file", a->file, "results file written by hxtube sweep")->required()->check(CLI::ExistingFile);
+    CLI::App* sub = app.add_subcommand("query", "Filter, select, sort and print a table of a sweep's or a run's file");
+    sub->add_option("file", a->file, "results file written by hxtube sweep, or a run file written by hxtube run")
+        ->required()->check(CLI::ExistingFile);
     std::string tables;
     for (const auto& an : default_analyses())
         for (const TableSpec& t : an->table_specs()) tables += ", " + t.name;
-    sub->add_option("--table", a->table, "points (default)" + tables);
+    sub->add_option("--table", a->table,
+                    "a sweep's: points (default)" + tables +
+                        " (these with the /points columns by point_id); a run's: history (default), impacts, supports, "
+                        "nodes, modes");
     sub->add_flag("--describe", a->describe, "list the columns with their units");
     sub->add_option("--where", a->where, "filter, e.g. \"K_N_per_m >= 1e7 and zeta > 0.02\"");
     sub->add_option("--select", a->select, "comma-separated columns to print (default: all)");
     sub->add_option("--sort", a->sort, "column to sort by; a leading '-' sorts descending");
     sub->add_option("--format", a->format, "table, csv or json")->check(CLI::IsMember({"table", "csv", "json"}));
     sub->add_option("--limit", a->limit, "print at most this many rows");
+    sub->add_flag("--units", a->units, "a second header line with each column's unit (table and csv formats)");
     add_command(sub, [a] {
-        const Table t = read_results_table(a->file, a->table);
+        const QueryTable q = read_query_table(*a);
+        const Table& t = q.t;
         if (a->describe) {
-            describe(t, *a);
+            describe(q, *a);
             return 0;
         }
         std::vector<std::size_t> rows = filter(t, a->where);
         if (!a->sort.empty()) sort_rows(t, a->sort, rows);
         if (a->limit >= 0 && rows.size() > static_cast<std::size_t>(a->limit)) rows.resize(static_cast<std::size_t>(a->limit));
-        const std::vector<std::size_t> cols = selected_columns(t, a->select);
+        const std::vector<std::size_t> cols = selected_columns(q, a->select);
         if (a->format == "json") print_json(t, rows, cols);
-        else if (a->format == "csv") print_csv(t, rows, cols);
-        else print_aligned(t, rows, cols);
+        else if (a->format == "csv") print_csv(t, rows, cols, a->units);
+        else print_aligned(t, rows, cols, a->units);
         return 0;
     });
 }

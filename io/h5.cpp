@@ -180,6 +180,68 @@ void write_column(hid_t parent, const std::string& name, const std::vector<doubl
     write_attribute(ds.get(), "description", description);
 }
 
+void write_string_column(hid_t parent, const std::string& name, const std::vector<std::string>& data,
+                         const std::string& description) {
+    std::size_t len = 1;
+    for (const std::string& v : data) len = std::max(len, v.size());
+    Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(type.get(), len);
+    H5Tset_strpad(type.get(), H5T_STR_NULLPAD);
+    std::vector<char> buf(len * data.size(), 0);
+    for (std::size_t i = 0; i < data.size(); ++i) std::memcpy(buf.data() + i * len, data[i].data(), data[i].size());
+    const hsize_t n = data.size();
+    Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+    const Handle dcpl = checksummed(n, len);
+    Handle ds(check(H5Dcreate2(parent, name.c_str(), type.get(), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                    "create dataset " + name), H5Dclose);
+    if (n > 0) check(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()), "write", name);
+    write_attribute(ds.get(), "description", description);
+}
+
+std::vector<std::string> children(hid_t group) {
+    H5G_info_t info{};
+    check(H5Gget_info(group, &info), "list", "a group");
+    std::vector<std::string> names;
+    for (hsize_t i = 0; i < info.nlinks; ++i) {
+        const ssize_t n = H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+        check(static_cast<herr_t>(n < 0 ? -1 : 0), "list", "a group");
+        std::string name(static_cast<std::size_t>(n) + 1, '\0');
+        H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size(), H5P_DEFAULT);
+        name.resize(static_cast<std::size_t>(n));
+        names.push_back(std::move(name));
+    }
+    return names;
+}
+
+ColumnData read_column(hid_t parent, const std::string& name) {
+    Handle ds(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "open dataset " + name), H5Dclose);
+    Handle space(H5Dget_space(ds.get()), H5Sclose);
+    hsize_t n = 0;
+    if (H5Sget_simple_extent_ndims(space.get()) != 1 || H5Sget_simple_extent_dims(space.get(), &n, nullptr) != 1)
+        throw std::runtime_error(name + " is not a 1-D dataset");
+    Handle type(H5Dget_type(ds.get()), H5Tclose);
+    ColumnData c;
+    const H5T_class_t cls = H5Tget_class(type.get());
+    if (cls == H5T_STRING && H5Tis_variable_str(type.get()) <= 0) {
+        const std::size_t len = H5Tget_size(type.get());
+        Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_size(mem.get(), len);
+        H5Tset_strpad(mem.get(), H5T_STR_NULLPAD);
+        std::vector<char> buf(len * n + 1, 0);
+        if (n > 0) check(H5Dread(ds.get(), mem.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()), "read", name);
+        for (hsize_t i = 0; i < n; ++i) c.strings.emplace_back(buf.data() + i * len, strnlen(buf.data() + i * len, len));
+        c.is_string = true;
+    } else if (cls == H5T_FLOAT || cls == H5T_INTEGER) {
+        c.numbers.resize(n);
+        if (n > 0) check(H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.numbers.data()), "read", name);
+    } else {
+        throw std::runtime_error(name + " is neither numbers nor strings");
+    }
+    for (auto [attr, into] : {std::pair{"units", &c.units}, std::pair{"description", &c.description}})
+        if (H5Aexists(ds.get(), attr) > 0) *into = read_string_attribute(ds.get(), attr);
+    return c;
+}
+
 void attach_scale(hid_t parent, const std::string& scale) {
     auto length = [](hid_t ds) {
         Handle space(H5Dget_space(ds), H5Sclose);

@@ -59,6 +59,22 @@ Handle checksummed(hsize_t rows, std::size_t row_bytes, bool compress = false);
 void write_column(hid_t parent, const std::string& name, const std::vector<double>& data,
                   const std::string& units, const std::string& description);
 
+// A 1-D dataset of fixed-length strings with its `description` attribute (h5py reads bytes).
+void write_string_column(hid_t parent, const std::string& name, const std::vector<std::string>& data,
+                         const std::string& description);
+
+// The names of a group's links, in name order.
+std::vector<std::string> children(hid_t group);
+// A 1-D numeric dataset read as doubles, or a 1-D string dataset (`strings` true); throws
+// std::runtime_error if it is neither.
+struct ColumnData {
+    std::vector<double> numbers;
+    std::vector<std::string> strings;
+    bool is_string = false;
+    std::string units, description;  // its attributes, empty when missing
+};
+ColumnData read_column(hid_t parent, const std::string& name);
+
 // Makes `scale` (a 1-D dataset of `parent`, e.g. the time) the dimension scale of every
 // other 1-D dataset of `parent` with its length: xarray and HDFView then show it as their axis.
 void attach_scale(hid_t parent, const std::string& scale);

@@ -343,6 +343,58 @@ TEST_CASE("query: filters, selects, sorts; bad columns and expressions exit 2") 
     CHECK(sh(binary() + " query " + out + " --describe > /dev/null") == 0);
 }
 
+TEST_CASE("query reads run files and joins a sweep's extra tables with /points; units on request") {
+    auto lines = [](const std::string& file) {
+        std::ifstream in(file);
+        std::vector<std::string> v;
+        for (std::string l; std::getline(in, l);) v.push_back(l);
+        return v;
+    };
+    const std::string run = sweep_scratch("query_run.h5").string(), csv = sweep_scratch("qr.csv").string(),
+                      summary = sweep_scratch("qr.json").string();
+    REQUIRE(sh(binary() + " run " + test::source_path("configs/case1.json") + " --json -o " + run + " > " + summary) == 0);
+    const json s = read_json_file(summary);
+    // The history by default: a row per recorded step, the time exact.
+    REQUIRE(sh(binary() + " query " + run + " --select t,Fn --format csv --units > " + csv) == 0);
+    std::vector<std::string> l = lines(csv);
+    REQUIRE(l.size() > 100);
+    CHECK(l[0] == "t,Fn");
+    CHECK(l[1] == "s,N");
+    CHECK(l[2].rfind("0,", 0) == 0);
+    // The impacts, as many as the summary's contacts; the supports' row is the summary.
+    REQUIRE(sh(binary() + " query " + run + " --table impacts --format csv > " + csv) == 0);
+    CHECK(static_cast<int>(lines(csv).size()) - 1 == s["contact_count"].get<int>());
+    REQUIRE(sh(binary() + " query " + run + " --table supports --format json > " + csv) == 0);
+    const json sup = read_json_file(csv);
+    REQUIRE(sup.size() == 1);
+    CHECK(sup[0]["max_normal_force_N"].get<double>() == s["max_normal_force_N"].get<double>());
+    CHECK(sup[0]["wear_work_rate_W"].get<double>() == s["wear_work_rate_W"].get<double>());
+    CHECK(sh(binary() + " query " + run + " --table points 2>" + csv) == 2);
+    CHECK(lines(csv)[0].find("its tables are: history, impacts, supports") != std::string::npos);
+
+    // A sweep's /impacts with the swept parameters it lacks, taken from /points by point_id.
+    const std::string cfg = write_config("query_join.json", small_sweep()), out = sweep_scratch("query_join.h5").string();
+    REQUIRE(sh(binary() + " sweep " + cfg + " --out " + out + " --force -q") == 0);
+    REQUIRE(sh(binary() + " query " + out + " --table impacts --select point_id,mu0,K_N_per_m,peak_force_N "
+                                            "--where 'mu0 > 0.3 and status == \"ok\"' --format csv > " + csv) == 0);
+    const Table points = read_table(out, "points"), impacts = read_table(out, "impacts");
+    l = lines(csv);
+    std::size_t expected = 0;
+    for (std::size_t r = 0; r < impacts.rows; ++r) expected += points.numbers[points.index("mu0")][static_cast<std::size_t>(impacts.numbers[0][r])] > 0.3;
+    REQUIRE(expected > 0);
+    REQUIRE(l.size() == expected + 1);
+    for (std::size_t i = 1; i < l.size(); ++i) {
+        const auto id = static_cast<std::size_t>(std::stoll(l[i]));
+        CHECK(l[i].rfind(fmt::format("{},{},{},", id, points.numbers[points.index("mu0")][id],
+                                     points.numbers[points.index("K_N_per_m")][id]), 0) == 0);
+    }
+    // Its own columns by default; a string column named without quotes says how to quote it.
+    REQUIRE(sh(binary() + " query " + out + " --table impacts --format csv --limit 0 > " + csv) == 0);
+    CHECK(lines(csv)[0] == "point_id,support_index,start_s,duration_s,peak_force_N,impulse_N_s,impact_velocity_m_per_s");
+    CHECK(sh(binary() + " query " + out + " --where 'status == ok' 2> " + csv) == 2);
+    CHECK(lines(csv)[0].find("\"status\" is a string column") != std::string::npos);
+}
+
 TEST_CASE("error estimates: 2 |m(dt) - m(dt/2)| tracks the true error of Case 1's metrics") {
     json j;
     j["base"] = read_json_file(test::source_path("configs/case1.json"));
