@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "commands.hpp"
+#include "run/config_document.hpp"
 #include "config_reader.hpp"
 #include "hxtube/tubes/fe_tube_model.hpp"
 #include "run_config.hpp"
@@ -30,14 +31,13 @@ void register_modes(CLI::App& app) {
                     "auto (sparse Lanczos for the lowest modes of a large model), dense, or sparse")
         ->check(CLI::IsMember({"auto", "dense", "sparse"}));
     add_command(sub, [a] {
-        // A sweep config's tube is its base's (an inline base; a base_config file is itself a run config).
+        // A sweep config's tube is its base's.
         const nlohmann::json doc = read_json_file(a->config);
-        const bool sweep = doc.is_object() && doc.contains("base") && doc["base"].is_object();
         RunConfig cfg;
         try {
-            cfg = parse_run_config(sweep ? doc["base"] : doc);
+            cfg = parse_run_config(run_config_of(doc, config_dir(a->config)));
         } catch (const ConfigError& e) {
-            if (sweep) throw e.under("/base", "the sweep's base");
+            if (is_sweep_config(doc) && e.path() != "/base_config") throw e.under("/base", "the sweep's base");
             throw;
         }
         const FeTubeModel* fe = cfg.spec.tube.as<FeTubeModel>();

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "run/config_document.hpp"
 #include "run/run_job.hpp"
 #include "run/sweep_config.hpp"
 #include "run_config.hpp"
@@ -15,7 +16,7 @@ namespace {
 struct RunArgs {
     std::string config, out;
     std::vector<std::string> sets, merges;
-    bool json = false;
+    bool json = false, force = false;
     double max_steps = kDefaultMaxPlannedSteps;
 };
 
@@ -51,17 +52,17 @@ void register_run(CLI::App& app) {
     sub->add_option("config", args->config, "run configuration (JSON)")->required()->check(CLI::ExistingFile);
     CLI::Option* out_option = sub->add_option("-o,--out", args->out, "output file (default: CONFIG stem + .h5)");
     sub->add_flag("--json", args->json, "print the summary as one JSON object");
+    sub->add_flag("--force", args->force, "overwrite an existing output file");
     sub->add_option("--merge", args->merges, "merge a config fragment file (e.g. from fit-fmod --write-config)")
         ->check(CLI::ExistingFile);
     sub->add_option("--set", args->sets, "override a key: /json/pointer=value (repeatable, after --merge)");
     add_max_steps(sub, args->max_steps);
     add_command(sub, [args, out_option] {
-        nlohmann::json doc = read_json_file(args->config);
-        for (const std::string& m : args->merges) merge_fragment(doc, m);
-        apply_overrides(doc, args->sets);
+        const nlohmann::json doc =
+            prepared_config(read_json_file(args->config), config_dir(args->config), args->merges, args->sets);
         const std::string out =
             out_option->count() == 0 ? std::filesystem::path(args->config).stem().string() + ".h5" : args->out;
-        const nlohmann::json s = run_job(doc, out, args->max_steps);
+        const nlohmann::json s = run_job(doc, out, args->max_steps, args->force);
         for (const auto& w : s.value("warnings", nlohmann::json::array())) fmt::print(stderr, "warning: {}\n", w.get<std::string>());
         if (args->json) std::cout << s.dump() << '\n';
         else print_human(s, out);
@@ -72,26 +73,28 @@ void register_run(CLI::App& app) {
 void register_validate(CLI::App& app) {
     struct Args {
         std::string config;
+        std::vector<std::string> sets, merges;
         double max_steps = kDefaultMaxPlannedSteps;
     };
     auto a = std::make_shared<Args>();
     CLI::App* sub = app.add_subcommand("validate", "Check a configuration without running it");
     sub->add_option("config", a->config, "run or sweep configuration (JSON)")->required()->check(CLI::ExistingFile);
+    sub->add_option("--merge", a->merges, "merge a config fragment file into the run config (a sweep's base), as run and sweep do")
+        ->check(CLI::ExistingFile);
+    sub->add_option("--set", a->sets, "override a key: /json/pointer=value (repeatable, after --merge), as run and sweep do");
     add_max_steps(sub, a->max_steps);
     add_command(sub, [a] {
-        const nlohmann::json doc = read_json_file(a->config);
-        // A sweep config is one with any of the sweep's own keys; its every point is validated.
-        const bool sweep = doc.is_object() && (doc.contains("base") || doc.contains("base_config") ||
-                                               doc.contains("axes") || doc.contains("tubes") || doc.contains("analyses"));
-        if (!sweep) {
+        const std::string dir = config_dir(a->config);
+        const nlohmann::json doc = prepared_config(read_json_file(a->config), dir, a->merges, a->sets);
+        // A sweep config's every point is validated.
+        if (!is_sweep_config(doc)) {
             const RunConfig cfg = parse_run_config(doc);
             const double steps = check_run_work(cfg.spec, a->max_steps);
             fmt::print("{}: valid run config, {:.3g} planned steps{}\n", a->config, steps,
                        traits(cfg.spec.integration.scheme).adaptive ? " (at least: adaptive)" : "");
             return 0;
         }
-        const std::string dir = std::filesystem::path(a->config).parent_path().string();
-        const SweepPlan plan = parse_sweep_config(doc, dir.empty() ? "." : dir, a->max_steps);
+        const SweepPlan plan = parse_sweep_config(doc, dir, a->max_steps);
         std::string names;
         for (const std::string& n : plan.analysis_names()) names += (names.empty() ? "" : ", ") + n;
         fmt::print("{}: valid sweep config, {} points ({}), analyses: {}, {:.3g} planned steps\n", a->config,

@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "config_reader.hpp"
+#include "run/config_document.hpp"
 #include "run/stop_signals.hpp"
 #include "run/sweep_job.hpp"
 #include "shipped_configs.hpp"
@@ -36,13 +37,9 @@ void parse_slice(const std::string& text, SweepOptions& o) {
 
 // The sweep config, with each fragment merged into its base, then the overrides applied.
 SweepPlan load_plan(const SweepArgs& a) {
-    nlohmann::json doc = a.config.empty() ? shipped_config("fig7.json") : read_json_file(a.config);
-    if (!a.merges.empty() && doc.contains("base_config"))
-        throw ConfigError::at("/base_config", "--merge needs an inline \"base\"");
-    for (const std::string& m : a.merges) merge_fragment(doc["base"], m);
-    apply_overrides(doc, a.sets);
-    const std::string dir = std::filesystem::path(a.config).parent_path().string();
-    return parse_sweep_config(doc, dir.empty() ? "." : dir, a.max_steps);
+    const std::string dir = config_dir(a.config);
+    const nlohmann::json doc = a.config.empty() ? shipped_config("fig7.json") : read_json_file(a.config);
+    return parse_sweep_config(prepared_config(doc, dir, a.merges, a.sets), dir, a.max_steps);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 // modes alone (docs/FE_TUBE.md, "Centreline").
 #include <doctest/doctest.h>
 
+#include <fstream>
+
 #include <cmath>
 #include <numbers>
 
@@ -203,4 +205,13 @@ TEST_CASE("hxtube modes on the shipped U-tube sweep: its base's tube, the suppor
     CHECK(out_of > 5);
     // Pinned supports: the lowest mode is a span's between them, not the free tube's swing.
     CHECK(m["modes"][0]["frequency_Hz"].get<double>() > 40.0);
+    // The same sweep with its base in a base_config file gives the same modes.
+    json sweep = read_json_file(test::source_path("configs/u_tube.json"));
+    std::ofstream(test::scratch_in("hxtube_centreline_test", "u_base.json")) << sweep["base"].dump();
+    sweep.erase("base");
+    sweep["base_config"] = "u_base.json";
+    const std::string cfg = test::scratch_in("hxtube_centreline_test", "u_by_file.json").string(), again = out + ".again";
+    std::ofstream(cfg) << sweep.dump();
+    REQUIRE(test::sh(test::binary() + " modes " + cfg + " --supports pinned --json > " + again) == 0);
+    CHECK(read_json_file(again)["modes"] == m["modes"]);
 }

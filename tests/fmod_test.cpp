@@ -115,7 +115,7 @@ TEST_CASE("fit-fmod end to end: a fragment that run and sweep accept; bad files 
     CHECK(rc.spec.film.model == FilmModel::short_length_modified);
     CHECK(rc.spec.film.fmod.c == test::approx(fit["c"].get<double>()));
     CHECK(sh(bin + " run " + test::source_path("configs/case1.json") + " --merge " + frag + " -o " +
-             fmod_scratch("merged.h5").string() + " --json > /dev/null") == 0);
+             fmod_scratch("merged.h5").string() + " --force --json > /dev/null") == 0);
     // Bad inputs: a sweep without the ratio or L/D, and L/D not swept.
     const std::string tr = fmod_scratch("tr.json").string(), trh = fmod_scratch("tr.h5").string();
     std::ofstream(tr) << R"({"base": {"integration": {"duration_s": 0.001}}, "axes": [{"path": "/support/K_N_per_m", "values": [1e7, 2e7]}], "analyses": {"transient": {}}})";

@@ -191,8 +191,8 @@ TEST_CASE("results are identical for 1 thread, 2 threads and 2 MPI ranks, grids 
         const std::string a = sweep_scratch("same1.h5").string(), b = sweep_scratch("same2.h5").string(), c = sweep_scratch("same_mpi.h5").string();
         REQUIRE(sh(binary() + " sweep " + cfg + " --out " + a + " --force -q --threads 1") == 0);
         REQUIRE(sh(binary() + " sweep " + cfg + " --out " + b + " --force -q --threads 2") == 0);
-        REQUIRE(sh("OMP_NUM_THREADS=1 mpirun -n 2 --oversubscribe " + binary() + " sweep " + cfg + " --out " + c +
-                   " --force -q > /dev/null 2>&1") == 0);
+        REQUIRE(sh(fmt::format("OMP_NUM_THREADS=1 mpirun -n 2 --oversubscribe {} sweep {} --out {} --force -q > /dev/null 2>&1",
+                               binary(), cfg, c)) == 0);
         const std::string ta = table_text(a);
         CHECK(ta.find("max_normal_force_N") != std::string::npos);
         CHECK(ta == table_text(b));
@@ -352,7 +352,7 @@ TEST_CASE("query reads run files and joins a sweep's extra tables with /points; 
     };
     const std::string run = sweep_scratch("query_run.h5").string(), csv = sweep_scratch("qr.csv").string(),
                       summary = sweep_scratch("qr.json").string();
-    REQUIRE(sh(binary() + " run " + test::source_path("configs/case1.json") + " --json -o " + run + " > " + summary) == 0);
+    REQUIRE(sh(binary() + " run " + test::source_path("configs/case1.json") + " --json --force -o " + run + " > " + summary) == 0);
     const json s = read_json_file(summary);
     // The history by default: a row per recorded step, the time exact.
     REQUIRE(sh(binary() + " query " + run + " --select t,Fn --format csv --units > " + csv) == 0);
@@ -574,6 +574,13 @@ TEST_CASE("a damaged journal is not trusted: bad lines are computed again, forei
 TEST_CASE("an output that cannot be written is bad input, found before any work") {
     const std::string run = binary() + " run " + test::source_path("configs/case1.json");
     CHECK(sh(run + " -o /nonexistent/x.h5 2>/dev/null") == 2);
+    // run replaces an existing file only with --force, as sweep does: the old file untouched.
+    const std::string kept = sweep_scratch("kept.h5").string();
+    std::ofstream(kept) << "an earlier result";
+    CHECK(sh(run + " -o " + kept + " > /dev/null 2>&1") == 2);
+    CHECK(file_bytes(kept) == "an earlier result");
+    CHECK(sh(run + " -o " + kept + " --force > /dev/null") == 0);
+    CHECK(file_bytes(kept) != "an earlier result");
     CHECK(sh(run + " -o '' 2>/dev/null") == 2);
     const std::string cfg = write_config("outcheck.json", small_sweep());
     CHECK(sh(binary() + " sweep " + cfg + " --out '' -q 2>/dev/null") == 2);
@@ -632,6 +639,27 @@ TEST_CASE("sweep --set overrides a key of the sweep config, and a bad one names 
     const json resolved = json::parse(read_root_attribute(out, "config_json"));
     CHECK(resolved["base"]["support"]["clearance_m"].get<double>() == 2e-4);
     CHECK(sh(binary() + " sweep " + cfg + " --out " + out + " --force -q --set /base/support/clearance_m=-1 2>/dev/null") == 2);
+
+    // The same with the base in a base_config file: --set and --merge reach it, and validate
+    // takes both as run and sweep do.
+    json by_file = small_sweep();
+    std::ofstream(sweep_scratch("set_base.json")) << by_file["base"].dump();
+    by_file.erase("base");
+    by_file["base_config"] = "set_base.json";
+    const std::string cfg2 = write_config("set_by_file.json", by_file);
+    std::ofstream(sweep_scratch("set_fragment.json")) << R"({"film": {"model": "short"}})";
+    const std::string merge = " --merge " + sweep_scratch("set_fragment.json").string();
+    REQUIRE(sh(binary() + " sweep " + cfg2 + " --out " + out + " --force -q --set /base/support/clearance_m=2e-4" + merge) == 0);
+    const json by_file_resolved = json::parse(read_root_attribute(out, "config_json"));
+    CHECK(by_file_resolved["base"]["support"]["clearance_m"].get<double>() == 2e-4);
+    CHECK(by_file_resolved["base"]["film"]["model"] == "short");
+    CHECK(by_file_resolved["base"]["initial"]["vz_m_per_s"].get<double>() == 0.34);  // the file's
+    CHECK(sh(binary() + " validate " + cfg2 + merge + " --set /base/support/clearance_m=2e-4 > /dev/null") == 0);
+    CHECK(sh(binary() + " validate " + cfg2 + " --set /base/support/clearance_m=-1 2>/dev/null") == 2);
+    CHECK(sh(binary() + " validate " + test::source_path("configs/case1.json") + " --set /support/clearance_m=-1 2>/dev/null") == 2);
+    by_file["base_config"] = "no_such_base.json";
+    CHECK_THROWS_WITH_AS(parse_sweep_config(by_file, sweep_scratch("").string()),
+                         doctest::Contains("config error at /base_config: cannot read"), ConfigError);
 }
 
 TEST_CASE("hostile documents: deep nesting, a device file, a huge file are config errors") {

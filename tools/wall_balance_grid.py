@@ -56,7 +56,7 @@ def main():
         for i in range(a.n):
             p = draw(rng)
             cfg.write_text(json.dumps(config(p, a.scheme)))
-            run = subprocess.run([a.hxtube, "run", str(cfg), "--json", "-o", str(out)], capture_output=True, text=True)
+            run = subprocess.run([a.hxtube, "run", str(cfg), "--json", "--force", "-o", str(out)], capture_output=True, text=True)
             s = json.loads(run.stdout)
             if s["status"] == "ok":
                 continue

@@ -35,16 +35,17 @@ def _sets(overrides: dict | None) -> list[str]:
 
 
 def run(config, out: str | PathLike | None = None, *, overrides: dict | None = None,
-        max_steps: float = _core.default_max_steps) -> Run:
+        max_steps: float = _core.default_max_steps, force: bool = False) -> Run:
     """Run one tube (a run config: a file path or a dict) as ``hxtube run`` does and return
-    the run file read back (:func:`read_run`). Without ``out`` the file is temporary."""
+    the run file read back (:func:`read_run`). Without ``out`` the file is temporary; an
+    existing ``out`` is replaced only with ``force`` (as on the command line)."""
     text, is_file, _ = _config(config)
     if out is not None:
-        _core.run(text, is_file, _sets(overrides), os.fspath(out), max_steps)
+        _core.run(text, is_file, _sets(overrides), os.fspath(out), max_steps, force)
         return read_run(out)
     with tempfile.TemporaryDirectory() as folder:
         path = os.path.join(folder, "run.h5")
-        _core.run(text, is_file, _sets(overrides), path, max_steps)
+        _core.run(text, is_file, _sets(overrides), path, max_steps, False)
         return read_run(path)
 
 

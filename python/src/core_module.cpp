@@ -9,6 +9,7 @@
 #include "config_reader.hpp"
 #include "hxtube/core/stop_request.hpp"
 #include "provenance.hpp"
+#include "run/config_document.hpp"
 #include "run/run_job.hpp"
 #include "run/sweep_job.hpp"
 
@@ -19,16 +20,15 @@ namespace {
 
 // A config given as a file is read as the command line reads it (relative base_config paths
 // resolve against its folder); one given as JSON text resolves against `base_dir`.
-json load(const std::string& config, bool is_file, const std::vector<std::string>& sets) {
+json load(const std::string& config, bool is_file, const std::string& base_dir, const std::vector<std::string>& sets) {
     json doc = is_file ? hxtube::read_json_file(config) : hxtube::parse_json_or_discarded(config);
     if (doc.is_discarded()) throw hxtube::ConfigError("", "config error: the config is not valid JSON");
-    hxtube::apply_overrides(doc, sets);
-    return doc;
+    return hxtube::prepared_config(std::move(doc), base_dir, {}, sets);
 }
 
 std::string run(const std::string& config, bool is_file, const std::vector<std::string>& sets, const std::string& out,
-                double max_steps) {
-    return hxtube::run_job(load(config, is_file, sets), out, max_steps).dump();
+                double max_steps, bool force) {
+    return hxtube::run_job(load(config, is_file, ".", sets), out, max_steps, force).dump();
 }
 
 // The sweep on this thread, the interpreter's lock released but for `progress` and the check
@@ -38,7 +38,7 @@ std::string run(const std::string& config, bool is_file, const std::vector<std::
 std::string sweep(const std::string& config, bool is_file, const std::string& base_dir,
                   const std::vector<std::string>& sets, const std::string& out, int threads, bool resume, bool force,
                   double max_steps, const py::object& progress) {
-    const hxtube::SweepPlan plan = hxtube::parse_sweep_config(load(config, is_file, sets), base_dir, max_steps);
+    const hxtube::SweepPlan plan = hxtube::parse_sweep_config(load(config, is_file, base_dir, sets), base_dir, max_steps);
     hxtube::SweepOptions opt;
     opt.out = out;
     opt.threads = threads;
@@ -79,6 +79,7 @@ PYBIND11_MODULE(_core, m) {
     py::register_exception<hxtube::ConfigError>(m, "ConfigError", PyExc_ValueError);
     m.attr("version") = hxtube::version_text();
     m.def("run", &run, py::arg("config"), py::arg("is_file"), py::arg("sets"), py::arg("out"), py::arg("max_steps"),
+          py::arg("force"),
           py::call_guard<py::gil_scoped_release>());
     m.def("sweep", &sweep, py::arg("config"), py::arg("is_file"), py::arg("base_dir"), py::arg("sets"), py::arg("out"),
           py::arg("threads"), py::arg("resume"), py::arg("force"), py::arg("max_steps"), py::arg("progress") = py::none());

@@ -73,7 +73,7 @@ def test_files_carry_provenance_as_attributes(small_sweep_file):
 
 def test_a_run_file_is_self_describing(tmp_path):
     out = tmp_path / "case1.h5"
-    hxtube_cli("run", ROOT / "configs/case1.json", "--out", out)
+    hxtube_cli("run", ROOT / "configs/case1.json", "--force", "--out", out)
     with h5py.File(out, "r") as f:
         history = f["history"]
         for name, ds in history.items():

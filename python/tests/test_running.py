@@ -20,7 +20,7 @@ def without_wall_time(summary):
 
 
 def test_run_gives_the_command_lines_summary(tmp_path):
-    cli = json.loads(hxtube_cli("run", ROOT / "configs/case1.json", "--json", "--out", tmp_path / "cli.h5").stdout)
+    cli = json.loads(hxtube_cli("run", ROOT / "configs/case1.json", "--json", "--force", "--out", tmp_path / "cli.h5").stdout)
     run = hxtube.run(ROOT / "configs/case1.json")
     assert without_wall_time(run.summary) == without_wall_time(cli)
     assert run.summary["max_normal_force_N"] > 0

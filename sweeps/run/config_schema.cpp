@@ -7,6 +7,7 @@
 #include <set>
 
 #include "config_declarations.hpp"
+#include "run/config_document.hpp"
 #include "run/sweep_config.hpp"
 #include "shipped_configs.hpp"
 
@@ -180,11 +181,6 @@ Recorded explore(const std::vector<json>& seeds, Parse parse) {
     return all;
 }
 
-bool is_sweep(const json& doc) {
-    return doc.contains("base") || doc.contains("base_config") || doc.contains("axes") || doc.contains("tubes") ||
-           doc.contains("analyses");
-}
-
 json document_schema(const std::vector<KeyDeclaration>& decls, const std::string& title) {
     Key root;
     root.kind = "object";
@@ -199,7 +195,7 @@ std::vector<KeyDeclaration> run_declarations() {
     std::vector<json> seeds{json::object()};
     for (const std::string& name : shipped_config_names()) {
         const json doc = shipped_config(name);
-        if (!is_sweep(doc)) seeds.push_back(doc);
+        if (!is_sweep_config(doc)) seeds.push_back(doc);
         else if (doc.contains("base")) seeds.push_back(doc["base"]);
     }
     Recorded r = explore(seeds, [](const json& d) { parse_run_config(d); });
@@ -225,7 +221,7 @@ json sweep_config_schema() {
     std::vector<json> seeds;
     for (const std::string& name : shipped_config_names()) {
         json doc = shipped_config(name);
-        if (!is_sweep(doc)) continue;
+        if (!is_sweep_config(doc)) continue;
         if (doc.contains("axes") && doc["axes"].is_array())
             for (json& axis : doc["axes"]) {
                 if (axis.contains("num") && axis["num"].is_number()) axis["num"] = std::min(axis["num"].get<double>(), 2.0);

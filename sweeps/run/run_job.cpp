@@ -1,5 +1,8 @@
 #include "run/run_job.hpp"
 
+#include <filesystem>
+#include <fmt/format.h>
+
 #include "config_reader.hpp"
 #include "hxtube/analyses/fluidelastic_stability.hpp"
 #include "run/sweep_config.hpp"
@@ -14,10 +17,13 @@ double check_run_work(const RunSpec& spec, double max_steps) {
     return steps;
 }
 
-nlohmann::json run_job(const nlohmann::json& doc, const std::string& out, double max_steps) {
+nlohmann::json run_job(const nlohmann::json& doc, const std::string& out, double max_steps, bool force) {
     const RunConfig cfg = parse_run_config(doc);
     check_run_work(cfg.spec, max_steps);
     check_writable_output(out, "--out");
+    // The rule of `hxtube sweep`: an existing file is replaced only when asked.
+    if (!force && std::filesystem::exists(out))
+        throw ConfigError("--out", fmt::format("error: {} exists; use --force to overwrite it", out));
     const RunResult r = run_single(cfg.spec);
     write_run_file(out, cfg, r);
     nlohmann::json summary = run_summary(r);

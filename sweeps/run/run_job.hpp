@@ -13,7 +13,8 @@ namespace hxtube {
 // against memory (/output/history_every); throws ConfigError, returns the planned steps.
 double check_run_work(const RunSpec& spec, double max_steps);
 
-// Runs the config `doc` into the run file `out`; returns the run summary (run_summary).
-nlohmann::json run_job(const nlohmann::json& doc, const std::string& out, double max_steps);
+// Runs the config `doc` into the run file `out`; returns the run summary (run_summary). An
+// existing `out` is a ConfigError (naming --out) unless `force`.
+nlohmann::json run_job(const nlohmann::json& doc, const std::string& out, double max_steps, bool force);
 
 }  // namespace hxtube

@@ -1,7 +1,6 @@
 #include "run/sweep_config.hpp"
 
 #include <cmath>
-#include <filesystem>
 #include <fmt/format.h>
 #include <limits>
 #include <map>
@@ -9,6 +8,7 @@
 #include <set>
 
 #include "config_reader.hpp"
+#include "run/config_document.hpp"
 #include "hxtube/core/invariant.hpp"
 #include "run/sample_design.hpp"
 #include "run_config.hpp"
@@ -115,18 +115,12 @@ std::string unit_of(const Base& base, const std::string& path, ConfigNode& at, c
     return it->second;
 }
 
-// The base: inline, or a run config file; as given and as resolved.
-Base read_base(ConfigNode& root, const std::string& base_dir) {
-    json base;
-    if (root.has("base") && root.has("base_config")) root.fail("base_config", "either \"base\" or \"base_config\", not both");
+// The base (inline: with_inline_base has read a base_config file); as given and as resolved.
+Base read_base(ConfigNode& root) {
+    json base = json::object();
     if (const json* b = root.raw("base")) {
         if (!b->is_object()) root.fail("base", "a run configuration object");
         base = *b;
-    } else if (root.has("base_config")) {
-        const std::string file = root.text("base_config", "");
-        base = read_json_file((std::filesystem::path(base_dir) / file).string());
-    } else {
-        base = json::object();
     }
     try {
         RunConfig rc = parse_run_config(base);
@@ -338,13 +332,14 @@ void reject_run_config(const json& doc) {
 
 }  // namespace
 
-SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir, double max_planned_steps) {
+SweepPlan parse_sweep_config(const json& given, const std::string& base_dir, double max_planned_steps) {
     SweepPlan plan;
     json resolved_sweep;
+    reject_run_config(given);
+    const json doc = with_inline_base(given, base_dir);
     ConfigNode root(&doc, resolved_sweep, "");
-    reject_run_config(doc);
     root.text("description", "");
-    const Base base = read_base(root, base_dir);
+    const Base base = read_base(root);
     // Sampling designs draw every axis' values at once; their points go in step, as zip's.
     const std::string combine = root.choice("combine", "grid", {"grid", "zip", "latin_hypercube", "monte_carlo"});
     std::optional<SampleMethod> sampling;
@@ -391,7 +386,6 @@ SweepPlan parse_sweep_config(const json& doc, const std::string& base_dir, doubl
     // as is.
     plan.config = resolved_sweep;
     plan.config["base"] = base.resolved;
-    plan.config.erase("base_config");
     plan.config_hash = fnv1a(canonical(plan.config).dump() + fmt::format(" schema {}", kResultsSchemaVersion));
     return plan;
 }

@@ -109,7 +109,7 @@ json along_z(const std::string& model) {
 
 TEST_CASE("a test-only tube model (a one-DOF oscillator) runs through run: the 2-DOF tube moving along z alone") {
     const std::string out = test::scratch_in("hxtube_plugins", "one_dof.h5").string();
-    const json one = run_job(along_z("test_one_dof"), out, 1e12);
+    const json one = run_job(along_z("test_one_dof"), out, 1e12, true);
     REQUIRE(one["status"] == "ok");
     // The 2-DOF tube started on the z axis with no y force stays on it: the same equations.
     const RunResult two = run_single(parse_run_config(along_z("2dof")).spec);
