@@ -13,7 +13,7 @@ double over_impacts(const M& m, double value) { return m.impacts.empty() ? NAN :
 namespace {
 std::vector<ColumnOf<ImpactMetrics>>& metric_columns() {
     static std::vector<ColumnOf<M>> c{
-        float_column<M>("max_normal_force_N", "N", "peak compressive normal force (film or contact)",
+        float_column<M>("max_normal_force_N", "N", "peak compressive normal force (film or contact): the largest -Fn",
                         [](const M& m) { return m.max_normal_force_N; }),
         float_column<M>("max_tangential_force_N", "N", "peak |Ft|", [](const M& m) { return m.max_tangential_force_N; }),
         float_column<M>("max_penetration_m", "m", "largest solid deflection Xw in contact",
@@ -43,6 +43,13 @@ std::vector<ColumnOf<ImpactMetrics>>& metric_columns() {
                             for (const ImpactRecord& im : m.impacts) d += im.duration_s;
                             return over_impacts(m, d / static_cast<double>(m.impacts.size()));
                         }),
+        float_column<M>("max_displacement_m", "m", "peak distance e of the tube centre from the hole's centre",
+                        [](const M& m) { return m.max_displacement_m; }),
+        float_column<M>("max_displacement_over_clearance", "1",
+                        "peak e / Cr: 1 at the wall, above 1 into it (NaN for a support without a clearance)",
+                        [](const M& m) { return m.max_displacement_m / m.clearance_m; }),
+        float_column<M>("rms_displacement_m", "m", "RMS of e over the metrics window, sqrt(mean(y^2 + z^2))",
+                        [](const M& m) { return m.rms_displacement_m; }),
         float_column<M>("metrics_window_s", "s", "length of the metrics window", [](const M& m) { return m.window_s; }),
     };
     return c;

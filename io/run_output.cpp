@@ -57,13 +57,13 @@ void check_history_size(const RunSpec& spec) {
                                       std::ceil(planned_steps(spec.integration) / kMaxHistoryRows)));
 }
 
-nlohmann::json run_summary(const RunResult& r) {
+nlohmann::json run_summary(const RunResult& r, const RunSpec& spec) {
     nlohmann::json j = metrics_json(r.metrics);
     j["status"] = r.ok() ? "ok" : "failed";
     if (!r.ok()) j["failure"] = describe(r.integration.status);
     j["t_end_s"] = r.integration.t_end;
     j["steps"] = r.integration.steps;
-    j["step_rate"] = r.integration.max_step_rate;
+    j["step_rate"] = traits(spec.integration.scheme).adaptive ? nlohmann::json() : nlohmann::json(r.integration.max_step_rate);
     j["wall_time_s"] = r.wall_time_s;
     if (!r.support_metrics.empty()) {
         j["supports"] = nlohmann::json::array();
@@ -79,7 +79,7 @@ void write_run_file(const std::string& path, const RunConfig& cfg, const RunResu
     h5::write_attribute(file.id(), "provenance", origin.dump());
     for (const ProvenanceField& f : provenance_fields()) h5::write_attribute(file.id(), f.key, origin[f.key].get<std::string>());
     h5::write_attribute(file.id(), "config_json", cfg.resolved.dump());
-    h5::write_attribute(file.id(), "summary_json", run_summary(r).dump());
+    h5::write_attribute(file.id(), "summary_json", run_summary(r, cfg.spec).dump());
     if (r.support_metrics.empty()) {
         write_support(file.id(), r.history ? &*r.history : nullptr, r.metrics);
     } else {
@@ -102,15 +102,16 @@ void write_run_file(const std::string& path, const RunConfig& cfg, const RunResu
     if (r.modes) {
         h5::Handle g = h5::create_group(file.id(), "modes");
         const Modes& m = *r.modes;
-        std::vector<double> f, plane;
+        std::vector<double> f;
+        std::vector<std::string> plane;
         for (int i = 0; i < m.omega_rad_per_s.size(); ++i) {
             f.push_back(m.omega_rad_per_s[i] / (2 * std::numbers::pi));
-            plane.push_back(m.plane[static_cast<std::size_t>(i)]);
+            plane.emplace_back(1, m.plane[static_cast<std::size_t>(i)]);
         }
         h5::write_column(g.get(), "frequency", f, "Hz", "natural frequency of the mode, ascending");
-        h5::write_column(g.get(), "plane", plane, "1",
-                         "the mode's kind as an ASCII code: y or z bending plane, x axial, t torsion (a straight tube); i "
-                         "in the centreline's plane, o out of it (a curved one)");
+        h5::write_string_column(g.get(), "plane", plane,
+                                "the mode's kind: y or z bending plane, x axial, t torsion (a straight tube); i in the "
+                                "centreline's plane, o out of it (a curved one)");
     }
     file.commit();
 }

@@ -16,7 +16,10 @@ inline constexpr double kMaxHistoryRows = 2.5e7;
 // Throws ConfigError at /output/history_every if the run's history would exceed kMaxHistoryRows.
 void check_history_size(const RunSpec& spec);
 
-nlohmann::json run_summary(const RunResult& r);
+// The summary of `hxtube run --json` and the run file: the metrics (support 0's, and every
+// support's), status, steps; step_rate only for a fixed-step scheme (null for an adaptive one,
+// whose error control sets its steps).
+nlohmann::json run_summary(const RunResult& r, const RunSpec& spec);
 
 // /history/<column> datasets (with units), /impacts table, and the resolved config and the
 // summary as JSON string attributes of the root.

@@ -187,3 +187,29 @@ TEST_CASE("sampled signal: an asymmetric peak refined at fourth order, whatever 
     CHECK(e2 < e1 / 12);
     CHECK(e3 < e2 / 12);
 }
+
+TEST_CASE("displacement metrics: a harmonic excursion's peak a, RMS a / sqrt(2), peak e / Cr") {
+    // e = a |sin(w t)| over whole half periods on uneven steps: the refined peak is a to the
+    // cubic's order and the RMS a / sqrt(2) to the parabola's.
+    ImpactMetricsOptions o;
+    o.clearance_m = 2e-4;
+    const double a = 1.5e-4, w = 2 * M_PI * 50;
+    ImpactMetricsObserver obs(o);
+    double t = 0, last = 0;
+    for (int i = 0; t <= 4 * M_PI / w + 1e-15; ++i) {
+        SupportEval s;
+        s.e = a * std::abs(std::sin(w * t));
+        // Each half period is one force law: the kink at e = 0 is where a new one starts.
+        s.mode = static_cast<unsigned>(std::floor(w * t / M_PI + 1e-9)) % 2;
+        obs.observe(t, i ? t - last : 0.0, s);
+        last = t;
+        t += (i % 2 ? 0.7 : 1.3) * 1e-5;
+    }
+    const ImpactMetrics m = obs.result();
+    CHECK(m.max_displacement_m == test::approx(a).epsilon(1e-6));
+    // The window ends at the last sample, a little short of the second period's end.
+    const double T = m.window_s, mean_sq = a * a * (T / 2 - std::sin(2 * w * T) / (4 * w)) / T;
+    CHECK(m.rms_displacement_m == test::approx(std::sqrt(mean_sq)).epsilon(1e-6));
+    CHECK(m.rms_displacement_m == test::approx(a / std::sqrt(2.0)).epsilon(1e-2));
+    CHECK(m.clearance_m == 2e-4);
+}

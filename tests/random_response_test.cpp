@@ -17,6 +17,7 @@
 #include "hxtube/analyses/random_response.hpp"
 #include "hxtube/loads/modal_random_load.hpp"
 #include "hxtube/loads/random_load.hpp"
+#include "hxtube/observers/impact_force_distribution.hpp"
 #include "hxtube/physics/archard_wear.hpp"
 #include "hxtube/tubes/fe_tube_model.hpp"
 #include "run_config.hpp"
@@ -388,4 +389,58 @@ TEST_CASE("random response, finite-element tube: the RMS at a support node is th
     CAPTURE(std::sqrt(var));
     CHECK(std::abs(z.mean - std::sqrt(var)) <= z.ci95);
     CHECK(r.stats.impact_rate_per_s.mean == 0.0);
+}
+
+TEST_CASE("random response, linear tube: the Welch PSD of the displacement is S_F |H|^2 within its statistical error") {
+    const RunSpec s = linear_tube(4);
+    RandomResponseOptions o = linear_options(100.0);
+    o.spectrum = SpectrumOptions{1.0, 1000.0};  // 1 Hz resolution to 500 Hz
+    const RandomResponse r = random_response(s, o);
+    REQUIRE(r.status == StepStatus::ok);
+    REQUIRE(r.spectra.size() == 1);
+    const ResponseSpectrum& p = r.spectra.front();
+    CHECK(p.resolution_Hz == 1.0);
+    CHECK(p.frequency_Hz.size() == 501);
+    // 99.5 s of batches in 1 s segments overlapping by half: 198 averages.
+    CHECK(p.averages == 198);
+    const double m = test::tube_2dof(s).mass_kg, k = test::tube_2dof(s).stiffness_N_per_m, c = test::tube_2dof(s).damping_N_s_per_m;
+    auto analytic = [&](double f) {
+        const double w = 2 * std::numbers::pi * f;
+        return (f >= 20 && f <= 200 ? 0.01 : 0.0) / ((k - m * w * w) * (k - m * w * w) + c * c * w * w);
+    };
+    // Bands of 10 bins, the resonance's among them: ~200 averages of 10 bins give a relative
+    // standard error near 2.2 % (half-overlapping Hann segments are nearly independent); the
+    // bands' power is the window's smearing's too, so it is compared as a band integral of
+    // the analytic spectrum on a fine grid. 8 % is over three standard errors.
+    for (double lo : {30.0, 60.0, 80.0, 85.0, 90.0, 120.0, 170.0}) {
+        double measured = 0, exact = 0;
+        for (std::size_t i = 0; i < p.frequency_Hz.size(); ++i)
+            if (p.frequency_Hz[i] >= lo && p.frequency_Hz[i] < lo + 10) measured += p.psd_z[i] * p.resolution_Hz;
+        for (int j = 0; j < 10000; ++j) exact += analytic(lo - 0.5 + (j + 0.5) * 1e-3) * 1e-3;
+        CAPTURE(lo);
+        CHECK(measured / exact == test::approx(1.0).epsilon(0.08));
+    }
+    // No force in y: no response there; the integral of the PSD is the variance.
+    double y = 0, var = 0;
+    for (std::size_t i = 0; i < p.psd_y.size(); ++i) {
+        y = std::max(y, p.psd_y[i]);
+        var += p.psd_z[i] * p.resolution_Hz;
+    }
+    CHECK(y == 0.0);
+    CHECK(std::sqrt(var) == test::approx(r.stats.rms_displacement_z_m.mean).epsilon(0.02));
+}
+
+TEST_CASE("impact force distribution: counts in equal bins to the largest peak, exceedance rates from above") {
+    const std::vector<double> peaks{1.0, 9.0, 10.0, 3.5, 5.0, 0.2};
+    const std::vector<ImpactForceBin> d = impact_force_distribution(peaks, 2.0, 4);
+    REQUIRE(d.size() == 4);
+    CHECK(d[0].low_N == 0.0);
+    CHECK(d[3].high_N == 10.0);
+    CHECK(d[0].count == 2);  // 0.2, 1.0 in [0, 2.5)
+    CHECK(d[1].count == 1);  // 3.5
+    CHECK(d[2].count == 1);  // 5.0
+    CHECK(d[3].count == 2);  // 9, and the largest in the last bin
+    CHECK(d[0].exceedance_rate_per_s == 3.0);  // all six over 2 s
+    CHECK(d[3].exceedance_rate_per_s == 1.0);
+    CHECK(impact_force_distribution({}, 2.0, 4).empty());
 }

@@ -67,6 +67,12 @@ void hash_datasets(hid_t loc, const std::string& path, json& out) {
         h5::Handle sp(H5Dget_space(ds.get()), H5Sclose);
         const hssize_t n = H5Sget_simple_extent_npoints(sp.get());
         h5::Handle type(H5Dget_type(ds.get()), H5Tclose);
+        if (H5Tget_class(type.get()) == H5T_STRING && H5Tis_variable_str(type.get()) <= 0) {  // text, as stored
+            std::vector<char> bytes(static_cast<std::size_t>(n) * H5Tget_size(type.get()));
+            if (n > 0) H5Dread(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
+            out[path] = fmt::format("fnv1a:{:016x}", fnv1a(bytes.data(), bytes.size()));
+            return;
+        }
         if (H5Tget_class(type.get()) != H5T_FLOAT) return;
         std::vector<double> v(static_cast<std::size_t>(n));
         if (n > 0) H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());

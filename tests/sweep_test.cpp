@@ -4,6 +4,7 @@
 
 #include "approx.hpp"
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -22,6 +23,7 @@
 #include "run/sweep_config.hpp"
 #include "storage/journal.hpp"
 #include "storage/results_file.hpp"
+#include "storage/run_file_tables.hpp"
 #include "test_support.hpp"
 
 extern char** environ;
@@ -354,6 +356,18 @@ TEST_CASE("query reads run files and joins a sweep's extra tables with /points; 
                       summary = sweep_scratch("qr.json").string();
     REQUIRE(sh(binary() + " run " + test::source_path("configs/case1.json") + " --json --force -o " + run + " > " + summary) == 0);
     const json s = read_json_file(summary);
+    CHECK(s["step_rate"].is_null());  // an adaptive scheme: its error control sets the steps
+    CHECK(s["max_displacement_over_clearance"].get<double>() ==
+          doctest::Approx(s["max_displacement_m"].get<double>() / 0.19e-3).epsilon(1e-3));
+    CHECK(s["max_displacement_over_clearance"].get<double>() > 1.0);  // Case 1 impacts
+    CHECK(s["rms_displacement_m"].get<double>() < s["max_displacement_m"].get<double>());
+    // One sign convention: the history's Fn is negative in compression, the summary's peak its
+    // largest magnitude there.
+    const Table history = read_run_table(run, "history");
+    const auto& Fn = history.numbers[static_cast<std::size_t>(history.index("Fn"))];
+    const double most_compressive = -*std::min_element(Fn.begin(), Fn.end());
+    CHECK(most_compressive <= s["max_normal_force_N"].get<double>() * (1 + 1e-12));
+    CHECK(most_compressive > 0.9 * s["max_normal_force_N"].get<double>());
     // The history by default: a row per recorded step, the time exact.
     REQUIRE(sh(binary() + " query " + run + " --select t,Fn --format csv --units > " + csv) == 0);
     std::vector<std::string> l = lines(csv);

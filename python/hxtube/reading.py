@@ -39,15 +39,15 @@ def _per_field(ds: h5py.Dataset, name: str) -> dict[str, str]:
     return dict(zip(names, (_text(v) for v in value)))
 
 
+def _decoded(column: np.ndarray) -> np.ndarray:
+    """Fixed-length byte strings (as h5py reads them) as str; anything else as it is."""
+    return np.char.decode(column, "utf-8").astype(object) if column.dtype.kind == "S" else column
+
+
 def _frame(ds: h5py.Dataset) -> pd.DataFrame:
     """One compound table as a DataFrame: strings decoded to str, units and descriptions in attrs."""
     data = ds[()]
-    columns = {}
-    for name in ds.dtype.names:
-        column = data[name]
-        if column.dtype.kind == "S":
-            column = np.char.decode(column, "utf-8").astype(object)
-        columns[name] = column
+    columns = {name: _decoded(data[name]) for name in ds.dtype.names}
     df = pd.DataFrame(columns)
     df.attrs["units"] = _per_field(ds, "units")
     df.attrs["descriptions"] = _per_field(ds, "descriptions")
@@ -101,7 +101,7 @@ def _columns(group: h5py.Group) -> pd.DataFrame:
     if "t" in names:
         names.remove("t")
         names.insert(0, "t")
-    df = pd.DataFrame({n: group[n][()] for n in names})
+    df = pd.DataFrame({n: _decoded(group[n][()]) for n in names})
     df.attrs["units"] = {n: _attribute(group[n], "units", "") for n in names}
     df.attrs["descriptions"] = {n: _attribute(group[n], "description", "") for n in names}
     return df
@@ -166,7 +166,8 @@ def _axis_lengths(config: dict) -> list[tuple[str, int]]:
 def to_xarray(path: Path):
     """The ``/points`` table as an xarray Dataset on the sweep's grid: one dimension per axis
     (and ``tube`` for a bundle of tubes), the axis values its coordinate; a ``zip`` sweep or a
-    sampling design has one dimension ``point``. Points not (yet) in the file are NaN."""
+    sampling design has one dimension ``point``. Points not (yet) in the file are NaN (an
+    integer column then holds floats; with every point in the file it keeps its integers)."""
     import xarray as xr
 
     a = attributes(path)
@@ -193,7 +194,14 @@ def to_xarray(path: Path):
             coord[index[axis]] = values
             coords[column] = coord
             continue
-        filled = np.full(shape, None if values.dtype == object else np.nan, dtype=object if values.dtype == object else float)
+        # Integers stay integers where every point is in the file; missing points need NaN.
+        complete = len(values) == int(np.prod(shape))
+        if values.dtype == object:
+            filled = np.full(shape, None, dtype=object)
+        elif values.dtype.kind in "iu" and complete:
+            filled = np.zeros(shape, dtype=values.dtype)
+        else:
+            filled = np.full(shape, np.nan)
         filled[index] = values
         variables[column] = (dims, filled, {"units": df.attrs["units"][column],
                                             "description": df.attrs["descriptions"][column]})

@@ -47,6 +47,17 @@ def test_to_xarray_has_one_dimension_per_axis_and_the_tubes(small_sweep_file):
         cell = ds.sel(tube=names[int(row.tube_index)], K=row.K, mu0=row.mu0)
         assert float(cell.max_normal_force_N) == row.max_normal_force_N
         assert float(cell.clearance_m) == row.clearance_m
+    # Integer columns stay integers: every point is in the file.
+    assert ds.contact_count.dtype.kind == "i" and ds.point_id.dtype.kind == "i"
+
+
+def test_modes_of_a_run_file_name_their_plane(tmp_path):
+    config = json.loads((ROOT / "configs/multispan.json").read_text())["base"]
+    config["integration"]["duration_s"] = 0.002
+    config["metrics"]["window_start_s"] = 0.0
+    run = hxtube.run(config)
+    assert set(run.modes.plane) <= {"y", "z", "x", "t"} and {"y", "z"} <= set(run.modes.plane)
+    assert (run.modes.frequency.diff().dropna() >= 0).all()
 
 
 def test_a_sampling_design_is_one_point_dimension(tmp_path):

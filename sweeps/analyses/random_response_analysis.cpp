@@ -10,6 +10,7 @@
 #include "hxtube/analyses/random_response.hpp"
 #include "hxtube/core/numerics.hpp"
 #include "hxtube/loads/random_load.hpp"
+#include "hxtube/observers/impact_force_distribution.hpp"
 #include "hxtube/physics/archard_wear.hpp"
 
 namespace hxtube {
@@ -94,9 +95,48 @@ const std::vector<ColumnOf<RR>>& run_columns() {
     return c;
 }
 
+// A row of /random_spectra: one frequency of a support's PSD.
+struct SpectrumRow {
+    double f, y, z;
+};
+
+const std::vector<ColumnOf<SpectrumRow>>& spectrum_columns() {
+    using R = SpectrumRow;
+    static const std::vector<ColumnOf<R>> c{
+        float_column<R>("frequency_Hz", "Hz", "frequency (0 to the Nyquist frequency in steps of the resolution)",
+                        [](const R& r) { return r.f; }),
+        float_column<R>("psd_y_m2_per_Hz", "m2/Hz", "one-sided PSD of the support node's y displacement (Welch)",
+                        [](const R& r) { return r.y; }),
+        float_column<R>("psd_z_m2_per_Hz", "m2/Hz", "one-sided PSD of the support node's z displacement (Welch)",
+                        [](const R& r) { return r.z; }),
+    };
+    return c;
+}
+
+const std::vector<Column>& spectrum_point_columns() {
+    static const std::vector<Column> c{
+        {"spectrum_averages", "int64", "1", "Welch segments averaged in /random_spectra (50 % overlap)"},
+        {"spectrum_resolution_Hz", "float64", "Hz", "frequency resolution of /random_spectra, 1 / segment_s"}};
+    return c;
+}
+
+const std::vector<ColumnOf<ImpactForceBin>>& impact_force_columns() {
+    using B = ImpactForceBin;
+    static const std::vector<ColumnOf<B>> c{
+        float_column<B>("force_low_N", "N", "lower edge of the bin of impact peak forces", [](const B& b) { return b.low_N; }),
+        float_column<B>("force_high_N", "N", "upper edge (the last bin's: the largest peak)", [](const B& b) { return b.high_N; }),
+        int_column<B>("count", "impacts whose peak force is in the bin", [](const B& b) { return b.count; }),
+        float_column<B>("exceedance_rate_per_s", "1/s",
+                        "impacts per second whose peak force reaches force_low_N (the exceedance curve)",
+                        [](const B& b) { return b.exceedance_rate_per_s; }),
+    };
+    return c;
+}
+
 struct Options {
     RandomResponseOptions run;
     ArchardWearParams wear;
+    int impact_force_bins = 20;
 };
 
 Options read_options(ConfigNode& n) {
@@ -121,6 +161,18 @@ Options read_options(ConfigNode& n) {
             r.targets.push_back(x.get<std::string>());
         }
     }
+    o.impact_force_bins = static_cast<int>(n.integer("impact_force_bins", o.impact_force_bins, 1, 100000));
+    if (ConfigNode s = n.object("spectrum"); !s.empty()) {
+        SpectrumOptions so;
+        so.segment_s = s.number("segment_s", "s", so.segment_s, positive());
+        so.sample_rate_Hz = s.number("sample_rate_Hz", "Hz", so.sample_rate_Hz, {0.0, 1e7, true, false});
+        if (so.segment_s * so.sample_rate_Hz > 1e7) s.fail("segment_s", "a segment of at most 1e7 samples");
+        if (so.segment_s > r.max_duration_s - r.transient_s)
+            s.fail("segment_s", fmt::format("a segment within the batches' {:g} s (max_duration_s - transient_s)",
+                                            r.max_duration_s - r.transient_s));
+        s.finish();
+        r.spectrum = so;
+    }
     ConfigNode w = n.object("wear");
     o.wear.coefficient_per_Pa = w.number("coefficient_per_Pa", "1/Pa", o.wear.coefficient_per_Pa, non_negative());
     o.wear.wall_thickness_m = w.number("wall_thickness_m", "m", o.wear.wall_thickness_m, positive());
@@ -141,16 +193,33 @@ public:
     std::vector<ColumnGroup> column_groups() const override {
         std::vector<Column> c = columns_of(support_columns());
         for (const Column& x : columns_of(run_columns())) c.push_back(x);
-        return {{"random_response", "", c}};
+        return {{"random_response", "", c}, {"random_spectrum", "spectrum", spectrum_point_columns()}};
+    }
+    std::vector<ColumnGroup> active_column_groups() const override {
+        std::vector<ColumnGroup> g = column_groups();
+        if (!o_.run.spectrum) g.pop_back();
+        return g;
     }
     std::vector<TableSpec> table_specs() const override {
-        return {table_spec("random_supports",
+        return {table_spec("random_impact_forces",
+                           "the distribution of impact peak forces at every support over the batches (random_response "
+                           "analysis): impact_force_bins equal bins from 0 to the largest peak, with the exceedance "
+                           "curve; one row per (point, support, bin)",
+                           impact_force_columns(), {support_index_column()}),
+                table_spec("random_spectra",
+                           "the displacement PSD at every support over the batches (random_response analysis with "
+                           "\"spectrum\"): Welch, Hann window, 50 % overlap; one row per (point, support, frequency)",
+                           spectrum_columns(), {support_index_column()}),
+                table_spec("random_supports",
                            "every loose support of a finite-element tube (random_response analysis), one row per "
                            "(point, support); sort by wear_work_rate_W to rank them",
                            support_columns(), support_key_columns())};
     }
     std::vector<TableSpec> active_table_specs(const std::vector<SweepPoint>& tube_heads) const override {
-        return any_supports_at_nodes(tube_heads) ? table_specs() : std::vector<TableSpec>{};
+        std::vector<TableSpec> t = table_specs();
+        if (!any_supports_at_nodes(tube_heads)) t.pop_back();
+        if (!o_.run.spectrum) t.erase(t.begin() + 1);
+        return t;
     }
 
     void validate(const SweepPoint& p) const override {
@@ -177,6 +246,19 @@ public:
                 append_rows(out, "random_supports", json::array({p.id, static_cast<std::int64_t>(k), sites[k].node}),
                             support_columns(), std::span<const SupportResult>(&x, 1));
             }
+        for (std::size_t k = 0; k < r.impact_peaks_N.size(); ++k)
+            append_rows(out, "random_impact_forces", json::array({p.id, static_cast<std::int64_t>(k)}), impact_force_columns(),
+                        impact_force_distribution(r.impact_peaks_N[k], r.batches_s, o_.impact_force_bins));
+        if (o_.run.spectrum) {
+            out.row["spectrum_averages"] = r.spectra.empty() ? 0 : r.spectra.front().averages;
+            out.row["spectrum_resolution_Hz"] = r.spectra.empty() ? cell(NAN) : cell(r.spectra.front().resolution_Hz);
+            for (std::size_t k = 0; k < r.spectra.size(); ++k) {
+                const ResponseSpectrum& s = r.spectra[k];
+                std::vector<SpectrumRow> rows;
+                for (std::size_t i = 0; i < s.frequency_Hz.size(); ++i) rows.push_back({s.frequency_Hz[i], s.psd_y[i], s.psd_z[i]});
+                append_rows(out, "random_spectra", json::array({p.id, static_cast<std::int64_t>(k)}), spectrum_columns(), rows);
+            }
+        }
         if (r.status != StepStatus::ok) out.failure = std::string("random response: ") + describe(r.status);
     }
 

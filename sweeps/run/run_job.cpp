@@ -26,7 +26,7 @@ nlohmann::json run_job(const nlohmann::json& doc, const std::string& out, double
         throw ConfigError("--out", fmt::format("error: {} exists; use --force to overwrite it", out));
     const RunResult r = run_single(cfg.spec);
     write_run_file(out, cfg, r);
-    nlohmann::json summary = run_summary(r);
+    nlohmann::json summary = run_summary(r, cfg.spec);
     if (const std::string w = fluidelastic_table_warning(cfg.spec); !w.empty()) summary["warnings"] = {w};
     return summary;
 }

@@ -101,7 +101,7 @@ TEST_CASE("a test-only analysis registered in its own file runs end to end") {
 TEST_CASE("a test-only metric column reaches the run summary") {
     RunSpec spec = test::case1();
     spec.integration.duration_s = 0.01;
-    const json s = run_summary(run_single(spec));
+    const json s = run_summary(run_single(spec), spec);
     REQUIRE(s.contains("test_max_impulse_N_s"));
     CHECK(s["test_max_impulse_N_s"].get<double>() > 0);
 }

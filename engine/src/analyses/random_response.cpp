@@ -120,6 +120,7 @@ Estimate reported(const Ratio& q, const RatioEstimate& e, std::size_t k) {
 class BatchObserver {
 public:
     std::vector<Batch> batches;
+    std::vector<double> peaks;  // every impact's, in time order
 
     void begin_batch() { batches.emplace_back(); }
 
@@ -164,6 +165,7 @@ private:
         b.peak += peak_;
         b.peak2 += peak_ * peak_;
         b.largest = std::max(b.largest, peak_);
+        peaks.push_back(peak_);
     }
     Now prev_{};
     bool have_prev_ = false, prev_contact_ = false;
@@ -215,9 +217,13 @@ RandomResponse run_batches(TubeSimulation& sim, std::size_t supports, const Rand
     out.steps += r.steps;
     out.status = r.status;
     std::vector<BatchObserver> obs(supports);
+    std::vector<ResponseSpectrumObserver> spectra;
+    if (o.spectrum) spectra.assign(supports, ResponseSpectrumObserver(*o.spectrum));
+    const double start_s = sim.t();
     const TubeObserver observe = [&](const TubeSample& sm) {
         HXTUBE_INVARIANT(sm.supports.size() == obs.size(), "a sample of every support the model lists");
         for (std::size_t k = 0; k < obs.size(); ++k) obs[k].observe(sm.dt, sm.supports[k].x, *sm.supports[k].ev);
+        for (std::size_t k = 0; k < spectra.size(); ++k) spectra[k].observe(sm.t, sm.supports[k].x, sm.supports[k].v);
     };
     while (out.status == StepStatus::ok && sim.t() + o.batch_s <= o.max_duration_s * (1 + 1e-12)) {
         for (BatchObserver& x : obs) x.begin_batch();
@@ -244,6 +250,9 @@ RandomResponse run_batches(TubeSimulation& sim, std::size_t supports, const Rand
     }
     for (BatchObserver& x : obs) x.finish();
     out.simulated_s = sim.t();
+    out.batches_s = sim.t() - start_s;
+    for (BatchObserver& x : obs) out.impact_peaks_N.push_back(std::move(x.peaks));
+    for (const ResponseSpectrumObserver& s : spectra) out.spectra.push_back(s.result());
     out.batches = static_cast<std::int64_t>(obs.front().batches.size());
     // Every statistic at the batch size the test settled on.
     for (const BatchObserver& x : obs) out.supports.push_back(statistics(x.batches, static_cast<std::size_t>(out.batch_merge)));

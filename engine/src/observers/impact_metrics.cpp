@@ -102,9 +102,12 @@ void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
     normal_.add(t, -s.Fn, same_law);
     tangential_.add(t, std::abs(s.Ft), same_law && (s.Ft >= 0) == (prev_Ft_ >= 0));
     wear_.add(t, wear, same_law);
+    displacement_.add(t, s.e, same_law);
+    displacement_squared_.add(t, s.e * s.e, same_law);
     // Assigned, not accumulated: a signal's maximum may fall when a later sample refines it.
     m_.max_normal_force_N = std::max(0.0, normal_.max());
     m_.max_tangential_force_N = tangential_.max();
+    m_.max_displacement_m = displacement_.max();
     if (contact) m_.max_penetration_m = std::max(m_.max_penetration_m, s.Xw);
 
     if (have_prev_) {
@@ -152,10 +155,12 @@ void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
 
 ImpactMetrics ImpactMetricsObserver::result() const {
     ImpactMetrics r = m_;
+    r.clearance_m = o_.clearance_m;
     r.window_s = std::isnan(t_first_) ? 0.0 : t_last_ - t_first_;
     if (r.window_s > 0) {
         r.contact_time_fraction = contact_time_ / r.window_s;
         r.wear_work_rate_W = wear_.integral() / r.window_s;
+        r.rms_displacement_m = std::sqrt(std::max(0.0, displacement_squared_.integral()) / r.window_s);
     }
     if (!r.impacts.empty()) {
         double sum = 0, sum2 = 0;

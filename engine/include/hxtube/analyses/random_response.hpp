@@ -12,8 +12,11 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "hxtube/observers/response_spectrum.hpp"
 
 #include "hxtube/tubes/run_spec.hpp"
 #include "hxtube/tubes/tube_model.hpp"
@@ -27,6 +30,8 @@ struct RandomResponseOptions {
     double max_duration_s = 200.0;  // simulated time in all, transient included
     int min_batches = 10;
     std::vector<std::string> targets{"wear_work_rate_W"};
+    // The displacement PSD at every support over the batches (after the transient), if asked.
+    std::optional<SpectrumOptions> spectrum;
 };
 
 struct Estimate {
@@ -53,6 +58,10 @@ struct RandomResponse {
     double worst_rel_ci95 = 0;  // the largest target's half-width over |mean|
     StepStatus status = StepStatus::ok;
     std::int64_t steps = 0;
+    // Every support's: the peak force of each impact of the batches, and (if asked) the PSD.
+    std::vector<std::vector<double>> impact_peaks_N;
+    std::vector<ResponseSpectrum> spectra;
+    double batches_s = 0;  // the simulated time the batches cover
 };
 
 // What each of RandomStatistics' members is: its name (a target's, a column's), unit and meaning.

@@ -33,6 +33,9 @@ struct ImpactMetrics {
     double contact_time_fraction = 0;
     double wear_work_rate_W = 0;        // time mean of |Fn_contact| |v_slip|
     double mean_impact_force_N = 0, rms_impact_force_N = 0;  // over impact peaks
+    // The tube centre's distance e from the hole's centre: its peak, and its RMS over the window.
+    double max_displacement_m = 0, rms_displacement_m = 0;
+    double clearance_m = 0;  // the support's radial clearance Cr
     double window_s = 0;
     std::vector<ImpactRecord> impacts;
 };
@@ -90,7 +93,7 @@ private:
     unsigned prev_mode_ = 0;
     Zone prev_zone_ = Zone::fluid;
     bool prev_stick_ = false;
-    SampledSignal normal_, tangential_, impact_, wear_;
+    SampledSignal normal_, tangential_, impact_, wear_, displacement_, displacement_squared_;
     int last_sign_ = 0;
     double contact_time_ = 0, t_first_ = NAN, t_last_ = NAN;
 };
