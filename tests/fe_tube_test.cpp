@@ -219,6 +219,16 @@ TEST_CASE("multi-span sweep: one /supports row per loose support, with its node,
         supports_with_impacts += t.numbers[support][r] > 0 && n > 0;
     }
     CHECK(supports_with_impacts > 0);  // not support 0's alone
+    // Archard wear life per support from its own wear work rate (the default coefficient 2e-14
+    // 1/Pa): volume rate K W', and a life only where there is wear.
+    const int volume = t.index("wear_volume_rate_m3_per_s"), years = t.index("years_to_wall_loss");
+    REQUIRE(volume >= 0);
+    for (std::size_t r = 0; r < t.rows; ++r) {
+        CHECK(t.numbers[volume][r] == doctest::Approx(20e-15 * t.numbers[wear][r]).epsilon(1e-12));
+        CHECK(std::isfinite(t.numbers[years][r]) == (t.numbers[wear][r] > 0));
+    }
+    const Table pts = read_table(out, "points");
+    CHECK(pts.numbers[pts.index("wear_volume_rate_m3_per_s")][0] == t.numbers[volume][0]);  // support 0's
 }
 
 TEST_CASE("fe tube: friction on every DOF of the support node dissipates exactly mu_k |Fn| |v_slip|") {

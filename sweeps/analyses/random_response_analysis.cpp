@@ -11,7 +11,7 @@
 #include "hxtube/core/numerics.hpp"
 #include "hxtube/loads/random_load.hpp"
 #include "hxtube/observers/impact_force_distribution.hpp"
-#include "hxtube/physics/archard_wear.hpp"
+#include "analyses/support_wear.hpp"
 
 namespace hxtube {
 
@@ -27,10 +27,9 @@ struct SupportResult {
 };
 
 SupportResult with_wear(const RandomStatistics& stats, const ArchardWearParams& wear, const SupportParams& s) {
-    const double R = s.R() - s.clearance_m, w = s.L();  // the tube's radius, the land's width
     const Estimate& e = stats.wear_work_rate_W;
-    return {stats, archard_wear(wear, e.mean, R, w), archard_wear(wear, e.mean + e.ci95, R, w),
-            archard_wear(wear, std::max(0.0, e.mean - e.ci95), R, w)};
+    return {stats, support_wear(wear, e.mean, s), support_wear(wear, e.mean + e.ci95, s),
+            support_wear(wear, std::max(0.0, e.mean - e.ci95), s)};
 }
 
 // A support's statistics and wear: the /points row (the first support's) and each row of
@@ -47,22 +46,13 @@ const std::vector<ColumnOf<SupportResult>>& support_columns() {
                                              fmt::format("half-width of the 95 % confidence interval of {}", s.name),
                                              [f](const Result& x) { return (x.stats.*f).ci95; }));
         }
-        v.push_back(float_column<Result>("wear_volume_rate_m3_per_s", "m3/s",
-                                         "Archard: wear.coefficient_per_Pa x wear_work_rate_W",
-                                         [](const Result& x) { return x.life.volume_rate_m3_per_s; }));
+        for (ColumnOf<Result>& c : wear_life_columns_of<Result>([](const Result& x) { return x.life; }))
+            v.push_back(std::move(c));
         v.push_back(float_column<Result>("wear_volume_rate_m3_per_s_ci95", "m3/s",
                                          "half-width of the 95 % confidence interval of wear_volume_rate_m3_per_s",
                                          [](const Result& x) {
                                              return 0.5 * (x.life_hi.volume_rate_m3_per_s - x.life_lo.volume_rate_m3_per_s);
                                          }));
-        v.push_back(float_column<Result>("wear_depth_rate_m_per_s", "m/s",
-                                         "mean depth rate of a flat scar across the support's land until the wall-loss "
-                                         "limit (docs/RANDOM.md)",
-                                         [](const Result& x) { return x.life.depth_rate_m_per_s; }));
-        v.push_back(float_column<Result>("years_to_wall_loss", "year",
-                                         "years until the scar is wear.wall_loss_fraction of the wall deep; null "
-                                         "without wear",
-                                         [](const Result& x) { return x.life.years_to_wall_loss; }));
         v.push_back(float_column<Result>("years_to_wall_loss_low", "year",
                                          "years_to_wall_loss at the upper end of the wear work rate's interval",
                                          [](const Result& x) { return x.life_hi.years_to_wall_loss; }));
@@ -173,11 +163,7 @@ Options read_options(ConfigNode& n) {
         s.finish();
         r.spectrum = so;
     }
-    ConfigNode w = n.object("wear");
-    o.wear.coefficient_per_Pa = w.number("coefficient_per_Pa", "1/Pa", o.wear.coefficient_per_Pa, non_negative());
-    o.wear.wall_thickness_m = w.number("wall_thickness_m", "m", o.wear.wall_thickness_m, positive());
-    o.wear.wall_loss_fraction = w.number("wall_loss_fraction", "1", o.wear.wall_loss_fraction, {0.0, 1.0, true, false});
-    w.finish();
+    o.wear = read_wear(n);
     return o;
 }
 

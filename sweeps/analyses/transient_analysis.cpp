@@ -5,6 +5,7 @@
 #include <span>
 
 #include "analyses/analysis.hpp"
+#include "analyses/support_wear.hpp"
 #include "hxtube/core/numerics.hpp"
 #include "metric_columns.hpp"
 
@@ -26,21 +27,40 @@ std::string refinements() {
     return out;
 }
 
+// A support's metrics and the wear life they give: a /supports row, the /points columns.
+struct SupportRow {
+    const ImpactMetrics* m;
+    WearLife life;
+};
+
+const std::vector<ColumnOf<SupportRow>>& support_row_columns() {
+    static const std::vector<ColumnOf<SupportRow>> c = [] {
+        std::vector<ColumnOf<SupportRow>> v;
+        for (const ColumnOf<ImpactMetrics>& m : impact_metric_columns())
+            v.push_back({m.column, [read = m.read](const SupportRow& r) { return read(*r.m); }});
+        for (ColumnOf<SupportRow>& w : wear_life_columns_of<SupportRow>([](const SupportRow& r) { return r.life; }))
+            v.push_back(std::move(w));
+        return v;
+    }();
+    return c;
+}
+
 // The metrics that get an error estimate.
 const char* const kEstimated[] = {"max_normal_force_N", "max_tangential_force_N", "wear_work_rate_W",
                                   "contact_time_fraction"};
 
 class Transient final : public Analysis {
 public:
-    explicit Transient(bool estimate) : estimate_(estimate) {}
+    Transient(bool estimate, const ArchardWearParams& wear) : estimate_(estimate), wear_(wear) {}
 
     std::string name() const override { return "transient"; }
     std::string description() const override {
-        return "one time run per point: peak forces, impacts, wear work rate (every support of an fe tube)";
+        return "one time run per point: peak forces, impacts, wear work rate and Archard wear life (every support of "
+               "an fe tube)";
     }
 
     std::vector<ColumnGroup> column_groups() const override {
-        ColumnGroup main{"transient", "", columns_of(impact_metric_columns())};
+        ColumnGroup main{"transient", "", columns_of(support_row_columns())};
         main.columns.push_back({"transient_steps", "int64", "1", "integration steps of the transient run"});
         main.columns.push_back({"transient_step_rate", "float64", "1",
                                 "the fixed step times the stiffest rate its RK4 stages saw, the largest that three "
@@ -70,7 +90,7 @@ public:
                 table_spec("supports",
                            "every loose support of a finite-element tube (transient analysis), one row per (point, "
                            "support); sort by wear_work_rate_W to rank them",
-                           impact_metric_columns(), support_key_columns())};
+                           support_row_columns(), support_key_columns())};
     }
     std::vector<TableSpec> active_table_specs(const std::vector<SweepPoint>& tube_heads) const override {
         std::vector<TableSpec> t = table_specs();
@@ -91,7 +111,11 @@ public:
 
     void run(const SweepPoint& p, PointOutput& out) const override {
         const RunResult r = run_single(p.spec);
-        fill_row(out.row, impact_metric_columns(), r.metrics);
+        const std::vector<SupportSite> sites = p.spec.tube->supports(p.spec);
+        auto row_of = [&](const ImpactMetrics& m, std::size_t i) {
+            return SupportRow{&m, support_wear(wear_, m.wear_work_rate_W, sites[i].params)};
+        };
+        fill_row(out.row, support_row_columns(), row_of(r.metrics, 0));
         out.row["transient_steps"] = r.integration.steps;
         out.row["transient_step_rate"] = r.integration.max_step_rate;
         const std::span<const ImpactMetrics> each =
@@ -99,10 +123,9 @@ public:
         for (std::size_t i = 0; i < each.size(); ++i)
             append_rows(out, "impacts", json::array({p.id, static_cast<std::int64_t>(i)}), impact_record_columns(),
                         each[i].impacts);
-        const std::vector<SupportSite> sites = p.spec.tube->supports(p.spec);
         for (std::size_t i = 0; i < r.support_metrics.size(); ++i)
             append_rows(out, "supports", json::array({p.id, static_cast<std::int64_t>(i), sites[i].node}),
-                        impact_metric_columns(), each.subspan(i, 1));
+                        support_row_columns(), std::vector<SupportRow>{row_of(each[i], i)});
         if (!r.ok()) out.failure = std::string("transient: ") + describe(r.integration.status);
         else if (estimate_) error_estimate(p, r.metrics, out);
     }
@@ -123,12 +146,14 @@ private:
     }
 
     bool estimate_;
+    ArchardWearParams wear_;
 };
 
 }  // namespace
 
 HXTUBE_REGISTER_ANALYSIS("transient", 0, [](ConfigNode& n, const nlohmann::json&) -> std::unique_ptr<Analysis> {
-    return std::make_unique<Transient>(n.boolean("error_estimate", false));
+    const bool estimate = n.boolean("error_estimate", false);
+    return std::make_unique<Transient>(estimate, read_wear(n));
 });
 
 }  // namespace hxtube
