@@ -8,6 +8,9 @@ usage: /usr/bin/python3 tools/plot_fig7.py RESULTS.h5 [-o OUT.png]
 """
 import argparse
 import json
+import pathlib
+import re
+import sys
 
 import h5py
 import matplotlib
@@ -16,6 +19,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from plot_labels import words  # noqa: E402
+
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -23,9 +29,17 @@ def main():
     ap.add_argument("-o", "--out", default=None)
     a = ap.parse_args()
     with h5py.File(a.results, "r") as f:
+        if "points" not in f or "parameter_columns" not in f.attrs:
+            sys.exit(f"plot_fig7: {a.results} is not a sweep results file")
         pts = f["points"][()]
         params = json.loads(f.attrs["parameter_columns"])
         clearance = json.loads(f.attrs["config_json"])["base"]["support"]["clearance_m"]
+    # The figure is of a force sweep's frequency response: anything else is refused in one line.
+    first = params[0]["path"] if params else "(none)"
+    if not re.fullmatch(r"/excitation/\d+/amplitude_N", first) or "zeta" not in pts.dtype.names:
+        print(f"plot_fig7: {a.results} is not a sweep of an excitation amplitude with the frequency_response analysis "
+              f"(its first swept parameter is {first}); tools/plot_sweep.py plots any column", file=sys.stderr)
+        sys.exit(2)
     x = params[0]["column"]
     order = np.argsort(pts[x])
     pts = pts[order]
@@ -33,7 +47,7 @@ def main():
     fig, ax = plt.subplots(figsize=(7, 4.8))
     ax.plot(force, pts["peak_amplitude_m"] * 1e3, "-o", color="tab:blue", label="peak response")
     ax.axhline(clearance * 1e3, color="k", ls=":", lw=0.8, label="clearance $C_r$")
-    ax.set_xlabel(f"excitation force amplitude ({x})")
+    ax.set_xlabel(f"excitation force amplitude, {words(x)} (N)")
     ax.set_ylabel("peak response (mm)", color="tab:blue")
     ax2 = ax.twinx()
     ok = np.isfinite(pts["zeta"])

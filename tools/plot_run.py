@@ -91,7 +91,10 @@ def main():
     ax[2].plot(e * mm, h["Fn"], "-", lw=0.8)
     for r, style in ((Cr, "-"), (Cr - hs, "--"), (Cr - hs - hr, ":")):
         ax[2].axvline(r * mm, color="k", ls=style, lw=0.6)
-    ax[2].set_xlim((Cr - 6 * (hs + hr)) * mm, (Cr + hr) * mm)
+    # From the roughness band's inside to the data's reach: a deep excursion stays in the frame.
+    lo = min(Cr - 6 * (hs + hr), np.quantile(e, 0.5))
+    hi = max(Cr + hr, e.max())
+    ax[2].set_xlim(lo * mm, (hi + 0.03 * (hi - lo)) * mm)
     ax[2].set_xlabel("distance toward the wall e (mm)" if bars else "radial displacement e (mm)")
     ax[2].set_ylabel("normal force (N)")
     ax[2].set_title("(c) normal force against displacement")
