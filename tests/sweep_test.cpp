@@ -202,6 +202,19 @@ TEST_CASE("results are identical for 1 thread, 2 threads and 2 MPI ranks, grids 
     }
 }
 
+TEST_CASE("many ranks on two cores: only rank 0 looks at the output, so a late rank does not find its journal") {
+    // Each rank used to check --out itself: one starting after rank 0 had begun the journal
+    // refused "an interrupted sweep" and aborted the job (4 of 5 runs of 8 ranks here).
+    const std::string cfg = write_config("many_ranks.json", small_sweep()), out = sweep_scratch("many_ranks.h5").string();
+    for (int i = 0; i < 3; ++i) {
+        CAPTURE(i);
+        for (const char* ext : {"", ".journal"}) std::filesystem::remove(out + ext);  // a first run (--force skips the check)
+        CHECK(sh(fmt::format("OMP_NUM_THREADS=1 mpirun -n 8 --oversubscribe {} sweep {} --out {} -q > /dev/null 2>&1",
+                             binary(), cfg, out)) == 0);
+        CHECK(read_root_attribute(out, "complete") == "1");
+    }
+}
+
 TEST_CASE("random_response: each point's realisation from the seed and its identity, the same on any ranks and threads") {
     json j;
     j["base"] = json::parse(R"({"support": {"clearance_m": 1e-4}, "integration": {"dt_s": 1e-4},

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The whole test suite from a fresh Debian 12 machine: dependencies, build, ctest; then the
-# suite again under AddressSanitizer and UndefinedBehaviorSanitizer, and a short libFuzzer run
-# on the config parser.
+# The whole test suite from a fresh Debian 12 machine: dependencies, build, ctest, every shell
+# block of README.md and docs/ as written (on cut-down configs); then the suite again under
+# AddressSanitizer and UndefinedBehaviorSanitizer, and a short libFuzzer run on the config parser.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/build.sh
@@ -9,6 +9,7 @@ tools/build.sh
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 jobs=$(nproc --all)
 ctest --test-dir build --output-on-failure -j "$jobs"
+/usr/bin/python3 tools/run_doc_commands.py
 
 # Sanitizers. Open MPI's own allocations are not ours to report: leak detection off.
 # The stress test runs 1000 sets there (10000 above), and the regression test one pass of its

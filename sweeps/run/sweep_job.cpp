@@ -1,6 +1,7 @@
 #include "run/sweep_job.hpp"
 
 #include <filesystem>
+#include <mpi.h>
 #include <fmt/format.h>
 #include <optional>
 
@@ -51,10 +52,17 @@ Output check_output(const SweepOptions& o, const SweepPlan& plan) {
 
 SweepJob run_sweep_job(const SweepPlan& plan, const SweepOptions& opt, const MpiSession& mpi) {
     check_writable_output(opt.out, "--out");
+    // Rank 0 alone looks at the output, under its lock, and tells the others: a rank that looked
+    // later would find the journal rank 0 has begun and refuse to start.
     std::optional<OutputLock> lock;
-    if (mpi.rank() == 0) lock.emplace(opt.out, "--out");
+    int state = 0;
+    if (mpi.rank() == 0) {
+        lock.emplace(opt.out, "--out");
+        state = static_cast<int>(check_output(opt, plan));
+    }
+    if (mpi.active() && mpi.size() > 1) MPI_Bcast(&state, 1, MPI_INT, 0, MPI_COMM_WORLD);
     SweepJob job;
-    if (check_output(opt, plan) == Output::complete) {
+    if (static_cast<Output>(state) == Output::complete) {
         job.was_complete = true;
         job.summary.total = opt.slice_size(static_cast<std::int64_t>(plan.points.size()));
         job.summary.done = std::stoll(read_root_attribute(opt.out, "points_done"));
