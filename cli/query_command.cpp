@@ -311,8 +311,8 @@ void register_query(CLI::App& app) {
         for (const TableSpec& t : an->table_specs()) tables += ", " + t.name;
     sub->add_option("--table", a->table,
                     "a sweep's: points (default)" + tables +
-                        " (these with the /points columns by point_id); a run's: history (default), impacts, supports, "
-                        "nodes, modes");
+                        " (these with the /points columns by point_id); a run's: history (default), impacts, "
+                        "impact_forces, spectrum, supports, nodes, modes");
     sub->add_flag("--describe", a->describe, "list the columns with their units");
     sub->add_option("--where", a->where, "filter, e.g. \"K_N_per_m >= 1e7 and zeta > 0.02\"");
     sub->add_option("--select", a->select, "comma-separated columns to print (default: all)");

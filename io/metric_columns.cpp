@@ -84,4 +84,37 @@ const ColumnOf<ImpactMetrics>& impact_metric_column(const std::string& name) {
     throw std::logic_error("no impact metric column \"" + name + "\"");
 }
 
+const std::vector<ColumnOf<SpectrumRow>>& spectrum_columns() {
+    using R = SpectrumRow;
+    static const std::vector<ColumnOf<R>> c{
+        float_column<R>("frequency_Hz", "Hz", "frequency (0 to the Nyquist frequency in steps of the resolution)",
+                        [](const R& r) { return r.f; }),
+        float_column<R>("psd_y_m2_per_Hz", "m2/Hz", "one-sided PSD of the support node's y displacement (Welch)",
+                        [](const R& r) { return r.y; }),
+        float_column<R>("psd_z_m2_per_Hz", "m2/Hz", "one-sided PSD of the support node's z displacement (Welch)",
+                        [](const R& r) { return r.z; }),
+    };
+    return c;
+}
+
+
+const std::vector<ColumnOf<ImpactForceBin>>& impact_force_columns() {
+    using B = ImpactForceBin;
+    static const std::vector<ColumnOf<B>> c{
+        float_column<B>("force_low_N", "N", "lower edge of the bin of impact peak forces", [](const B& b) { return b.low_N; }),
+        float_column<B>("force_high_N", "N", "upper edge (the last bin's: the largest peak)", [](const B& b) { return b.high_N; }),
+        int_column<B>("count", "impacts whose peak force is in the bin", [](const B& b) { return b.count; }),
+        float_column<B>("exceedance_rate_per_s", "1/s",
+                        "impacts per second whose peak force reaches force_low_N (the exceedance curve)",
+                        [](const B& b) { return b.exceedance_rate_per_s; }),
+    };
+    return c;
+}
+
+std::vector<SpectrumRow> spectrum_rows(const ResponseSpectrum& s) {
+    std::vector<SpectrumRow> rows;
+    for (std::size_t i = 0; i < s.frequency_Hz.size(); ++i) rows.push_back({s.frequency_Hz[i], s.psd_y[i], s.psd_z[i]});
+    return rows;
+}
+
 }  // namespace hxtube

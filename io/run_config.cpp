@@ -11,6 +11,7 @@
 #include "hxtube/physics/support_geometry.hpp"
 #include "flow_reader.hpp"
 #include "load_reader.hpp"
+#include "spectrum_reader.hpp"
 #include "support_reader.hpp"
 #include "tube_model_reader.hpp"
 #include "tube_section_reader.hpp"
@@ -142,6 +143,8 @@ RunConfig parse_run_config(const nlohmann::json& doc) {
     ConfigNode output = root.object("output");
     s.keep_history = output.boolean("history", true);
     s.history_every = output.integer("history_every", 10, 1, 1'000'000'000);
+    s.spectrum = read_spectrum(output, s.integration.duration_s - s.metrics_window_start_s, "the metrics window");
+    s.impact_force_bins = static_cast<int>(output.integer("impact_force_bins", s.impact_force_bins, 1, 100000));
     if (const nlohmann::json* nodes = output.raw("node_histories")) {
         if (!tube.read_node_histories)
             output.fail("node_histories", fmt::format("no \"node_histories\": the {} tube has no nodes to record", tube.name));

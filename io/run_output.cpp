@@ -27,22 +27,38 @@ void write_history(hid_t group, const std::array<HistoryColumn, N>& columns, Dat
     h5::attach_scale(group, "t");
 }
 
-// A support's history and impacts under `parent`.
-void write_support(hid_t parent, const History* history, const ImpactMetrics& m) {
-    if (history) {
-        h5::Handle g = h5::create_group(parent, "history");
-        write_history(g.get(), History::columns, [&](std::size_t i) -> const auto& { return history->column(i); });
-    }
-    // The sweep's /impacts columns (io/metric_columns.cpp), one dataset each.
-    h5::Handle g = h5::create_group(parent, "impacts");
-    for (const ColumnOf<ImpactRecord>& c : impact_record_columns()) {
+// Declared columns (io/metric_columns.cpp) of `items` as group `name` of `parent`, one dataset each.
+template <class R, class Items>
+void write_declared(hid_t parent, const std::string& name, const std::vector<ColumnOf<R>>& decl, const Items& items) {
+    h5::Handle g = h5::create_group(parent, name);
+    for (const ColumnOf<R>& c : decl) {
         std::vector<double> v;
-        v.reserve(m.impacts.size());
-        for (const ImpactRecord& x : m.impacts) {
+        v.reserve(items.size());
+        for (const R& x : items) {
             const nlohmann::json cell = c.read(x);
             v.push_back(cell.is_number() ? cell.get<double>() : NAN);
         }
         h5::write_column(g.get(), c.column.name, v, c.column.unit, c.column.description);
+    }
+}
+
+// A support's history, impacts, their peak forces' distribution and (if asked) its displacement
+// PSD under `parent`.
+void write_support(hid_t parent, const History* history, const ImpactMetrics& m, const ResponseSpectrum* spectrum,
+                   int bins) {
+    if (history) {
+        h5::Handle g = h5::create_group(parent, "history");
+        write_history(g.get(), History::columns, [&](std::size_t i) -> const auto& { return history->column(i); });
+    }
+    write_declared(parent, "impacts", impact_record_columns(), m.impacts);
+    std::vector<double> peaks;
+    for (const ImpactRecord& x : m.impacts) peaks.push_back(x.peak_force_N);
+    write_declared(parent, "impact_forces", impact_force_columns(), impact_force_distribution(peaks, m.window_s, bins));
+    if (spectrum) {
+        write_declared(parent, "spectrum", spectrum_columns(), spectrum_rows(*spectrum));
+        h5::Handle g(H5Gopen2(parent, "spectrum", H5P_DEFAULT), H5Gclose);
+        h5::write_attribute(g.get(), "averages", spectrum->averages);
+        h5::write_attribute(g.get(), "resolution_Hz", spectrum->resolution_Hz);
     }
 }
 
@@ -80,8 +96,10 @@ void write_run_file(const std::string& path, const RunConfig& cfg, const RunResu
     for (const ProvenanceField& f : provenance_fields()) h5::write_attribute(file.id(), f.key, origin[f.key].get<std::string>());
     h5::write_attribute(file.id(), "config_json", cfg.resolved.dump());
     h5::write_attribute(file.id(), "summary_json", run_summary(r, cfg.spec).dump());
+    const int bins = cfg.spec.impact_force_bins;
+    auto spectrum = [&](std::size_t i) { return i < r.spectra.size() ? &r.spectra[i] : nullptr; };
     if (r.support_metrics.empty()) {
-        write_support(file.id(), r.history ? &*r.history : nullptr, r.metrics);
+        write_support(file.id(), r.history ? &*r.history : nullptr, r.metrics, spectrum(0), bins);
     } else {
         // A tube with supports at its nodes: one group per support.
         const std::vector<SupportSite> sites = cfg.spec.tube->supports(cfg.spec);
@@ -89,7 +107,8 @@ void write_run_file(const std::string& path, const RunConfig& cfg, const RunResu
         for (std::size_t i = 0; i < r.support_metrics.size(); ++i) {
             h5::Handle g = h5::create_group(all.get(), std::to_string(i));
             h5::write_attribute(g.get(), "node", static_cast<std::int64_t>(sites[i].node));
-            write_support(g.get(), i < r.support_histories.size() ? &r.support_histories[i] : nullptr, r.support_metrics[i]);
+            write_support(g.get(), i < r.support_histories.size() ? &r.support_histories[i] : nullptr, r.support_metrics[i],
+                          spectrum(i), bins);
         }
     }
     if (!r.node_histories.empty()) {

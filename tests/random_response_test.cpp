@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "hxtube/analyses/random_response.hpp"
+#include "hxtube/analyses/single_run.hpp"
 #include "hxtube/loads/modal_random_load.hpp"
 #include "hxtube/loads/random_load.hpp"
 #include "hxtube/observers/impact_force_distribution.hpp"
@@ -443,4 +444,31 @@ TEST_CASE("impact force distribution: counts in equal bins to the largest peak, 
     CHECK(d[0].exceedance_rate_per_s == 3.0);  // all six over 2 s
     CHECK(d[3].exceedance_rate_per_s == 1.0);
     CHECK(impact_force_distribution({}, 2.0, 4).empty());
+}
+
+TEST_CASE("a run's displacement PSD (output.spectrum): its integral is the mean square of the recorded history") {
+    RunSpec s = linear_tube(5);
+    s.integration.duration_s = 20.0;
+    s.metrics_window_start_s = 0.5;
+    s.spectrum = SpectrumOptions{0.5, 1000.0};
+    s.history_every = 1;
+    const RunResult r = run_single(s);
+    REQUIRE(r.ok());
+    REQUIRE(r.spectra.size() == 1);
+    const ResponseSpectrum& p = r.spectra.front();
+    CHECK(p.averages == 77);  // 19.5 s in half-overlapping 0.5 s segments
+    double psd_var = 0;
+    for (double v : p.psd_z) psd_var += v * p.resolution_Hz;
+    // The history's mean square over the window, by the trapezoid on its steps.
+    const History& h = *r.history;
+    const auto& t = h.column(History::index("t"));
+    const auto& z = h.column(History::index("z"));
+    double sum = 0, span = 0;
+    for (std::size_t i = 1; i < t.size(); ++i)
+        if (t[i - 1] >= s.metrics_window_start_s) {
+            sum += 0.5 * (z[i] * z[i] + z[i - 1] * z[i - 1]) * (t[i] - t[i - 1]);
+            span += t[i] - t[i - 1];
+        }
+    // Each segment's mean is removed, the window's tails weigh less: a few per cent apart at most.
+    CHECK(psd_var == test::approx(sum / span).epsilon(0.05));
 }

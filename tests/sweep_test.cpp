@@ -367,7 +367,8 @@ TEST_CASE("query reads run files and joins a sweep's extra tables with /points; 
     };
     const std::string run = sweep_scratch("query_run.h5").string(), csv = sweep_scratch("qr.csv").string(),
                       summary = sweep_scratch("qr.json").string();
-    REQUIRE(sh(binary() + " run " + test::source_path("configs/case1.json") + " --json --force -o " + run + " > " + summary) == 0);
+    REQUIRE(sh(binary() + " run " + test::source_path("configs/case1.json") + " --json --force -o " + run +
+               " --set '/output/spectrum={\"segment_s\": 0.004, \"sample_rate_Hz\": 100000}' > " + summary) == 0);
     const json s = read_json_file(summary);
     CHECK(s["step_rate"].is_null());  // an adaptive scheme: its error control sets the steps
     CHECK(s["max_displacement_over_clearance"].get<double>() ==
@@ -396,8 +397,16 @@ TEST_CASE("query reads run files and joins a sweep's extra tables with /points; 
     REQUIRE(sup.size() == 1);
     CHECK(sup[0]["max_normal_force_N"].get<double>() == s["max_normal_force_N"].get<double>());
     CHECK(sup[0]["wear_work_rate_W"].get<double>() == s["wear_work_rate_W"].get<double>());
+    // The impact peak forces' histogram (20 bins) and the PSD: 400-sample segments, 201 bins.
+    const Table bins = read_run_table(run, "impact_forces"), psd = read_run_table(run, "spectrum");
+    CHECK(bins.rows == 20);
+    double counted = 0;
+    for (double c : bins.numbers[static_cast<std::size_t>(bins.index("count"))]) counted += c;
+    CHECK(counted == s["contact_count"].get<double>());
+    CHECK(psd.rows == 201);
+    CHECK(psd.numbers[static_cast<std::size_t>(psd.index("frequency_Hz"))][1] == doctest::Approx(250.0));
     CHECK(sh(binary() + " query " + run + " --table points 2>" + csv) == 2);
-    CHECK(lines(csv)[0].find("its tables are: history, impacts, supports") != std::string::npos);
+    CHECK(lines(csv)[0].find("its tables are: history, impacts, impact_forces, spectrum, supports") != std::string::npos);
 
     // A sweep's /impacts with the swept parameters it lacks, taken from /points by point_id.
     const std::string cfg = write_config("query_join.json", small_sweep()), out = sweep_scratch("query_join.h5").string();

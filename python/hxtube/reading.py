@@ -110,7 +110,9 @@ def _columns(group: h5py.Group) -> pd.DataFrame:
 @dataclass
 class Run:
     """What ``hxtube run`` wrote: the summary and resolved config, and per support its
-    history (when recorded) and impacts; ``history``/``impacts`` are the first support's."""
+    history (when recorded), impacts, the impact peak forces' distribution (``impact_forces``)
+    and, with ``output.spectrum``, the displacement PSD (``spectrum``, its averages and
+    resolution in ``attrs``); ``history``/``impacts`` are the first support's."""
 
     summary: dict
     config: dict
@@ -130,8 +132,11 @@ class Run:
 
 def _support(group: h5py.Group) -> dict:
     s = {"impacts": _columns(group["impacts"])}
-    if "history" in group:
-        s["history"] = _columns(group["history"])
+    for name in ("history", "impact_forces", "spectrum"):  # the last when output.spectrum asked for it
+        if name in group:
+            s[name] = _columns(group[name])
+    if "spectrum" in group:
+        s["spectrum"].attrs.update({k: group["spectrum"].attrs[k].item() for k in ("averages", "resolution_Hz")})
     if "node" in group.attrs:
         s["node"] = int(group.attrs["node"])
     return s

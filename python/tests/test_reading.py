@@ -51,6 +51,15 @@ def test_to_xarray_has_one_dimension_per_axis_and_the_tubes(small_sweep_file):
     assert ds.contact_count.dtype.kind == "i" and ds.point_id.dtype.kind == "i"
 
 
+def test_a_run_file_has_its_spectrum_and_impact_force_distribution(tmp_path):
+    run = hxtube.run(ROOT / "configs/case1.json",
+                     overrides={"/output/spectrum": {"segment_s": 0.004, "sample_rate_Hz": 100000}})
+    support = run.supports[0]
+    assert support["impact_forces"]["count"].sum() == run.summary["contact_count"]
+    assert support["spectrum"].attrs["averages"] == 9 and support["spectrum"].attrs["resolution_Hz"] == 250.0
+    assert support["spectrum"].attrs["units"]["psd_z_m2_per_Hz"] == "m2/Hz"
+
+
 def test_modes_of_a_run_file_name_their_plane(tmp_path):
     config = json.loads((ROOT / "configs/multispan.json").read_text())["base"]
     config["integration"]["duration_s"] = 0.002

@@ -12,6 +12,8 @@
 #include "hxtube/loads/random_load.hpp"
 #include "hxtube/observers/impact_force_distribution.hpp"
 #include "analyses/support_wear.hpp"
+#include "metric_columns.hpp"
+#include "spectrum_reader.hpp"
 
 namespace hxtube {
 
@@ -85,41 +87,10 @@ const std::vector<ColumnOf<RR>>& run_columns() {
     return c;
 }
 
-// A row of /random_spectra: one frequency of a support's PSD.
-struct SpectrumRow {
-    double f, y, z;
-};
-
-const std::vector<ColumnOf<SpectrumRow>>& spectrum_columns() {
-    using R = SpectrumRow;
-    static const std::vector<ColumnOf<R>> c{
-        float_column<R>("frequency_Hz", "Hz", "frequency (0 to the Nyquist frequency in steps of the resolution)",
-                        [](const R& r) { return r.f; }),
-        float_column<R>("psd_y_m2_per_Hz", "m2/Hz", "one-sided PSD of the support node's y displacement (Welch)",
-                        [](const R& r) { return r.y; }),
-        float_column<R>("psd_z_m2_per_Hz", "m2/Hz", "one-sided PSD of the support node's z displacement (Welch)",
-                        [](const R& r) { return r.z; }),
-    };
-    return c;
-}
-
 const std::vector<Column>& spectrum_point_columns() {
     static const std::vector<Column> c{
         {"spectrum_averages", "int64", "1", "Welch segments averaged in /random_spectra (50 % overlap)"},
         {"spectrum_resolution_Hz", "float64", "Hz", "frequency resolution of /random_spectra, 1 / segment_s"}};
-    return c;
-}
-
-const std::vector<ColumnOf<ImpactForceBin>>& impact_force_columns() {
-    using B = ImpactForceBin;
-    static const std::vector<ColumnOf<B>> c{
-        float_column<B>("force_low_N", "N", "lower edge of the bin of impact peak forces", [](const B& b) { return b.low_N; }),
-        float_column<B>("force_high_N", "N", "upper edge (the last bin's: the largest peak)", [](const B& b) { return b.high_N; }),
-        int_column<B>("count", "impacts whose peak force is in the bin", [](const B& b) { return b.count; }),
-        float_column<B>("exceedance_rate_per_s", "1/s",
-                        "impacts per second whose peak force reaches force_low_N (the exceedance curve)",
-                        [](const B& b) { return b.exceedance_rate_per_s; }),
-    };
     return c;
 }
 
@@ -152,17 +123,7 @@ Options read_options(ConfigNode& n) {
         }
     }
     o.impact_force_bins = static_cast<int>(n.integer("impact_force_bins", o.impact_force_bins, 1, 100000));
-    if (ConfigNode s = n.object("spectrum"); !s.empty()) {
-        SpectrumOptions so;
-        so.segment_s = s.number("segment_s", "s", so.segment_s, positive());
-        so.sample_rate_Hz = s.number("sample_rate_Hz", "Hz", so.sample_rate_Hz, {0.0, 1e7, true, false});
-        if (so.segment_s * so.sample_rate_Hz > 1e7) s.fail("segment_s", "a segment of at most 1e7 samples");
-        if (so.segment_s > r.max_duration_s - r.transient_s)
-            s.fail("segment_s", fmt::format("a segment within the batches' {:g} s (max_duration_s - transient_s)",
-                                            r.max_duration_s - r.transient_s));
-        s.finish();
-        r.spectrum = so;
-    }
+    r.spectrum = read_spectrum(n, r.max_duration_s - r.transient_s, "the batches (max_duration_s - transient_s)");
     o.wear = read_wear(n);
     return o;
 }
@@ -238,12 +199,9 @@ public:
         if (o_.run.spectrum) {
             out.row["spectrum_averages"] = r.spectra.empty() ? 0 : r.spectra.front().averages;
             out.row["spectrum_resolution_Hz"] = r.spectra.empty() ? cell(NAN) : cell(r.spectra.front().resolution_Hz);
-            for (std::size_t k = 0; k < r.spectra.size(); ++k) {
-                const ResponseSpectrum& s = r.spectra[k];
-                std::vector<SpectrumRow> rows;
-                for (std::size_t i = 0; i < s.frequency_Hz.size(); ++i) rows.push_back({s.frequency_Hz[i], s.psd_y[i], s.psd_z[i]});
-                append_rows(out, "random_spectra", json::array({p.id, static_cast<std::int64_t>(k)}), spectrum_columns(), rows);
-            }
+            for (std::size_t k = 0; k < r.spectra.size(); ++k)
+                append_rows(out, "random_spectra", json::array({p.id, static_cast<std::int64_t>(k)}), spectrum_columns(),
+                            spectrum_rows(r.spectra[k]));
         }
         if (r.status != StepStatus::ok) out.failure = std::string("random response: ") + describe(r.status);
     }

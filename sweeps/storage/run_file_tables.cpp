@@ -48,7 +48,7 @@ std::vector<Part> support_parts(hid_t f) {
 const Column kSupportIndex{"support_index", "int64", "1", "index in the config's supports list"};
 
 Source source(hid_t f, const std::string& name) {
-    if (name == "history" || name == "impacts") {
+    if (name == "history" || name == "impacts" || name == "impact_forces" || name == "spectrum") {
         Source s{{kSupportIndex}, {}};
         for (Part p : support_parts(f)) {
             p.group = (p.group == "/" ? "" : p.group + "/") + name;
@@ -76,6 +76,10 @@ std::vector<std::string> declared_order(const std::string& name) {
         for (const HistoryColumn& c : NodeHistory::columns) order.emplace_back(c.name);
     if (name == "impacts")
         for (const ColumnOf<ImpactRecord>& c : impact_record_columns()) order.push_back(c.column.name);
+    if (name == "impact_forces")
+        for (const ColumnOf<ImpactForceBin>& c : impact_force_columns()) order.push_back(c.column.name);
+    if (name == "spectrum")
+        for (const ColumnOf<SpectrumRow>& c : spectrum_columns()) order.push_back(c.column.name);
     if (name == "modes") order = {"frequency", "plane"};
     return order;
 }
@@ -149,7 +153,7 @@ Table supports_table(hid_t f) {
     return t;
 }
 
-const char* const kTables[] = {"history", "impacts", "supports", "nodes", "modes"};
+const char* const kTables[] = {"history", "impacts", "impact_forces", "spectrum", "supports", "nodes", "modes"};
 
 }  // namespace
 

@@ -1,6 +1,6 @@
 // The tables of a run file (io/run_output.cpp writes it: one dataset per column, a group per
-// table) read as `hxtube query` reads a sweep's compound tables: history, impacts, supports,
-// nodes, modes. A tube with supports at its nodes has its supports' rows one after another under
+// table) read as `hxtube query` reads a sweep's compound tables: history, impacts,
+// impact_forces, spectrum, supports, nodes, modes. A tube with supports at its nodes has its supports' rows one after another under
 // a support_index column, as the sweep's /impacts and /supports have them.
 #pragma once
 

@@ -27,6 +27,8 @@ RunResult run_single(const RunSpec& spec) {
     const bool per_support = spec.tube->supports_at_nodes();
     std::vector<ImpactMetricsObserver> metrics;
     std::vector<History> histories;
+    std::vector<ResponseSpectrumObserver> spectra;
+    if (spec.spectrum) spectra.assign(sites.size(), ResponseSpectrumObserver(*spec.spectrum));
     for (const SupportSite& s : sites) {
         metrics.emplace_back(metrics_options(spec, s.params));
         if (spec.keep_history) histories.emplace_back(spec.history_every, planned_steps(spec.integration));
@@ -38,6 +40,7 @@ RunResult run_single(const RunSpec& spec) {
             const SupportState& s = sm.supports[k];
             metrics[k].observe(sm.t, sm.dt, *s.ev);
             if (spec.keep_history) histories[k].record(sm.t, s.x, s.v, *s.ev);
+            if (!spectra.empty() && sm.t >= spec.metrics_window_start_s) spectra[k].observe(sm.t, s.x, s.v);
         }
     };
     sim->observe_start(observe);
@@ -50,6 +53,7 @@ RunResult run_single(const RunSpec& spec) {
         for (const ImpactMetricsObserver& m : metrics) out.support_metrics.push_back(m.result());
         out.support_histories = std::move(histories);
     }
+    for (const ResponseSpectrumObserver& s : spectra) out.spectra.push_back(s.result());
     sim->add_outputs(out);
     out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return out;

@@ -15,7 +15,7 @@ std::int64_t SpectrumOptions::segment_samples() const {
 }
 
 ResponseSpectrumObserver::ResponseSpectrumObserver(const SpectrumOptions& o)
-    : n_(o.segment_samples()), dt_(1.0 / o.sample_rate_Hz), window_(static_cast<std::size_t>(n_)),
+    : n_(o.segment_samples()), fs_(o.sample_rate_Hz), dt_(1.0 / o.sample_rate_Hz), window_(static_cast<std::size_t>(n_)),
       sum_y_(static_cast<std::size_t>(n_ / 2 + 1), 0.0), sum_z_(static_cast<std::size_t>(n_ / 2 + 1), 0.0) {
     HXTUBE_INVARIANT(o.sample_rate_Hz > 0 && o.segment_s > 0, "a spectrum needs a sample rate and a segment");
     // The periodic Hann window, whose half-overlapped copies sum to a constant.
@@ -76,7 +76,7 @@ void ResponseSpectrumObserver::add_segment() {
 ResponseSpectrum ResponseSpectrumObserver::result() const {
     ResponseSpectrum r;
     r.averages = averages_;
-    const double fs = 1.0 / dt_;
+    const double fs = fs_;
     r.resolution_Hz = fs / static_cast<double>(n_);
     if (averages_ == 0) return r;
     const std::size_t bins = sum_y_.size();

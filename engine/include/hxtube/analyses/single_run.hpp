@@ -6,6 +6,7 @@
 
 #include "hxtube/observers/history.hpp"
 #include "hxtube/observers/impact_metrics.hpp"
+#include "hxtube/observers/response_spectrum.hpp"
 #include "hxtube/time/integrate.hpp"
 #include "hxtube/tubes/model_outputs.hpp"
 #include "hxtube/tubes/run_spec.hpp"
@@ -20,6 +21,7 @@ struct RunResult : ModelOutputs {
     // Every support of a tube with support nodes (the first is also in metrics and history).
     std::vector<ImpactMetrics> support_metrics;
     std::vector<History> support_histories;
+    std::vector<ResponseSpectrum> spectra;  // every support's, if the spec asks for them
     double wall_time_s = 0;
     bool ok() const { return integration.status == StepStatus::ok; }
 };

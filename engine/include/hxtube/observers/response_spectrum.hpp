@@ -39,7 +39,7 @@ private:
     void add_segment();
 
     std::int64_t n_;
-    double dt_;
+    double fs_, dt_;
     std::vector<double> window_;
     double window_power_ = 0;  // sum of the window's squares
     std::vector<Eigen::Vector2d> buffer_;  // the samples of the segment being filled

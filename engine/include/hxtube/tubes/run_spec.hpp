@@ -4,10 +4,12 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "hxtube/core/parameters.hpp"
 #include "hxtube/loads/flow.hpp"
 #include "hxtube/loads/load.hpp"
+#include "hxtube/observers/response_spectrum.hpp"
 #include "hxtube/physics/support.hpp"
 #include "hxtube/time/scheme.hpp"
 #include "hxtube/tubes/tube_model.hpp"
@@ -27,6 +29,10 @@ struct RunSpec {
     double reversal_min_eccentricity = 0.5;
     bool keep_history = true;
     std::int64_t history_every = 10;
+    // The support nodes' displacement PSD over the metrics window, if asked; the impact-force
+    // histogram's bins.
+    std::optional<SpectrumOptions> spectrum;
+    int impact_force_bins = 20;
     SupportSkips skips;  // on; off only to measure them (`hxtube bench skips`)
 };
 
