@@ -68,12 +68,23 @@ def parameter_columns(path: Path) -> list[str]:
         return [p["column"] for p in json.loads(_attribute(f, "parameter_columns", "[]"))]
 
 
-def read_table(path: Path, name: str) -> pd.DataFrame:
-    """Any table of a sweep results file (``points``, ``impacts``, ``frequency_response`` ...)."""
+def read_table(path: Path, name: str, parameters: bool = False) -> pd.DataFrame:
+    """Any table of a sweep results file (``points``, ``impacts``, ``frequency_response`` ...).
+    ``parameters``: an extra table gains its points' swept parameters (and tube_index) after
+    point_id, joined from ``/points``, as ``hxtube query`` offers them."""
     with h5py.File(path, "r") as f:
         if name not in f or not isinstance(f[name], h5py.Dataset) or f[name].dtype.names is None:
             raise KeyError(f"{path} has no table /{name}")
-        return _frame(f[name])
+        df = _frame(f[name])
+    if not parameters or name == "points":
+        return df
+    points = read_points(path)
+    keys = [c for c in ["tube_index", *parameter_columns(path)] if c not in df.columns]
+    joined = df.merge(points[["point_id", *keys]], on="point_id", how="left")
+    joined = joined[["point_id", *keys, *[c for c in df.columns if c != "point_id"]]]
+    joined.attrs = {k: ({**v, **{c: points.attrs[k][c] for c in keys}} if isinstance(v, dict) else v)
+                    for k, v in df.attrs.items()}
+    return joined
 
 
 def read_points(path: Path) -> pd.DataFrame:

@@ -31,6 +31,12 @@ def test_read_table_matches_the_command_lines_query(small_sweep_file):
     assert impacts.attrs["units"]["peak_force_N"] == "N"
     with pytest.raises(KeyError):
         hxtube.read_table(small_sweep_file, "no_such_table")
+    # With the swept parameters joined from /points: each row's are its point's.
+    joined = hxtube.read_table(small_sweep_file, "impacts", parameters=True)
+    assert list(joined.columns[:5]) == ["point_id", "tube_index", "K", "mu0", "clearance_m"]
+    assert joined.attrs["units"]["K"] == "N/m" and len(joined) == len(impacts)
+    points = hxtube.read_points(small_sweep_file).set_index("point_id")
+    assert (joined.K.to_numpy() == points.K[joined.point_id].to_numpy()).all()
 
 
 def test_to_xarray_has_one_dimension_per_axis_and_the_tubes(small_sweep_file):
