@@ -134,12 +134,18 @@ private:
     std::thread thread_;
 };
 
+// The progress line on stderr (unless quiet) and the options' on_progress callback, each at its
+// own pace.
 class Progress {
 public:
-    Progress(bool quiet, std::int64_t total, std::int64_t already)
-        : quiet_(quiet), tty_(isatty(STDERR_FILENO)), total_(total), already_(already), start_(Clock::now()),
-          last_(start_) {}
+    Progress(const SweepOptions& opt, std::int64_t total, std::int64_t already)
+        : quiet_(opt.quiet), tty_(isatty(STDERR_FILENO)), total_(total), already_(already), start_(Clock::now()),
+          last_(start_), last_callback_(start_), callback_(opt.on_progress) {}
     void update(std::int64_t done, std::int64_t failed, bool final = false) {
+        if (callback_ && (final || seconds(Clock::now() - last_callback_) >= kProgressInterval_s)) {
+            last_callback_ = Clock::now();
+            callback_(done, failed, total_);
+        }
         if (quiet_) return;
         const auto now = Clock::now();
         const double since = seconds(now - last_);
@@ -158,7 +164,8 @@ public:
 private:
     bool quiet_, tty_;
     std::int64_t total_, already_;
-    Clock::time_point start_, last_;
+    Clock::time_point start_, last_, last_callback_;
+    std::function<void(std::int64_t, std::int64_t, std::int64_t)> callback_;
 };
 
 void send_string(const std::string& s, int dest, int tag) {
@@ -218,6 +225,19 @@ int receive_from_workers(LocalQueues& q, int ranks, int threads, Record& record)
     return finished;
 }
 
+// After a stop request: no more points for anyone; the ones under way end within a step, and
+// the results come in (`collect`) until `finished` or for kStopGrace at most.
+template <class Finished, class Collect>
+void drain_after_stop(LocalQueues& q, Finished&& finished, Collect&& collect) {
+    q.abandon();
+    const auto until = Clock::now() + kStopGrace;
+    while (!finished() && Clock::now() < until) {
+        collect();
+        q.wait_main();
+    }
+    collect();
+}
+
 // Rank 0: hands out points, collects results, journals them and keeps the file up to date.
 SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiSession& mpi, int threads) {
     const std::string journal_path = opt.out + ".journal", fingerprint = opt.journal_fingerprint(plan);
@@ -250,16 +270,7 @@ SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiS
     q.close_work();
     ComputeTeam compute(plan, q, threads);
 
-    Progress progress(opt.quiet, sum.total, static_cast<std::int64_t>(done.size()));
-    auto last_report = Clock::now();
-    auto report = [&](bool final) {
-        const auto n = static_cast<std::int64_t>(done.size());
-        progress.update(n, sum.failed, final);
-        if (opt.on_progress && (final || seconds(Clock::now() - last_report) >= kProgressInterval_s)) {
-            last_report = Clock::now();
-            opt.on_progress(n, sum.failed, sum.total);
-        }
-    };
+    Progress progress(opt, sum.total, static_cast<std::int64_t>(done.size()));
     auto record = [&](PointResult r) {
         if (r.interrupted) return;
         journal.append(r);
@@ -275,7 +286,7 @@ SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiS
     };
     while (!stop_requested()) {
         collect();
-        report(false);
+        progress.update(static_cast<std::int64_t>(done.size()), sum.failed);
         if (seconds(Clock::now() - last_snapshot) >= opt.snapshot_interval_s) {
             snapshot(false);
             last_snapshot = Clock::now();
@@ -284,24 +295,14 @@ SweepSummary run_root(const SweepPlan& plan, const SweepOptions& opt, const MpiS
         q.wait_main();
     }
     sum.interrupted = stop_requested();
-    if (sum.interrupted) {
-        // No more points for anyone; the ones under way end within a step, the other ranks'
-        // results are taken while they come.
-        q.abandon();
-        const auto until = Clock::now() + kStopGrace;
-        while (!(workers == 0 && q.idle()) && Clock::now() < until) {
-            collect();
-            q.wait_main();
-        }
-        collect();
-    }
+    if (sum.interrupted) drain_after_stop(q, [&] { return workers == 0 && q.idle(); }, collect);
     compute.join();
     sum.interrupted = sum.interrupted && !everything();
     snapshot(everything());
     if (everything()) journal.remove();
     sum.done = static_cast<std::int64_t>(done.size());
     sum.wall_time_s = seconds(Clock::now() - start);
-    report(true);
+    progress.update(sum.done, sum.failed, true);
     return sum;
 }
 
