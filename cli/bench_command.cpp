@@ -1,4 +1,4 @@
-// `hxtube bench kernel|fe|skips|work-precision|fluidelastic`: the benchmarks (bench/), timings not pass/fail.
+// `hxtube bench kernel|fe|skips|work-precision|fluidelastic|random`: the benchmarks (bench/), timings not pass/fail.
 #include <fmt/format.h>
 #include <iostream>
 #include <algorithm>
@@ -10,6 +10,7 @@
 #include "hxtube/tubes/fe_tube_model.hpp"
 #include "fluidelastic_benchmark.hpp"
 #include "kernel_benchmark.hpp"
+#include "random_benchmark.hpp"
 #include "run_config.hpp"
 #include "shipped_configs.hpp"
 #include "skip_benchmark.hpp"
@@ -265,6 +266,33 @@ void register_bench_fluidelastic(CLI::App* bench) {
     });
 }
 
+// Random responses: simulated seconds per CPU second and the wear work rate's error.
+void register_bench_random(CLI::App* bench) {
+    auto args = std::make_shared<Args>();
+    auto quick = std::make_shared<bool>(false);
+    CLI::App* rb = bench->add_subcommand("random", "random responses: simulated s per CPU s and wear error (2-DOF, fe), "
+                                                   "and the built-in Fig. 7 sweep's wall time");
+    rb->add_flag("--quick", *quick, "shorter runs against a looser reference (a smoke run)");
+    rb->add_flag("--json", args->json, "print one JSON object");
+    add_command(rb, [args, quick] {
+        const nlohmann::json out = random_benchmark(*quick);
+        if (args->json) {
+            std::cout << out.dump() << '\n';
+            return 0;
+        }
+        for (const auto& c : out["cases"])
+            fmt::print("{}: {:.1f} simulated s in {:.2f} CPU s = {:.1f} per CPU s, {} steps ({:.2f} us each), wear work "
+                       "rate error {:.2g} against rtol {:g}\n",
+                       c["case"].get<std::string>(), c["simulated_s"].get<double>(), c["cpu_s"].get<double>(),
+                       c["simulated_s_per_cpu_s"].get<double>(), c["steps"].get<long>(), c["us_per_step"].get<double>(),
+                       c["relative_error"].get<double>(), c["reference_rtol"].get<double>());
+        const auto& f = out["fig7"];
+        fmt::print("built-in Fig. 7 sweep: {} points on {} threads in {:.2f} s\n", f["points"].get<long>(),
+                   f["threads"].get<int>(), f["wall_s"].get<double>());
+        return 0;
+    });
+}
+
 }  // namespace
 
 void register_bench(CLI::App& app) {
@@ -275,6 +303,7 @@ void register_bench(CLI::App& app) {
     register_bench_skips(bench);
     register_bench_work_precision(bench);
     register_bench_fluidelastic(bench);
+    register_bench_random(bench);
 }
 
 }  // namespace hxtube
