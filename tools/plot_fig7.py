@@ -8,7 +8,6 @@ usage: /usr/bin/python3 tools/plot_fig7.py RESULTS.h5 [-o OUT.png]
 """
 import argparse
 import json
-import pathlib
 import re
 import sys
 
@@ -18,9 +17,6 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from plot_labels import words  # noqa: E402
 
 
 def main():
@@ -47,7 +43,7 @@ def main():
     fig, ax = plt.subplots(figsize=(7, 4.8))
     ax.plot(force, pts["peak_amplitude_m"] * 1e3, "-o", color="tab:blue", label="peak response")
     ax.axhline(clearance * 1e3, color="k", ls=":", lw=0.8, label="clearance $C_r$")
-    ax.set_xlabel(f"excitation force amplitude, {words(x)} (N)")
+    ax.set_xlabel(f"excitation force amplitude, {first} (N)")
     ax.set_ylabel("peak response (mm)", color="tab:blue")
     ax2 = ax.twinx()
     ok = np.isfinite(pts["zeta"])
