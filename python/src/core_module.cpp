@@ -26,8 +26,18 @@ json load(const std::string& config, bool is_file, const std::string& base_dir, 
     return hxtube::prepared_config(std::move(doc), base_dir, {}, sets);
 }
 
+// A stop request lives for one call: whatever ends the call (an exception too) clears it, so that
+// a sweep's interruption never reaches the next call.
+struct StopRequestScope {
+    StopRequestScope() { hxtube::clear_stop_request(); }
+    ~StopRequestScope() { hxtube::clear_stop_request(); }
+    StopRequestScope(const StopRequestScope&) = delete;
+    StopRequestScope& operator=(const StopRequestScope&) = delete;
+};
+
 std::string run(const std::string& config, bool is_file, const std::vector<std::string>& sets, const std::string& out,
                 double max_steps, bool force) {
+    const StopRequestScope scope;
     return hxtube::run_job(load(config, is_file, ".", sets), out, max_steps, force).dump();
 }
 
@@ -58,13 +68,12 @@ std::string sweep(const std::string& config, bool is_file, const std::string& ba
         }
     };
     const hxtube::MpiSession alone(false);
-    hxtube::clear_stop_request();
+    const StopRequestScope scope;
     std::optional<hxtube::SweepJob> job;
     {
         const py::gil_scoped_release released;
         job = hxtube::run_sweep_job(plan, opt, alone);
     }
-    hxtube::clear_stop_request();
     if (raised) throw std::move(*raised);
     const hxtube::SweepSummary& s = job->summary;
     return json{{"points", s.done},     {"computed", s.computed}, {"failed", s.failed},
