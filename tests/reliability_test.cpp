@@ -282,6 +282,51 @@ TEST_CASE("damaged and foreign results files: query exits 2 or prints the true t
     for (const auto& [k, v] : family) fmt::print("  {}: {}\n", k, v);
 }
 
+TEST_CASE("damaged and foreign run files: query exits 2 or prints the true table, never a signal or a hang") {
+    const std::string run = reliability_scratch("rq.h5").string(), bad = reliability_scratch("rq_damaged.h5").string(),
+                      text = reliability_scratch("rq.csv").string();
+    REQUIRE(spawn({binary(), "run", test::source_path("configs/case1.json"), "--force", "-o", run, "--set",
+                   "/integration/duration_s=0.005"}).code == 0);
+    const std::string bytes = slurp(run);
+    const std::vector<std::string> tables{"history", "impacts", "impact_forces", "supports"};
+    std::map<std::string, std::string> truth;
+    for (const std::string& t : tables) {
+        REQUIRE(spawn({binary(), "query", run, "--table", t, "--format", "csv"}, text).code == 0);
+        truth[t] = slurp(text);
+    }
+    std::mt19937_64 rng(17);
+    std::map<std::string, int> family;
+    auto judge = [&](const std::string& kind) {
+        for (const std::string& table : tables) {
+            const Ended e = spawn({binary(), "query", bad, "--table", table, "--format", "csv"}, text, std::chrono::seconds(20));
+            REQUIRE_MESSAGE(e.exited(), kind << " /" << table << ": signal " << e.signal << (e.hung ? " (hung)" : ""));
+            CHECK_MESSAGE((e.code == 0 || e.code == 2), kind << " /" << table << ": exit " << e.code);
+            if (e.code == 0) CHECK_MESSAGE(slurp(text) == truth[table], kind << " /" << table << ": a wrong table with exit 0");
+            ++family[fmt::format("{}: {}", kind, e.code == 0 ? "the true table" : "exit 2")];
+        }
+    };
+    for (int i = 0; i < process_cases(60); ++i) {
+        std::string b = bytes;
+        b[rng() % b.size()] ^= static_cast<char>(1 << (rng() % 8));
+        std::ofstream(bad, std::ios::binary) << b;
+        judge("bit flip");
+    }
+    for (int i = 0; i < process_cases(10); ++i) {
+        std::ofstream(bad, std::ios::binary) << bytes.substr(0, rng() % bytes.size());
+        judge("truncated");
+    }
+    // A run file's shape with a support group that is not named by an index.
+    {
+        h5::Handle f = h5::create_file(bad);
+        h5::write_attribute(f.get(), "summary_json", std::string("{}"));
+        h5::Handle all = h5::create_group(f.get(), "supports");
+        h5::create_group(all.get(), "not_an_index");
+    }
+    judge("foreign");
+    CHECK(family["foreign: exit 2"] == 4);
+    for (const auto& [k, v] : family) fmt::print("  {}: {}\n", k, v);
+}
+
 TEST_CASE("damaged journals, a full disk, kill -9 at random moments: the final table is always the true one") {
     json j = small_sweep(0.004);
     j["base"]["integration"]["duration_s"] = 0.03;  // points of some tens of ms

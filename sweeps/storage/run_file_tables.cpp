@@ -34,15 +34,34 @@ struct Source {
     std::vector<Part> parts;
 };
 
+// A group named by an index (a support's, a node's); anything else is a damaged or foreign file.
+double index_of(const std::string& text, const std::string& where) {
+    std::size_t used = 0;
+    long long i = -1;
+    try {
+        i = std::stoll(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used == 0 || used != text.size() || i < 0)
+        throw std::runtime_error(fmt::format("{}/{} is not named by an index: not a run file's", where, text));
+    return static_cast<double>(i);
+}
+
+// The indexed groups under `parent`, by index.
+std::vector<Part> indexed_parts(hid_t f, const std::string& parent) {
+    h5::Handle all(H5Gopen2(f, parent.c_str(), H5P_DEFAULT), H5Gclose);
+    if (!all) throw std::runtime_error(fmt::format("/{} is not a group", parent));
+    std::vector<Part> parts;
+    for (const std::string& id : h5::children(all.get())) parts.push_back({parent + "/" + id, {index_of(id, "/" + parent)}});
+    std::sort(parts.begin(), parts.end(), [](const Part& a, const Part& b) { return a.keys[0] < b.keys[0]; });
+    return parts;
+}
+
 // Every support's group: /supports/<i> of a tube with supports at nodes, else the root.
 std::vector<Part> support_parts(hid_t f) {
     if (!h5::exists(f, "supports")) return {{"/", {0}}};
-    h5::Handle all(H5Gopen2(f, "supports", H5P_DEFAULT), H5Gclose);
-    std::vector<std::string> ids = h5::children(all.get());
-    std::sort(ids.begin(), ids.end(), [](const std::string& a, const std::string& b) { return std::stoll(a) < std::stoll(b); });
-    std::vector<Part> parts;
-    for (const std::string& id : ids) parts.push_back({"supports/" + id, {std::stod(id)}});
-    return parts;
+    return indexed_parts(f, "supports");
 }
 
 const Column kSupportIndex{"support_index", "int64", "1", "index in the config's supports list"};
@@ -56,13 +75,8 @@ Source source(hid_t f, const std::string& name) {
         }
         return s;
     }
-    if (name == "nodes" && h5::exists(f, "nodes")) {
-        Source s{{{"node", "int64", "1", "the node whose history the row is (0-based)"}}, {}};
-        h5::Handle all(H5Gopen2(f, "nodes", H5P_DEFAULT), H5Gclose);
-        for (const std::string& n : h5::children(all.get())) s.parts.push_back({"nodes/" + n, {std::stod(n)}});
-        std::sort(s.parts.begin(), s.parts.end(), [](const Part& a, const Part& b) { return a.keys[0] < b.keys[0]; });
-        return s;
-    }
+    if (name == "nodes" && h5::exists(f, "nodes"))
+        return {{{"node", "int64", "1", "the node whose history the row is (0-based)"}}, indexed_parts(f, "nodes")};
     if (name == "modes" && h5::exists(f, "modes")) return {{}, {{"modes", {}}}};
     return {};
 }
@@ -140,7 +154,7 @@ Table supports_table(hid_t f) {
         double node = -1;
         if (parts[0].group != "/" && r < parts.size()) {
             h5::Handle g(H5Gopen2(f, parts[r].group.c_str(), H5P_DEFAULT), H5Gclose);
-            node = std::stod(h5::read_attribute_text(g.get(), "node"));
+            node = index_of(h5::read_attribute_text(g.get(), "node"), "/" + parts[r].group + " node");
         }
         t.numbers[0].push_back(static_cast<double>(r));
         t.numbers[1].push_back(node);
