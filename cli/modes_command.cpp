@@ -31,13 +31,14 @@ void register_modes(CLI::App& app) {
                     "auto (sparse Lanczos for the lowest modes of a large model), dense, or sparse")
         ->check(CLI::IsMember({"auto", "dense", "sparse"}));
     add_command(sub, [a] {
-        // A sweep config's tube is its base's.
+        // A sweep config's tube is its base's (a base_config file's errors name /base_config).
         const nlohmann::json doc = read_json_file(a->config);
+        const nlohmann::json run = run_config_of(doc, config_dir(a->config));
         RunConfig cfg;
         try {
-            cfg = parse_run_config(run_config_of(doc, config_dir(a->config)));
+            cfg = parse_run_config(run);
         } catch (const ConfigError& e) {
-            if (is_sweep_config(doc) && e.path() != "/base_config") throw e.under("/base", "the sweep's base");
+            if (is_sweep_config(doc)) throw e.under("/base", "the sweep's base");
             throw;
         }
         const FeTubeModel* fe = cfg.spec.tube.as<FeTubeModel>();

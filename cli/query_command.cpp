@@ -33,6 +33,7 @@ struct QueryArgs {
 struct QueryTable {
     Table t;
     std::size_t own = 0;
+    bool run_file = false;  // written by hxtube run (its tables: run_file_tables)
 };
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -181,7 +182,8 @@ void join_points(QueryTable& q, const Table& points) {
 QueryTable read_query_table(QueryArgs& a) {
     try {
         QueryTable q;
-        if (is_run_file(a.file)) {
+        q.run_file = is_run_file(a.file);
+        if (q.run_file) {
             if (a.table.empty()) a.table = run_file_tables(a.file).front();
             q.t = read_run_table(a.file, a.table);
             q.own = q.t.columns.size();
@@ -198,7 +200,7 @@ QueryTable read_query_table(QueryArgs& a) {
 }
 
 void describe(const QueryTable& q, const QueryArgs& a) {
-    if (is_run_file(a.file)) {
+    if (q.run_file) {
         std::string tables;
         for (const std::string& n : run_file_tables(a.file)) tables += (tables.empty() ? "" : ", ") + n;
         fmt::print("{}: run file; table {} with {} rows (tables: {})\n", a.file, a.table, q.t.rows, tables);
@@ -306,13 +308,13 @@ void register_query(CLI::App& app) {
     CLI::App* sub = app.add_subcommand("query", "Filter, select, sort and print a table of a sweep's or a run's file");
     sub->add_option("file", a->file, "results file written by hxtube sweep, or a run file written by hxtube run")
         ->required()->check(CLI::ExistingFile);
-    std::string tables;
+    std::string tables, run_tables;
     for (const auto& an : default_analyses())
         for (const TableSpec& t : an->table_specs()) tables += ", " + t.name;
+    for (const std::string& n : run_file_table_names()) run_tables += (run_tables.empty() ? "" : ", ") + n;
     sub->add_option("--table", a->table,
-                    "a sweep's: points (default)" + tables +
-                        " (these with the /points columns by point_id); a run's: history (default), impacts, "
-                        "impact_forces, spectrum, supports, nodes, modes");
+                    "a sweep's: points (default)" + tables + " (these with the /points columns by point_id); a run's: " +
+                        run_tables + " (by default the first the file holds)");
     sub->add_flag("--describe", a->describe, "list the columns with their units");
     sub->add_option("--where", a->where, "filter, e.g. \"K_N_per_m >= 1e7 and zeta > 0.02\"");
     sub->add_option("--select", a->select, "comma-separated columns to print (default: all)");

@@ -97,7 +97,6 @@ const std::vector<ColumnOf<SpectrumRow>>& spectrum_columns() {
     return c;
 }
 
-
 const std::vector<ColumnOf<ImpactForceBin>>& impact_force_columns() {
     using B = ImpactForceBin;
     static const std::vector<ColumnOf<B>> c{

@@ -27,9 +27,10 @@ void write_history(hid_t group, const std::array<HistoryColumn, N>& columns, Dat
     h5::attach_scale(group, "t");
 }
 
-// Declared columns (io/metric_columns.cpp) of `items` as group `name` of `parent`, one dataset each.
+// Declared columns (io/metric_columns.cpp) of `items` as group `name` of `parent`, one dataset
+// each; the group, for attributes of its own.
 template <class R, class Items>
-void write_declared(hid_t parent, const std::string& name, const std::vector<ColumnOf<R>>& decl, const Items& items) {
+h5::Handle write_declared(hid_t parent, const std::string& name, const std::vector<ColumnOf<R>>& decl, const Items& items) {
     h5::Handle g = h5::create_group(parent, name);
     for (const ColumnOf<R>& c : decl) {
         std::vector<double> v;
@@ -40,6 +41,7 @@ void write_declared(hid_t parent, const std::string& name, const std::vector<Col
         }
         h5::write_column(g.get(), c.column.name, v, c.column.unit, c.column.description);
     }
+    return g;
 }
 
 // A support's history, impacts, their peak forces' distribution and (if asked) its displacement
@@ -55,8 +57,7 @@ void write_support(hid_t parent, const History* history, const ImpactMetrics& m,
     for (const ImpactRecord& x : m.impacts) peaks.push_back(x.peak_force_N);
     write_declared(parent, "impact_forces", impact_force_columns(), impact_force_distribution(peaks, m.window_s, bins));
     if (spectrum) {
-        write_declared(parent, "spectrum", spectrum_columns(), spectrum_rows(*spectrum));
-        h5::Handle g(H5Gopen2(parent, "spectrum", H5P_DEFAULT), H5Gclose);
+        const h5::Handle g = write_declared(parent, "spectrum", spectrum_columns(), spectrum_rows(*spectrum));
         h5::write_attribute(g.get(), "averages", spectrum->averages);
         h5::write_attribute(g.get(), "resolution_Hz", spectrum->resolution_Hz);
     }

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <stdexcept>
 
+#include "analyses/analysis.hpp"
 #include "h5.hpp"
 #include "hxtube/observers/history.hpp"
 #include "hxtube/tubes/node_history.hpp"
@@ -64,11 +65,9 @@ std::vector<Part> support_parts(hid_t f) {
     return indexed_parts(f, "supports");
 }
 
-const Column kSupportIndex{"support_index", "int64", "1", "index in the config's supports list"};
-
 Source source(hid_t f, const std::string& name) {
     if (name == "history" || name == "impacts" || name == "impact_forces" || name == "spectrum") {
-        Source s{{kSupportIndex}, {}};
+        Source s{{support_index_column()}, {}};
         for (Part p : support_parts(f)) {
             p.group = (p.group == "/" ? "" : p.group + "/") + name;
             if (h5::exists(f, p.group)) s.parts.push_back(p);
@@ -146,7 +145,7 @@ Table supports_table(hid_t f) {
     const json rows = summary.contains("supports") ? summary["supports"] : json::array({summary});
     const std::vector<Part> parts = support_parts(f);
     Table t;
-    t.columns = {kSupportIndex, {"node", "int64", "1", "node of the support (0-based; -1 for a tube without nodes)"}};
+    t.columns = {support_index_column(), {"node", "int64", "1", "node of the support (0-based; -1 for a tube without nodes)"}};
     for (const ColumnOf<ImpactMetrics>& c : impact_metric_columns()) t.columns.push_back(c.column);
     t.numbers.assign(t.columns.size(), {});
     t.strings.assign(t.columns.size(), {});
@@ -167,9 +166,12 @@ Table supports_table(hid_t f) {
     return t;
 }
 
-const char* const kTables[] = {"history", "impacts", "impact_forces", "spectrum", "supports", "nodes", "modes"};
-
 }  // namespace
+
+const std::vector<std::string>& run_file_table_names() {
+    static const std::vector<std::string> n{"history", "impacts", "impact_forces", "spectrum", "supports", "nodes", "modes"};
+    return n;
+}
 
 bool is_run_file(const std::string& file) {
     try {
@@ -183,8 +185,8 @@ bool is_run_file(const std::string& file) {
 std::vector<std::string> run_file_tables(const std::string& file) {
     const h5::Handle f = open_run_file(file);
     std::vector<std::string> names;
-    for (const char* n : kTables)
-        if (std::string(n) == "supports" || !source(f.get(), n).parts.empty()) names.emplace_back(n);
+    for (const std::string& n : run_file_table_names())
+        if (n == "supports" || !source(f.get(), n).parts.empty()) names.push_back(n);
     return names;
 }
 

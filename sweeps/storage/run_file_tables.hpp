@@ -13,7 +13,8 @@ namespace hxtube {
 
 // A file `hxtube run` wrote (its summary attribute, no /points).
 bool is_run_file(const std::string& file);
-// The tables the run file holds, in the order above.
+// Every table a run file can hold, in the order above; those `file` holds.
+const std::vector<std::string>& run_file_table_names();
 std::vector<std::string> run_file_tables(const std::string& file);
 // Throws std::runtime_error for a table the file does not hold (naming those it does) or a
 // damaged one.
