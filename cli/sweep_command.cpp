@@ -42,6 +42,31 @@ SweepPlan load_plan(const SweepArgs& a) {
     return parse_sweep_config(prepared_config(doc, dir, a.merges, a.sets), dir, a.max_steps);
 }
 
+// What the sweep did, on rank 0, and its exit code: 1 if a point failed numerically (the table
+// is written whole either way), 128 + the signal if one stopped it.
+int report(const SweepJob& job, const SweepOptions& opt) {
+    const SweepSummary& s = job.summary;
+    if (job.was_complete) {
+        if (s.is_root) fmt::print("{}: complete already ({} points, {} failed); nothing to do\n", opt.out, s.done, s.failed);
+        return s.failed == 0 ? 0 : 1;
+    }
+    if (s.interrupted) {
+        const int sig = StopOnSignals::received();
+        if (s.is_root)
+            std::cerr << fmt::format("hxtube sweep: interrupted by {}: {} of {} points are in {} ({} failed); the same "
+                                     "command with --resume computes the other {}\n",
+                                     StopOnSignals::name(sig), s.done, s.total, opt.out, s.failed, s.total - s.done);
+        return 128 + (sig != 0 ? sig : SIGINT);
+    }
+    if (s.is_root && !opt.quiet)
+        fmt::print("{}: {} points ({} computed now, {} failed) on {} rank(s) x {} thread(s) in {:.2f} s\n", opt.out, s.done,
+                   s.computed, s.failed, s.ranks, s.threads_per_rank, s.wall_time_s);
+    if (s.is_root && s.failed > 0)
+        std::cerr << fmt::format("hxtube sweep: {} of {} points failed (status \"failed\" and the reason in {})\n", s.failed,
+                                 s.done, opt.out);
+    return s.failed > 0 ? 1 : 0;
+}
+
 }  // namespace
 
 void register_sweep(CLI::App& app) {
@@ -76,29 +101,7 @@ void register_sweep(CLI::App& app) {
             a->opt.out = out->count() > 0 ? a->out
                          : a->config.empty() ? std::string("fig7.h5")
                                              : std::filesystem::path(a->config).stem().string() + ".h5";
-            const SweepJob job = run_sweep_job(plan, a->opt, mpi);
-            const SweepSummary& s = job.summary;
-            if (job.was_complete) {
-                if (s.is_root) fmt::print("{}: complete already ({} points, {} failed); nothing to do\n", a->opt.out, s.done, s.failed);
-                return s.failed == 0 ? 0 : 1;
-            }
-            if (s.interrupted) {
-                const int sig = StopOnSignals::received();
-                if (s.is_root)
-                    std::cerr << fmt::format("hxtube sweep: interrupted by {}: {} of {} points are in {} ({} failed); "
-                                             "the same command with --resume computes the other {}\n",
-                                             StopOnSignals::name(sig), s.done, s.total, a->opt.out, s.failed,
-                                             s.total - s.done);
-                return 128 + (sig != 0 ? sig : SIGINT);
-            }
-            if (s.is_root && !a->opt.quiet)
-                fmt::print("{}: {} points ({} computed now, {} failed) on {} rank(s) x {} thread(s) in {:.2f} s\n",
-                           a->opt.out, s.done, s.computed, s.failed, s.ranks, s.threads_per_rank, s.wall_time_s);
-            // The table is written whole either way; a failed point is a numerical failure.
-            if (s.is_root && s.failed > 0)
-                std::cerr << fmt::format("hxtube sweep: {} of {} points failed (status \"failed\" and the reason in {})\n",
-                                         s.failed, s.done, a->opt.out);
-            return s.failed > 0 ? 1 : 0;
+            return report(run_sweep_job(plan, a->opt, mpi), a->opt);
         } catch (const ConfigError& e) {
             if (mpi.rank() == 0) std::cerr << e.what() << '\n';
             if (mpi.active() && mpi.size() > 1) MPI_Abort(MPI_COMM_WORLD, 2);
