@@ -65,7 +65,7 @@ void read_excitation(std::vector<ConfigNode> items, RunSpec& spec) {
 RunConfig parse_run_config(const nlohmann::json& doc) {
     // A sweep config given where a run config is expected: say so, not "unknown key".
     if (doc.is_object())
-        for (const char* key : {"analyses", "axes", "base", "base_config", "tubes"})
+        for (const char* key : kSweepConfigKeys)
             if (doc.contains(key))
                 throw ConfigError::at(std::string("/") + key,
                                       "a run config has no \"" + std::string(key) +

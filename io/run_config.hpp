@@ -17,4 +17,7 @@ struct RunConfig {
 // Throws ConfigError on the first problem, naming its JSON pointer.
 RunConfig parse_run_config(const nlohmann::json& doc);
 
+// The keys of a sweep config that a run config never has: a document with any is a sweep's.
+inline constexpr const char* kSweepConfigKeys[] = {"analyses", "axes", "base", "base_config", "tubes"};
+
 }  // namespace hxtube

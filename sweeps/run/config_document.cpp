@@ -3,12 +3,13 @@
 #include <filesystem>
 
 #include "config_reader.hpp"
+#include "run_config.hpp"
 
 namespace hxtube {
 
 bool is_sweep_config(const nlohmann::json& doc) {
     if (!doc.is_object()) return false;
-    for (const char* key : {"base", "base_config", "axes", "tubes", "analyses"})
+    for (const char* key : kSweepConfigKeys)
         if (doc.contains(key)) return true;
     return false;
 }
