@@ -186,6 +186,35 @@ TEST_CASE("random response: it stops when the target's interval is narrow enough
     CHECK(r.batches >= o.min_batches);
 }
 
+// The wear example's tube rattling in its wet 100 um hole (configs/turbulence_wear.json, flow
+// level 4): its statistics are integrals over impacts that the adaptive steps cross in a few
+// samples each, where a trapezoid's error would follow the step's square.
+TEST_CASE("random response, rattling tube: at rtol 1e-6 its wear work rate and impulse are the converged ones within 1e-3") {
+    const nlohmann::json j = {
+        {"tube", {{"damping_N_s_per_m", 2.6}}},
+        {"support", {{"clearance_m", 1e-4}}},
+        {"excitation", {{{"type", "random"}, {"direction", "yz"}, {"seed", 1}, {"yz_correlation", 0.0},
+                         {"psd", {{"frequency_Hz", {20.0, 200.0}}, {"N2_per_Hz", {0.08, 0.08}}}}}}},
+        {"integration", {{"dt_s", 5e-4}, {"rtol", 1e-6}}}};
+    const RunSpec spec = parse_run_config(j).spec;
+    RandomResponseOptions o;
+    o.transient_s = 0.5;
+    o.batch_s = 0.5;
+    o.max_duration_s = 2.5;
+    o.target_rel_ci95 = 1e-12;  // the whole duration, the same realisation for both
+    const RandomResponse r = random_response(spec, o);
+    RunSpec fine = spec;
+    fine.integration.scheme = Scheme::dopri5_events;
+    fine.integration.rtol = 1e-9;
+    const RandomResponse ref = random_response(fine, o);
+    REQUIRE(r.status == StepStatus::ok);
+    REQUIRE(ref.status == StepStatus::ok);
+    REQUIRE(ref.stats.impact_rate_per_s.mean > 10);  // rattling, not resting
+    CHECK(r.stats.wear_work_rate_W.mean == test::approx(ref.stats.wear_work_rate_W.mean).epsilon(1e-3));
+    CHECK(r.stats.mean_contact_force_N.mean == test::approx(ref.stats.mean_contact_force_N.mean).epsilon(1e-3));
+    CHECK(r.stats.rms_displacement_radial_m.mean == test::approx(ref.stats.rms_displacement_radial_m.mean).epsilon(1e-4));
+}
+
 TEST_CASE("Student's t quantile t(0.975)") {
     CHECK(student_t975(1) == test::approx(12.7062).epsilon(1e-5));
     CHECK(student_t975(2) == test::approx(4.30265).epsilon(1e-5));

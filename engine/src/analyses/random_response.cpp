@@ -6,6 +6,7 @@
 
 #include "hxtube/core/invariant.hpp"
 #include "hxtube/observers/contact_measures.hpp"
+#include "hxtube/observers/step_integral.hpp"
 #include "hxtube/time/integrate.hpp"
 
 namespace hxtube {
@@ -114,9 +115,9 @@ Estimate reported(const Ratio& q, const RatioEstimate& e, std::size_t k) {
     return {root, root > 0 ? half / (2 * root) : 0.0};
 }
 
-// Accumulates the batches from the accepted steps (trapezoids between samples; the adaptive
-// scheme puts a sample on every contact entry and exit). An impact belongs to the batch it
-// starts in.
+// Accumulates the batches from the accepted steps (StepIntegral between samples: the adaptive
+// scheme puts a sample on every contact entry and exit and every other change of force law).
+// A step belongs to the batch it ends in, an impact to the batch it starts in.
 class BatchObserver {
 public:
     std::vector<Batch> batches;
@@ -124,29 +125,31 @@ public:
 
     void begin_batch() { batches.emplace_back(); }
 
-    // One accepted step of length dt (0 for the first sample) ending at node position u.
-    void observe(double dt, const Eigen::Vector2d& u, const SupportEval& s) {
+    // One accepted step of length dt (0 for the first sample) ending at time t, node position u.
+    void observe(double t, double dt, const Eigen::Vector2d& u, const SupportEval& s) {
         const bool contact = in_contact(s);
-        const Now now{u[0] * u[0], u[1] * u[1], contact_force_N(s), contact ? s.v_slip : 0.0, wear_power_W(s)};
+        const double Fc = contact_force_N(s), slip = contact ? s.v_slip : 0.0;
         Batch& b = batches.back();
-        if (have_prev_ && dt > 0) {
-            const double h = dt;
-            b.time += h;
-            b.y2 += 0.5 * h * (prev_.y2 + now.y2);
-            b.z2 += 0.5 * h * (prev_.z2 + now.z2);
-            b.impulse += 0.5 * h * (prev_.Fc + now.Fc);
-            b.wear += 0.5 * h * (prev_.wear + now.wear);
-            b.slip2 += 0.5 * h * (prev_.slip * prev_.slip + now.slip * now.slip);
-            b.contact_time += contact_time_s(prev_contact_, contact, h);
+        if (!have_prev_ || dt > 0) {  // a repeated sample adds nothing; the first, its start
+            const bool same_law = have_prev_ && force_law(s) == prev_law_;
+            b.y2 += y2_.add(t, u[0] * u[0], same_law);
+            b.z2 += z2_.add(t, u[1] * u[1], same_law);
+            b.impulse += impulse_.add(t, Fc, same_law);
+            b.wear += wear_.add(t, wear_power_W(s), same_law);
+            b.slip2 += slip2_.add(t, slip * slip, same_law);
+            if (have_prev_) {
+                b.time += dt;
+                b.contact_time += contact_time_s(prev_contact_, contact, dt);
+            }
         }
         if (contact && !prev_contact_) {
             open_ = batches.size() - 1;
             peak_ = 0;
             batches[open_].impacts += 1;
         }
-        if (contact) peak_ = std::max(peak_, now.Fc);
+        if (contact) peak_ = std::max(peak_, Fc);
         if (!contact && prev_contact_) close_impact();
-        prev_ = now;
+        prev_law_ = force_law(s);
         prev_contact_ = contact;
         have_prev_ = true;
     }
@@ -157,9 +160,6 @@ public:
     }
 
 private:
-    struct Now {
-        double y2, z2, Fc, slip, wear;
-    };
     void close_impact() {
         Batch& b = batches[open_];
         b.peak += peak_;
@@ -167,7 +167,8 @@ private:
         b.largest = std::max(b.largest, peak_);
         peaks.push_back(peak_);
     }
-    Now prev_{};
+    StepIntegral y2_, z2_, impulse_, wear_, slip2_;
+    ForceLaw prev_law_;
     bool have_prev_ = false, prev_contact_ = false;
     std::size_t open_ = 0;
     double peak_ = 0;
@@ -222,7 +223,7 @@ RandomResponse run_batches(TubeSimulation& sim, std::size_t supports, const Rand
     const double start_s = sim.t();
     const TubeObserver observe = [&](const TubeSample& sm) {
         HXTUBE_INVARIANT(sm.supports.size() == obs.size(), "a sample of every support the model lists");
-        for (std::size_t k = 0; k < obs.size(); ++k) obs[k].observe(sm.dt, sm.supports[k].x, *sm.supports[k].ev);
+        for (std::size_t k = 0; k < obs.size(); ++k) obs[k].observe(sm.t, sm.dt, sm.supports[k].x, *sm.supports[k].ev);
         for (std::size_t k = 0; k < spectra.size(); ++k) spectra[k].observe(sm.t, sm.supports[k].x, sm.supports[k].v);
     };
     while (out.status == StepStatus::ok && sim.t() + o.batch_s <= o.max_duration_s * (1 + 1e-12)) {

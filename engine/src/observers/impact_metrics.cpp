@@ -6,6 +6,7 @@
 
 #include "hxtube/core/numerics.hpp"
 #include "hxtube/observers/contact_measures.hpp"
+#include "hxtube/observers/step_integral.hpp"
 
 namespace hxtube {
 
@@ -62,11 +63,9 @@ void SampledSignal::add(double t, double f, bool same_law) {
     if (count_ > 0) {
         double step = 0.5 * h * (f + f_[0]);  // trapezoid
         if (smooth_ >= 2) {
-            // The parabola p = f1 + b u + a u^2 (u = t - t1) through the last three samples.
             const double t1 = t_[0], f1 = f_[0], t2 = t_[1], f2 = f_[1];
-            const double d1 = (f1 - f2) / (t1 - t2), d0 = (f - f1) / h;
-            const double a = (d0 - d1) / (t - t2), b = d1 + a * (t1 - t2);
-            step -= a * h * h * h / 6.0;  // the trapezoid's error on it, -h^3 p''/12
+            const auto [a, b] = parabola_through(t2, f2, t1, f1, t, f);
+            step = parabola_step_integral({a, b}, h, f1, f);
             if (resolved && f1 >= f && f1 >= f2) {
                 // A sampled maximum at t1. Its parabola errs by O(h^3) (the peak's cubic term
                 // moves the vertex), a cubic through four samples by O(h^4), least when centred
@@ -97,8 +96,7 @@ void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
     const double Fc = contact_force_N(s);
     const double wear = wear_power_W(s);
     if (std::isnan(t_first_)) t_first_ = t;
-    // The zone too: with the paper's frozen tangential film, Ft jumps where full contact begins.
-    const bool same_law = have_prev_ && s.mode == prev_mode_ && s.zone == prev_zone_ && s.stick == prev_stick_;
+    const bool same_law = have_prev_ && force_law(s) == prev_law_;
     normal_.add(t, -s.Fn, same_law);
     tangential_.add(t, std::abs(s.Ft), same_law && (s.Ft >= 0) == (prev_Ft_ >= 0));
     wear_.add(t, wear, same_law);
@@ -149,7 +147,7 @@ void ImpactMetricsObserver::observe(double t, double dt, const SupportEval& s) {
     have_prev_ = true;
     prev_e_ = s.e; prev_Fn_ = s.Fn; prev_Ft_ = s.Ft; prev_contact_ = contact;
     prev_n_ = s.n; prev_Xw_film_ = s.Xw_film;
-    prev_mode_ = s.mode; prev_zone_ = s.zone; prev_stick_ = s.stick;
+    prev_law_ = force_law(s);
     t_last_ = t;
 }
 

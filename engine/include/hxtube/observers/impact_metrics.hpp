@@ -8,6 +8,7 @@
 #include <limits>
 #include <vector>
 
+#include "hxtube/observers/contact_measures.hpp"
 #include "hxtube/physics/support.hpp"
 
 namespace hxtube {
@@ -90,9 +91,7 @@ private:
     double prev_e_ = 0, prev_Fn_ = 0, prev_Ft_ = 0, prev_Xw_film_ = 0;
     Eigen::Vector2d prev_n_ = Eigen::Vector2d::Zero();
     bool prev_contact_ = false;
-    unsigned prev_mode_ = 0;
-    Zone prev_zone_ = Zone::fluid;
-    bool prev_stick_ = false;
+    ForceLaw prev_law_;
     SampledSignal normal_, tangential_, impact_, wear_, displacement_, displacement_squared_;
     int last_sign_ = 0;
     double contact_time_ = 0, t_first_ = NAN, t_last_ = NAN;
