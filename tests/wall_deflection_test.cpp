@@ -27,6 +27,35 @@ TEST_CASE("solver stays inside its bracket on a residual singular at both ends")
     CHECK(outside == 0);
 }
 
+TEST_CASE("solver: an earlier solve's slope saves an evaluation and finds the same root; a wrong one still converges") {
+    const double lo = -1.0, hi = 1.0;
+    int evaluations = 0;
+    auto R = [&](double x) {
+        ++evaluations;
+        return 1e3 * x - 1.0 / (x - lo) + 1e-3 / (hi - x) + 5e3;
+    };
+    const WallSolve first = solve_wall_deflection(R, -0.5, lo, hi);
+    const int plain = evaluations;
+    REQUIRE(first.converged);
+    REQUIRE(first.slope > 0);
+    // A neighbouring solve (the residual shifted, as the next stage's) from the first's slope.
+    auto shifted = [&](double x) { return R(x) + 1.0; };
+    evaluations = 0;
+    const WallSolve fd = solve_wall_deflection(shifted, first.Xw, lo, hi);
+    const int without = evaluations;
+    evaluations = 0;
+    const WallSolve hinted = solve_wall_deflection(shifted, first.Xw, lo, hi, {}, first.slope);
+    CHECK(hinted.converged);
+    CHECK(evaluations == without - 1);
+    CHECK(std::abs(hinted.Xw - fd.Xw) < 1e-9 / first.slope);
+    for (double wrong : {1e-3 * first.slope, 1e3 * first.slope}) {
+        const WallSolve w = solve_wall_deflection(shifted, first.Xw, lo, hi, {}, wrong);
+        CHECK(w.converged);
+        CHECK(std::abs(shifted(w.Xw)) <= numerics::kWallResidualTol_N);
+    }
+    CHECK(plain > 2);
+}
+
 TEST_CASE("wall balance eq. (9) converges for eps_e up to 0.9999 at any approach speed") {
     SupportParams s;
     s.roughness_m = 1e-12;   // push the contact zone out of the way to reach eps_e -> 1

@@ -249,9 +249,13 @@ void Support::newton_wall_balance(FilmBalance& out, const FilmContext& c, const 
     };
     const double e = c.e, Cr = s_.clearance_m;
     const double lo = e - Cr * (1.0 - numerics::kClosure), hi = e + Cr * (1.0 - numerics::kClosure);
-    // From the predictor, or with the effective centre at the hole centre.
-    const double guess = w.predicted > lo && w.predicted < hi ? 0.0 : e - w.predicted;
-    out.solve = solve_wall_deflection(residual, guess, lo - w.predicted, hi - w.predicted, newton_);
+    // From an earlier stage's acceleration, the predictor, or with the effective centre at the
+    // hole centre.
+    const double hinted = w.mem.hinted && !w.bdf2 && w.h > 0 ? w.h * w.h * w.mem.hint_ddot : NAN;
+    double guess = w.predicted > lo && w.predicted < hi ? 0.0 : e - w.predicted;
+    if (w.predicted + hinted > lo && w.predicted + hinted < hi) guess = hinted;
+    out.solve = solve_wall_deflection(residual, guess, lo - w.predicted, hi - w.predicted, newton_,
+                                      w.mem.hinted ? w.mem.hint_slope : 0.0);
     out.forces = last_q == out.solve.Xw ? last : predicted_trial(c, w, out.solve.Xw);
     out.solve.Xw += w.predicted;
 }
@@ -367,9 +371,11 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
     wall.Xw_film += carry * mem.stage_dX;
     wall.Xw_film_dot += carry * mem.stage_dV;
     wall.given_ddot = carry * mem.given_ddot;
+    wall.hint_ddot = carry * mem.hint_ddot;
     const FilmBalance fb = film_balance(k, r, wall, h);
     SupportEval out;
     out.newton_iterations = fb.solve.iterations;
+    out.wall_slope = std::isfinite(fb.solve.slope) ? fb.solve.slope : 0.0;
     out.status = fb.solve.converged ? StepStatus::ok
                  : fb.solve.no_root     ? StepStatus::wall_left_behind
                                         : StepStatus::wall_newton_failed;

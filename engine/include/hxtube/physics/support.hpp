@@ -76,6 +76,12 @@ struct SupportMemory {
     // and no balance is solved. Zero and false for every other scheme.
     double stage_dX = 0, stage_dV = 0, given_ddot = 0;
     bool wall_given = false;
+    // An earlier stage's solve of the same step, where the balance is solved (ArkImex): its
+    // acceleration X'', from which this stage's start is guessed (the departure q = h^2 X''),
+    // and its slope dR/dq (0: none), the same at every stage's gamma h. They speed the Newton
+    // iteration up; its root, to its tolerance, is the same.
+    double hint_ddot = 0, hint_slope = 0;
+    bool hinted = false;
 
     // The same acceleration with an undeformed wall and no contact (a start).
     SupportMemory undeformed() const {
@@ -129,6 +135,7 @@ struct SupportEval {
     bool film_capped = false;
     bool stick = false;
     int newton_iterations = 0;
+    double wall_slope = 0;      // the balance's last slope dR/dq (0: no Newton iteration), N/m
     // Not ok: the wall balance failed (shrink the step), or has no root (wall_left_behind).
     StepStatus status = StepStatus::ok;
 };

@@ -95,6 +95,7 @@ private:
     struct Stages {
         std::array<State, kStages> k;
         std::array<std::array<Wall, kMaxWalls>, kStages> w{};
+        std::array<std::array<double, kMaxWalls>, kStages> slope{};  // each solve's dR/dq
         int walls = 0;
     };
 
@@ -106,6 +107,7 @@ private:
         for (int j = 0; j < st.walls; ++j) {
             const double c = i > 0 ? s[j].carry : 1.0;
             st.w[i][j] = {c * s[j].Xw_film_dot, c * s[j].Xw_film_ddot};
+            st.slope[i][j] = s[j].wall_slope;
         }
     }
 
@@ -135,6 +137,11 @@ private:
             ms[j].stage_dV = h * d.V;
             ms[j].wall_given = given;
             ms[j].given_ddot = given ? st.w[kStages - 1][j].V : 0.0;
+            // The stage before: its X'' (the step's start's balancing one for the first stage)
+            // and, from the second stage on, its solve's slope.
+            ms[j].hinted = !given;
+            ms[j].hint_ddot = st.w[stages - 1][j].V;
+            ms[j].hint_slope = stages > 1 ? st.slope[stages - 1][j] : 0.0;
         }
         return m;
     }
