@@ -44,6 +44,7 @@ nlohmann::json one_case(const std::string& name, const RunSpec& spec, double dur
     RunSpec fine = spec;
     fine.integration.scheme = Scheme::dopri5_events;
     fine.integration.rtol = spec.integration.rtol / reference_tightening;
+    fine.integration.event_time_tol_s = IntegrationParams{}.event_time_tol_s;  // a config may loosen it
     const RandomResponse ref = random_response(fine, o);
     const double w = r.stats.wear_work_rate_W.mean, w_ref = ref.stats.wear_work_rate_W.mean;
     return {{"case", name},
@@ -52,6 +53,8 @@ nlohmann::json one_case(const std::string& name, const RunSpec& spec, double dur
             {"simulated_s_per_cpu_s", r.simulated_s / cpu},
             {"steps", r.steps},
             {"us_per_step", 1e6 * cpu / static_cast<double>(r.steps)},
+            {"evaluations_per_step", static_cast<double>(r.evaluations) / static_cast<double>(r.steps)},
+            {"ns_per_evaluation", 1e9 * cpu / static_cast<double>(r.evaluations)},
             {"wear_work_rate_W", w},
             {"reference_W", w_ref},
             {"reference_rtol", fine.integration.rtol},

@@ -216,6 +216,7 @@ RandomResponse run_batches(TubeSimulation& sim, std::size_t supports, const Rand
     RandomResponse out;
     IntegrateResult r = sim.advance_to(o.transient_s, [](const TubeSample&) {});
     out.steps += r.steps;
+    out.evaluations += r.evaluations;
     out.status = r.status;
     std::vector<BatchObserver> obs(supports);
     std::vector<ResponseSpectrumObserver> spectra;
@@ -230,6 +231,7 @@ RandomResponse run_batches(TubeSimulation& sim, std::size_t supports, const Rand
         for (BatchObserver& x : obs) x.begin_batch();
         r = sim.advance_to(sim.t() + o.batch_s, observe);
         out.steps += r.steps;
+        out.evaluations += r.evaluations;
         out.status = r.status;
         if (r.status != StepStatus::ok) {
             for (BatchObserver& x : obs) x.batches.pop_back();  // a partial batch is not one

@@ -58,6 +58,7 @@ struct RandomResponse {
     double worst_rel_ci95 = 0;  // the largest target's half-width over |mean|
     StepStatus status = StepStatus::ok;
     std::int64_t steps = 0;
+    std::int64_t evaluations = 0;  // force evaluations, the rejected and event-locating trials' too
     // Every support's: the peak force of each impact of the batches, and (if asked) the PSD.
     std::vector<std::vector<double>> impact_peaks_N;
     std::vector<ResponseSpectrum> spectra;
