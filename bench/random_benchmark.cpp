@@ -32,7 +32,7 @@ RunSpec point_of(const std::string& config, const std::vector<double>& params) {
 }
 
 nlohmann::json one_case(const std::string& name, const RunSpec& spec, double duration_s, double transient_s,
-                        double reference_tightening) {
+                        double reference_rtol) {
     RandomResponseOptions o;
     o.transient_s = transient_s;
     o.batch_s = 0.5;
@@ -43,8 +43,9 @@ nlohmann::json one_case(const std::string& name, const RunSpec& spec, double dur
     const double cpu = cpu_seconds() - t0;
     RunSpec fine = spec;
     fine.integration.scheme = Scheme::dopri5_events;
-    fine.integration.rtol = spec.integration.rtol / reference_tightening;
-    fine.integration.event_time_tol_s = IntegrationParams{}.event_time_tol_s;  // a config may loosen it
+    // One reference whatever the config's settings, so that a change of them is measured.
+    fine.integration.rtol = reference_rtol;
+    fine.integration.event_time_tol_s = IntegrationParams{}.event_time_tol_s;
     const RandomResponse ref = random_response(fine, o);
     const double w = r.stats.wear_work_rate_W.mean, w_ref = ref.stats.wear_work_rate_W.mean;
     return {{"case", name},
@@ -64,12 +65,12 @@ nlohmann::json one_case(const std::string& name, const RunSpec& spec, double dur
 }  // namespace
 
 nlohmann::json random_benchmark(bool quick) {
-    const double tighter = quick ? 10.0 : 100.0;
+    const double reference_rtol = quick ? 1e-8 : 1e-9;
     nlohmann::json cases = nlohmann::json::array();
     cases.push_back(one_case("2-DOF, configs/turbulence_wear.json at flow level 4, 100 um",
-                             point_of("turbulence_wear.json", {4.0, 1e-4}), quick ? 10.0 : 40.0, 0.5, tighter));
+                             point_of("turbulence_wear.json", {4.0, 1e-4}), quick ? 10.0 : 40.0, 0.5, reference_rtol));
     cases.push_back(one_case("fe, 3 supports, configs/multispan_turbulence.json at 100 um",
-                             point_of("multispan_turbulence.json", {1e-4}), quick ? 2.0 : 10.5, 0.5, tighter));
+                             point_of("multispan_turbulence.json", {1e-4}), quick ? 2.0 : 10.5, 0.5, reference_rtol));
     // The built-in sweep as the main job runs it.
     const SweepPlan fig7 = parse_sweep_config(shipped_config("fig7.json"), ".");
     const std::string out = (std::filesystem::temp_directory_path() / "hxtube_bench_fig7.h5").string();
