@@ -162,6 +162,8 @@ if(TARGET hxtube_python)
                        "PYTHONPATH=${CMAKE_BINARY_DIR}/python;HXTUBE_BINARY=$<TARGET_FILE:hxtube>")
 endif()
 add_test(NAME slurm_script_test COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm_script_test.sh $<TARGET_FILE:hxtube>)
+# The reference pages generated from the sources are the checked-in ones (docs/reference/).
+add_test(NAME docs_reference_test COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/validation_index.py --check)
 
 # libFuzzer target for the config parsers (needs clang): docs/STABILITY.md.
 option(HXTUBE_FUZZ "Build the libFuzzer config-parser target (clang only)" OFF)
