@@ -164,6 +164,8 @@ endif()
 add_test(NAME slurm_script_test COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm_script_test.sh $<TARGET_FILE:hxtube>)
 # The reference pages generated from the sources are the checked-in ones (docs/reference/).
 add_test(NAME docs_reference_test COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/validation_index.py --check)
+add_test(NAME docs_cli_reference_test COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/reference_docs.py --check
+         --binary $<TARGET_FILE:hxtube>)
 
 # libFuzzer target for the config parsers (needs clang): docs/STABILITY.md.
 option(HXTUBE_FUZZ "Build the libFuzzer config-parser target (clang only)" OFF)
