@@ -30,7 +30,7 @@ void read_connors(ConfigNode& n, double& lo, double& hi) {
 }
 
 FluidelasticModel read_model(ConfigNode n, const FluidelasticModel& fallback) {
-    if (!n.has("model")) {
+    if (n.empty()) {
         n.finish();
         return fallback;
     }

@@ -28,7 +28,7 @@ void read_section(ConfigNode sec, TubeSection& s) {
     s.external_fluid_density_kg_per_m3 = sec.number("external_fluid_density_kg_per_m3", "kg/m^3", s.external_fluid_density_kg_per_m3, closed(0.0, kMaxDensity_kg_per_m3));
     // Either the user's coefficient or the confinement correlation's for an array and pitch.
     ConfigNode conf = sec.object("added_mass_confinement");
-    if (conf.has("array") || conf.has("pitch_ratio")) {
+    if (!conf.empty()) {
         if (sec.has("added_mass_coefficient"))
             sec.fail("added_mass_coefficient", "no added_mass_coefficient with added_mass_confinement (it gives the coefficient)");
         const TubeArray array = conf.choice("array", "triangular", {"triangular", "square"}) == "triangular" ? TubeArray::triangular

@@ -40,6 +40,36 @@ def test_every_shipped_config_validates(path):
     assert not errors
 
 
+def shipped_base(name):
+    doc = json.loads((ROOT / "configs" / name).read_text())
+    return doc.get("base", doc)
+
+
+def optional_object_configs():
+    """Run configs that use an optional object no shipped config does, as docs/CONFIG.md and
+    docs/FLUIDELASTIC.md describe it: each one the parser accepts."""
+    spectrum = {"integration": {"duration_s": 0.2}, "output": {"spectrum": {"segment_s": 0.1, "sample_rate_Hz": 1000}}}
+    confined = shipped_base("case3.json")
+    confined["tube"]["section"] = {"added_mass_confinement": {"array": "square", "pitch_ratio": 1.44}}
+    time_lag = shipped_base("fluidelastic_wear.json")
+    time_lag["flow"]["fluidelastic"] = {"model": "time_lag", "C_d": 0.5, "C_k": 2.0, "mu": 1.0}
+    zoned = shipped_base("u_tube.json")
+    zoned["flow"]["zones"][0]["fluidelastic"] = {"model": "time_lag", "C_d": 0.5, "C_k": 2.0, "mu": 1.0}
+    return {"output.spectrum": spectrum, "tube.section.added_mass_confinement": confined,
+            "flow.fluidelastic time_lag": time_lag, "flow.zones[i].fluidelastic": zoned}
+
+
+@pytest.mark.parametrize("name", list(optional_object_configs()))
+def test_configs_the_parser_accepts_validate(name, tmp_path):
+    doc = optional_object_configs()[name]
+    path = tmp_path / "config.json"
+    path.write_text(json.dumps(doc))
+    done = hxtube_cli("validate", path, check=False)
+    assert done.returncode == 0, done.stderr
+    errors = [f"{'/'.join(map(str, e.absolute_path))}: {e.message}" for e in validator("run").iter_errors(doc)]
+    assert not errors
+
+
 def resolve(schema, root):
     while "$ref" in schema:
         schema = root["$defs"][schema["$ref"].rsplit("/", 1)[-1]]

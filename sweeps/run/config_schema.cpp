@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <tuple>
 
 #include "config_declarations.hpp"
 #include "run/config_document.hpp"
@@ -144,39 +145,88 @@ struct Recorded {
     std::vector<KeyDeclaration> outer, inner;
 };
 
+// Records what parsing `doc` declares; returns the JSON pointer the parser refused, if it did.
 template <class Parse>
-void record(const json& doc, Parse parse, Recorded& into) {
+std::string record(const json& doc, Parse parse, Recorded& into) {
     DeclarationRecording rec;
+    std::string refused;
     try {
         parse(doc);
-    } catch (const ConfigError&) {
-        // a variant the parser refuses: what it declared before refusing still counts
+    } catch (const ConfigError& e) {
+        refused = e.path();  // a variant the parser refuses: what it declared before still counts
     }
-    if (rec.keys().empty()) return;
+    if (rec.keys().empty()) return refused;
     const void* outer = rec.keys().front().document;
     for (const KeyDeclaration& d : rec.keys()) (d.document == outer ? into.outer : into.inner).push_back(d);
+    return refused;
 }
 
-// The seeds, and every variant of a seed that sets one choice key it declared to another of
-// its values (e.g. tube.model "fe", frequency_response.method "shooting").
+// A declared key's value in `doc`, or null where it (or a parent) is absent.
+const json* value_at(const json& doc, const std::string& pointer) {
+    const json::json_pointer p(pointer);
+    return doc.contains(p) ? &doc.at(p) : nullptr;
+}
+
+// A number inside a declared range, for a required key a variant lacks.
+double inside(const Range& r) {
+    if (std::isfinite(r.lo) && std::isfinite(r.hi)) return 0.5 * (r.lo + r.hi);
+    if (std::isfinite(r.lo)) return r.lo + 1.0;
+    if (std::isfinite(r.hi)) return r.hi - 1.0;
+    return 1.0;
+}
+
+// The seeds, and their variants that set a choice key one declared to another of its values
+// (e.g. tube.model "fe", frequency_response.method "shooting"), or that give an optional object
+// one declared but did not hold: a reader that looks into such an object only when it has keys
+// (output.spectrum) declares them then. The object holds one key no reader knows (kProbe), so
+// that it is not empty; the parser refuses it after reading the rest. Where a variant stops at
+// a required number it lacks (flow.fluidelastic's time_lag coefficients), the number is given
+// one inside its range and the variant parsed again, so that the keys after it are declared
+// too. Variants of variants down to kDepth.
 template <class Parse>
 Recorded explore(const std::vector<json>& seeds, Parse parse) {
+    constexpr int kDepth = 3, kRequiredFills = 8;
+    const json probe = {{"hxtube_schema_probe", nullptr}};
     Recorded all;
+    auto keep = [&](const Recorded& r) {
+        all.outer.insert(all.outer.end(), r.outer.begin(), r.outer.end());
+        all.inner.insert(all.inner.end(), r.inner.begin(), r.inner.end());
+    };
     for (const json& seed : seeds) {
         Recorded first;
         record(seed, parse, first);
+        keep(first);
         std::set<std::pair<std::string, std::string>> tried;
-        for (const KeyDeclaration& d : first.outer) {
-            if (d.kind != "choice") continue;
-            for (const std::string& value : d.choices) {
-                if (!tried.insert({d.path, value}).second) continue;
-                json variant = seed;
-                variant[json::json_pointer(d.path)] = value;
-                record(variant, parse, all);
+        std::vector<std::tuple<json, std::vector<KeyDeclaration>, int>> todo{{seed, first.outer, 0}};
+        for (std::size_t at = 0; at < todo.size(); ++at) {
+            const auto [doc, decls, depth] = todo[at];
+            for (const KeyDeclaration& d : decls) {
+                std::vector<json> values;
+                if (d.kind == "choice")
+                    for (const std::string& v : d.choices) values.emplace_back(v);
+                if ((d.kind == "object" || d.kind == "objects") && !value_at(doc, d.path))
+                    values.push_back(d.kind == "object" ? probe : json::array({probe}));
+                for (const json& v : values) {
+                    if (!tried.insert({d.path, v.dump()}).second) continue;
+                    json variant = doc;
+                    variant[json::json_pointer(d.path)] = v;
+                    Recorded r;
+                    std::string refused = record(variant, parse, r);
+                    for (int fill = 0; fill < kRequiredFills && !refused.empty() && !value_at(variant, refused); ++fill) {
+                        const auto lacked = std::find_if(r.outer.rbegin(), r.outer.rend(), [&](const KeyDeclaration& k) {
+                            return k.path == refused && k.kind == "number";
+                        });
+                        if (lacked == r.outer.rend()) break;
+                        variant[json::json_pointer(refused)] = inside(lacked->range);
+                        keep(r);
+                        r = Recorded{};
+                        refused = record(variant, parse, r);
+                    }
+                    keep(r);
+                    if (depth + 1 < kDepth) todo.emplace_back(std::move(variant), std::move(r.outer), depth + 1);
+                }
             }
         }
-        all.outer.insert(all.outer.end(), first.outer.begin(), first.outer.end());
-        all.inner.insert(all.inner.end(), first.inner.begin(), first.inner.end());
     }
     return all;
 }

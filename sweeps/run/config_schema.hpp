@@ -1,7 +1,6 @@
 // JSON Schemas (draft 2020-12) of the run and the sweep config, made from what the parsers
-// declare (config_declarations.hpp) while they read every shipped config and each variant that
-// changes one choice key to another of its values: the parsers stay the one definition of the
-// language. The schemas are checked in (results_schema/*.schema.json; `hxtube schema --config`),
+// declare (config_declarations.hpp) while they read every shipped config and its variants
+// (explore() in the .cpp): the parsers stay the one definition of the language. The schemas are checked in (results_schema/*.schema.json; `hxtube schema --config`),
 // a test fails when they drift, and every shipped config validates against them.
 //
 // What a schema cannot say, the parser still checks: relations between keys (a start inside
