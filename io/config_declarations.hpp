@@ -15,8 +15,9 @@ namespace hxtube {
 struct KeyDeclaration {
     const void* document = nullptr;  // one per parsed document (its shared unit map)
     std::string path;                // JSON pointer, with the document's array indices
-    // number, integer, boolean, choice, text, object, objects (an array of objects), or raw
-    // (a value the parser interprets itself: any JSON here)
+    // number, integer, boolean, choice, text, object, objects (an array of objects), raw (a
+    // value the parser interprets itself: any JSON here), or asked (has() of an absent key: a
+    // key the reader knows, of a kind it declares only when the key is there)
     std::string kind;
     std::string unit;
     nlohmann::json fallback;  // the default; null when there is none

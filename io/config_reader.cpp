@@ -76,7 +76,10 @@ const nlohmann::json* ConfigNode::lookup(const std::string& key) {
 
 bool ConfigNode::has(const std::string& key) const {
     asked_.insert(key);
-    return source_ && source_->contains(key);
+    const bool present = source_ && source_->contains(key);
+    // A key asked for and absent is one the reader knows: the schema's exploration gives it.
+    if (!present) declare(*this, key, "asked");
+    return present;
 }
 
 const nlohmann::json* ConfigNode::raw(const std::string& key) {

@@ -55,8 +55,14 @@ def optional_object_configs():
     time_lag["flow"]["fluidelastic"] = {"model": "time_lag", "C_d": 0.5, "C_k": 2.0, "mu": 1.0}
     zoned = shipped_base("u_tube.json")
     zoned["flow"]["zones"][0]["fluidelastic"] = {"model": "time_lag", "C_d": 0.5, "C_k": 2.0, "mu": 1.0}
+    axial = shipped_base("case1_6dof.json")
+    axial["tube"]["dofs"] = {"x": {"mass_kg": 0.3}, "rx": {"held": True}}
+    free_stream = shipped_base("fluidelastic_wear.json")
+    del free_stream["flow"]["gap_velocity_m_per_s"]
+    free_stream["flow"].update({"free_stream_velocity_m_per_s": 0.5, "pitch_ratio": 1.44})
     return {"output.spectrum": spectrum, "tube.section.added_mass_confinement": confined,
-            "flow.fluidelastic time_lag": time_lag, "flow.zones[i].fluidelastic": zoned}
+            "flow.fluidelastic time_lag": time_lag, "flow.zones[i].fluidelastic": zoned,
+            "tube.dofs.x, rx (6-DOF)": axial, "flow.free_stream_velocity_m_per_s": free_stream}
 
 
 @pytest.mark.parametrize("name", list(optional_object_configs()))

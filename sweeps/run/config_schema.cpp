@@ -77,6 +77,7 @@ void merge(Key& k, const KeyDeclaration& d) {
 }
 
 void insert(Key& root, const KeyDeclaration& d) {
+    if (d.kind == "asked") return;  // its kind is declared where the key is given (explore)
     const std::vector<std::string> s = segments(d.path);
     Key* at = &root;
     for (std::size_t i = 0; i < s.size(); ++i) {
@@ -178,8 +179,10 @@ double inside(const Range& r) {
 // The seeds, and their variants that set a choice key one declared to another of its values
 // (e.g. tube.model "fe", frequency_response.method "shooting"), or that give an optional object
 // one declared but did not hold: a reader that looks into such an object only when it has keys
-// (output.spectrum) declares them then. The object holds one key no reader knows (kProbe), so
-// that it is not empty; the parser refuses it after reading the rest. Where a variant stops at
+// (output.spectrum) declares them then; so does one that asks for a key (has()) before reading
+// it (a 6-DOF tube's dofs.x). The object holds one key no reader knows (`probe`), so that it
+// is not empty; the parser refuses it after reading the rest (or, where the key is a number,
+// after declaring it). Where a variant stops at
 // a required number it lacks (flow.fluidelastic's time_lag coefficients), the number is given
 // one inside its range and the variant parsed again, so that the keys after it are declared
 // too. Variants of variants down to kDepth.
@@ -204,8 +207,8 @@ Recorded explore(const std::vector<json>& seeds, Parse parse) {
                 std::vector<json> values;
                 if (d.kind == "choice")
                     for (const std::string& v : d.choices) values.emplace_back(v);
-                if ((d.kind == "object" || d.kind == "objects") && !value_at(doc, d.path))
-                    values.push_back(d.kind == "object" ? probe : json::array({probe}));
+                if ((d.kind == "object" || d.kind == "asked") && !value_at(doc, d.path)) values.push_back(probe);
+                if (d.kind == "objects" && !value_at(doc, d.path)) values.push_back(json::array({probe}));
                 for (const json& v : values) {
                     if (!tried.insert({d.path, v.dump()}).second) continue;
                     json variant = doc;
@@ -241,6 +244,19 @@ json document_schema(const std::vector<KeyDeclaration>& decls, const std::string
     return s;
 }
 
+// Keys that exclude another, which no variant that only adds keys reaches: each seed holding
+// the first key also runs with it replaced by the others.
+struct Alternative {
+    const char* instead_of;
+    std::vector<std::pair<const char*, double>> keys;
+};
+const std::vector<Alternative>& alternatives() {
+    static const std::vector<Alternative> a{
+        {"/flow/gap_velocity_m_per_s", {{"/flow/free_stream_velocity_m_per_s", 1.0}, {"/flow/pitch_ratio", 1.5}}},
+    };
+    return a;
+}
+
 std::vector<KeyDeclaration> run_declarations() {
     std::vector<json> seeds{json::object()};
     for (const std::string& name : shipped_config_names()) {
@@ -248,6 +264,15 @@ std::vector<KeyDeclaration> run_declarations() {
         if (!is_sweep_config(doc)) seeds.push_back(doc);
         else if (doc.contains("base")) seeds.push_back(doc["base"]);
     }
+    for (std::size_t i = 0, n = seeds.size(); i < n; ++i)
+        for (const Alternative& a : alternatives()) {
+            if (!value_at(seeds[i], a.instead_of)) continue;
+            json alt = seeds[i];
+            const json::json_pointer gone(a.instead_of);
+            alt[gone.parent_pointer()].erase(gone.back());
+            for (const auto& [key, value] : a.keys) alt[json::json_pointer(key)] = value;
+            seeds.push_back(std::move(alt));
+        }
     Recorded r = explore(seeds, [](const json& d) { parse_run_config(d); });
     r.outer.insert(r.outer.end(), r.inner.begin(), r.inner.end());
     return r.outer;
