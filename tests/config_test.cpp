@@ -1,10 +1,13 @@
 // Configuration: defaults, the shipped configs, and the errors a user sees.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
+#include "run/config_descriptions.hpp"
+#include "run/config_schema.hpp"
 #include "run_config.hpp"
 #include "test_support.hpp"
 
@@ -98,4 +101,35 @@ TEST_CASE("an unknown key or subcommand close to a known one is named: did you m
     std::ifstream in(said);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     CHECK(text.find("did you mean \"hxtube sweep\"") != std::string::npos);
+}
+
+namespace {
+
+// The paths of the schema's leaves (array elements '*'), as run_key_meaning() takes them.
+void schema_leaves(const json& s, const std::string& path, std::vector<std::string>& out) {
+    if (s.contains("properties") && !s["properties"].empty()) {
+        for (const auto& [k, v] : s["properties"].items()) schema_leaves(v, path + "/" + k, out);
+    } else if (s.contains("items") && s["items"].contains("properties") && !s["items"]["properties"].empty()) {
+        for (const auto& [k, v] : s["items"]["properties"].items()) schema_leaves(v, path + "/*/" + k, out);
+    } else {
+        out.push_back(path);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("every run-config key the parsers declare has a meaning, and every meaning a declared key") {
+    std::vector<std::string> leaves;
+    schema_leaves(run_config_schema(), "", leaves);
+    REQUIRE(leaves.size() > 150);
+    for (const std::string& p : leaves) {
+        INFO(p);
+        CHECK_FALSE(run_key_meaning(p).empty());
+    }
+    for (const KeyMeaning& m : run_key_meanings()) {
+        INFO(m.pattern);
+        CHECK(std::any_of(leaves.begin(), leaves.end(), [&](const std::string& p) { return key_pattern_matches(m.pattern, p); }));
+    }
+    // A support of the list means what the support block's key means.
+    CHECK(run_key_meaning("/supports/*/clearance_m") == run_key_meaning("/support/clearance_m"));
 }

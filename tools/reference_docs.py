@@ -1,6 +1,8 @@
 #!/usr/bin/python3
-"""Writes docs/reference/commands.md (every command's options, from its own --help) and
-docs/reference/results.md, results_tables.md (every table and column of a sweep's results
+"""Writes docs/reference/commands.md (every command's options, from its own --help),
+config_run.md (every run-config key, from `hxtube schema --config run`: the parsers'
+declarations and the keys' meanings, sweeps/run/config_descriptions.cpp) and results.md,
+results_tables.md (every table and column of a sweep's results
 file, from `hxtube schema`, the declarations the files are written from). Generated, so that the reference cannot
 drift from the program: `--check` fails when a checked-in page is not what the binary says
 (ctest's docs_cli_reference_test).
@@ -93,12 +95,69 @@ def results_pages(binary: str) -> dict:
             PAGES / "results_tables.md": "\n".join(tables).rstrip() + "\n"}
 
 
+def key_name(path: list) -> str:
+    """tube.section.E_Pa, excitation[i].amplitude_N"""
+    out = ""
+    for part in path:
+        out += "[i]" if part == "*" else ("." if out else "") + part
+    return out
+
+
+def config_rows(schema: dict, path: list, rows: list) -> None:
+    props = schema.get("properties")
+    items = schema.get("items", {}) if isinstance(schema.get("items"), dict) else {}
+    if props:
+        for k in sorted(props):
+            config_rows(props[k], path + [k], rows)
+    elif items.get("properties"):
+        for k in sorted(items["properties"]):
+            config_rows(items["properties"][k], path + ["*", k], rows)
+    else:
+        rows.append((path, schema))
+
+
+def allowed(schema: dict) -> str:
+    if "enum" in schema:
+        return ", ".join(f"`{json.dumps(v)}`" for v in schema["enum"] if v is not None)
+    types = [t for t in (schema.get("type") or []) if t != "null"] if isinstance(schema.get("type"), list) else [schema.get("type")]
+    kind = {"number": "number", "integer": "integer", "boolean": "true, false", "string": "text"}.get(types[0] if types else None, "as the meaning says")
+    lo = next(((schema[k], k) for k in ("minimum", "exclusiveMinimum") if k in schema), None)
+    hi = next(((schema[k], k) for k in ("maximum", "exclusiveMaximum") if k in schema), None)
+    if not lo and not hi:
+        return kind
+    left = "-inf" if not lo else f"{lo[0]:g}"
+    right = "inf" if not hi else f"{hi[0]:g}"
+    return f"{kind} in {'(' if not lo or lo[1].startswith('exclusive') else '['}{left}, {right}{')' if not hi or hi[1].startswith('exclusive') else ']'}"
+
+
+def config_page(binary: str) -> str:
+    s = json.loads(hxtube(binary, "schema", "--config", "run"))
+    rows = []
+    config_rows(s, [], rows)
+    out = ["# Reference: the run config's keys", "", NOTE, "",
+           "Every key the parsers read, with its default, what it may be and what it means, from the same",
+           "declarations as the JSON Schema (`build/hxtube schema --config run`, checked in as",
+           "results_schema/run_config.schema.json). SI units, the unit in the key's name; a missing key or",
+           "null takes the default. What a schema cannot say (relations between keys, required keys of a",
+           "model) the parser checks: docs/CONFIG.md. A sweep's `base` is a run config.", ""]
+    section = None
+    for path, schema in rows:
+        if path[0] != section:
+            section = path[0]
+            out += ["", f"## {section}", "", "| key | default | allowed | meaning |", "|---|---|---|---|"]
+        default = f"`{json.dumps(schema['default'])}`" if "default" in schema else "-"
+        meaning = schema.get("description", "").replace("|", "\\|")
+        out.append(f"| `{key_name(path)}` | {default} | {allowed(schema)} | {meaning} |")
+    return "\n".join(out).rstrip() + "\n"
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--check", action="store_true", help="fail if a checked-in page differs")
     ap.add_argument("--binary", default=str(ROOT / "build" / "hxtube"))
     args = ap.parse_args()
-    want = {PAGES / "commands.md": commands_page(args.binary), **results_pages(args.binary)}
+    want = {PAGES / "commands.md": commands_page(args.binary), PAGES / "config_run.md": config_page(args.binary),
+            **results_pages(args.binary)}
     if args.check:
         stale = [p for p, text in want.items() if not p.exists() or p.read_text() != text]
         for p in stale:
