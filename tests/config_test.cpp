@@ -105,8 +105,10 @@ TEST_CASE("an unknown key or subcommand close to a known one is named: did you m
 
 namespace {
 
-// The paths of the schema's leaves (array elements '*'), as run_key_meaning() takes them.
+// The paths of the schema's leaves (array elements '*'), as run_key_meaning() takes them; a
+// sweep's base (a reference to the run config's schema) is the run config's.
 void schema_leaves(const json& s, const std::string& path, std::vector<std::string>& out) {
+    if (s.contains("$ref")) return;
     if (s.contains("properties") && !s["properties"].empty()) {
         for (const auto& [k, v] : s["properties"].items()) schema_leaves(v, path + "/" + k, out);
     } else if (s.contains("items") && s["items"].contains("properties") && !s["items"]["properties"].empty()) {
@@ -118,18 +120,25 @@ void schema_leaves(const json& s, const std::string& path, std::vector<std::stri
 
 }  // namespace
 
-TEST_CASE("every run-config key the parsers declare has a meaning, and every meaning a declared key") {
+// Every leaf has a meaning, and every meaning's pattern names a leaf.
+void check_meanings(const json& schema, const std::vector<KeyMeaning>& table, std::string (*meaning)(const std::string&),
+                    std::size_t at_least) {
     std::vector<std::string> leaves;
-    schema_leaves(run_config_schema(), "", leaves);
-    REQUIRE(leaves.size() > 150);
+    schema_leaves(schema, "", leaves);
+    REQUIRE(leaves.size() > at_least);
     for (const std::string& p : leaves) {
         INFO(p);
-        CHECK_FALSE(run_key_meaning(p).empty());
+        CHECK_FALSE(meaning(p).empty());
     }
-    for (const KeyMeaning& m : run_key_meanings()) {
+    for (const KeyMeaning& m : table) {
         INFO(m.pattern);
         CHECK(std::any_of(leaves.begin(), leaves.end(), [&](const std::string& p) { return key_pattern_matches(m.pattern, p); }));
     }
+}
+
+TEST_CASE("every config key the parsers declare has a meaning, and every meaning a declared key") {
+    SUBCASE("run config") { check_meanings(run_config_schema(), run_key_meanings(), run_key_meaning, 150); }
+    SUBCASE("sweep config") { check_meanings(sweep_config_schema(), sweep_key_meanings(), sweep_key_meaning, 50); }
     // A support of the list means what the support block's key means.
     CHECK(run_key_meaning("/supports/*/clearance_m") == run_key_meaning("/support/clearance_m"));
 }

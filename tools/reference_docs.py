@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Writes docs/reference/commands.md (every command's options, from its own --help),
-config_run.md (every run-config key, from `hxtube schema --config run`: the parsers'
+config_run.md, config_sweep.md (every config key, from `hxtube schema --config`: the parsers'
 declarations and the keys' meanings, sweeps/run/config_descriptions.cpp) and results.md,
 results_tables.md (every table and column of a sweep's results
 file, from `hxtube schema`, the declarations the files are written from). Generated, so that the reference cannot
@@ -104,6 +104,9 @@ def key_name(path: list) -> str:
 
 
 def config_rows(schema: dict, path: list, rows: list) -> None:
+    if "$ref" in schema:  # a sweep's base: the run config
+        rows.append((path, {"description": "a run config: [config_run.md](config_run.md)"}))
+        return
     props = schema.get("properties")
     items = schema.get("items", {}) if isinstance(schema.get("items"), dict) else {}
     if props:
@@ -130,16 +133,18 @@ def allowed(schema: dict) -> str:
     return f"{kind} in {'(' if not lo or lo[1].startswith('exclusive') else '['}{left}, {right}{')' if not hi or hi[1].startswith('exclusive') else ']'}"
 
 
-def config_page(binary: str) -> str:
-    s = json.loads(hxtube(binary, "schema", "--config", "run"))
+def config_page(binary: str, kind: str) -> str:
+    s = json.loads(hxtube(binary, "schema", "--config", kind))
     rows = []
     config_rows(s, [], rows)
-    out = ["# Reference: the run config's keys", "", NOTE, "",
+    other = "A sweep's `base` is a run config." if kind == "run" else "Its `base` is a run config: [config_run.md](config_run.md)."
+    guide = "docs/CONFIG.md" if kind == "run" else "docs/SWEEPS.md"
+    out = [f"# Reference: the {kind} config's keys", "", NOTE, "",
            "Every key the parsers read, with its default, what it may be and what it means, from the same",
-           "declarations as the JSON Schema (`build/hxtube schema --config run`, checked in as",
-           "results_schema/run_config.schema.json). SI units, the unit in the key's name; a missing key or",
-           "null takes the default. What a schema cannot say (relations between keys, required keys of a",
-           "model) the parser checks: docs/CONFIG.md. A sweep's `base` is a run config.", ""]
+           f"declarations as the JSON Schema (`build/hxtube schema --config {kind}`, checked in as",
+           f"results_schema/{kind}_config.schema.json). SI units, the unit in the key's name; a missing key or",
+           "null takes the default. What a schema cannot say (relations between keys, the keys a model or",
+           f"a method requires) the parser checks: {guide}. {other}", ""]
     section = None
     for path, schema in rows:
         if path[0] != section:
@@ -156,8 +161,8 @@ def main() -> int:
     ap.add_argument("--check", action="store_true", help="fail if a checked-in page differs")
     ap.add_argument("--binary", default=str(ROOT / "build" / "hxtube"))
     args = ap.parse_args()
-    want = {PAGES / "commands.md": commands_page(args.binary), PAGES / "config_run.md": config_page(args.binary),
-            **results_pages(args.binary)}
+    want = {PAGES / "commands.md": commands_page(args.binary), PAGES / "config_run.md": config_page(args.binary, "run"),
+            PAGES / "config_sweep.md": config_page(args.binary, "sweep"), **results_pages(args.binary)}
     if args.check:
         stale = [p for p, text in want.items() if not p.exists() or p.read_text() != text]
         for p in stale:

@@ -76,6 +76,17 @@ def test_configs_the_parser_accepts_validate(name, tmp_path):
     assert not errors
 
 
+def test_a_sweep_with_base_config_validates(tmp_path):
+    sweep = {"base_config": "case1.json", "axes": [{"path": "/support/clearance_m", "values": [2e-4, 3e-4]}],
+             "analyses": {"transient": {}}}
+    path = ROOT / "configs" / "case1.json"
+    (tmp_path / "case1.json").write_text(path.read_text())
+    (tmp_path / "sweep.json").write_text(json.dumps(sweep))
+    done = hxtube_cli("validate", tmp_path / "sweep.json", check=False)
+    assert done.returncode == 0, done.stderr
+    assert not list(validator("sweep").iter_errors(sweep))
+
+
 def resolve(schema, root):
     while "$ref" in schema:
         schema = root["$defs"][schema["$ref"].rsplit("/", 1)[-1]]

@@ -149,6 +149,72 @@ const std::vector<KeyMeaning>& run_key_meanings() {
     return m;
 }
 
+const std::vector<KeyMeaning>& sweep_key_meanings() {
+    static const std::vector<KeyMeaning> m{
+        {"/description", "free text, kept in the results file"},
+        {"/base_config", "a run config file for the base, relative to the sweep file (instead of base)"},
+        {"/combine", "how the axes make points: \"grid\" (Cartesian product, the first axis slowest), \"zip\" (equal lengths, in step), \"latin_hypercube\" or \"monte_carlo\" (samples drawn from each axis' distribution)"},
+        {"/samples", "latin_hypercube, monte_carlo: the number of points drawn"},
+        {"/seed", "latin_hypercube, monte_carlo: the design's seed (the same points on any ranks, threads and platform)"},
+        {"/axes/*/path", "the JSON pointer of a run-config key (its parent in the resolved base)"},
+        {"/axes/*/name", "the column's name (default: the key's last component)"},
+        {"/axes/*/values", "the axis' values (or start, stop, num)"},
+        {"/axes/*/start", "the first value, with stop and num"},
+        {"/axes/*/stop", "the last value"},
+        {"/axes/*/num", "the number of values from start to stop"},
+        {"/axes/*/scale", "\"lin\" or \"log\" spacing from start to stop"},
+        {"/axes/*/distribution", "sampling: \"uniform\" (low, high), \"log_uniform\" (low > 0, high), \"normal\" (mean, std) or \"lognormal\" (median, sigma_log), in the parameter's unit"},
+        {"/axes/*/low", "sampling: the lower bound (uniform, log_uniform; truncates normal and lognormal)"},
+        {"/axes/*/high", "sampling: the upper bound (uniform, log_uniform; truncates normal and lognormal)"},
+        {"/axes/*/mean", "sampling, normal: the mean"},
+        {"/axes/*/std", "sampling, normal: the standard deviation"},
+        {"/axes/*/median", "sampling, lognormal: the median"},
+        {"/axes/*/sigma_log", "sampling, lognormal: the standard deviation of ln x"},
+        {"/tubes/*/name", "the tube's name (the file's tube_names, by tube_index)"},
+        {"/tubes/*/set", "the tube's run-config keys: JSON pointer to value; every tube runs over the axes"},
+        {"/analyses/transient/error_estimate", "run each point again tighter (RK4: dt/2; adaptive: rtol/10) and store the metrics' error estimates"},
+        {"/analyses/transient/wear/coefficient_per_Pa", "Archard's wear coefficient K (an input: it depends on the materials and the water)"},
+        {"/analyses/transient/wear/wall_thickness_m", "the tube's wall thickness, for the life"},
+        {"/analyses/transient/wear/wall_loss_fraction", "the fraction of the wall whose loss ends the life"},
+        {"/analyses/random_response/target_rel_ci95", "stop when every target's 95 % half-width over its mean is below this"},
+        {"/analyses/random_response/targets", "the statistics the stopping test is on (default: wear_work_rate_W)"},
+        {"/analyses/random_response/transient_s", "simulated time before the batches (the start's transient)"},
+        {"/analyses/random_response/batch_s", "each batch's simulated time"},
+        {"/analyses/random_response/min_batches", "batches before the first stopping test"},
+        {"/analyses/random_response/max_duration_s", "the most simulated time, the transient included"},
+        {"/analyses/random_response/impact_force_bins", "bins of the impact peak forces' histogram (/random_impact_forces)"},
+        {"/analyses/random_response/spectrum/segment_s", "the Welch segment of each support node's displacement PSD (/random_spectra)"},
+        {"/analyses/random_response/spectrum/sample_rate_Hz", "the PSD's uniform sample rate (it reaches half of it)"},
+        {"/analyses/random_response/wear/coefficient_per_Pa", "Archard's wear coefficient K (an input: it depends on the materials and the water)"},
+        {"/analyses/random_response/wear/wall_thickness_m", "the tube's wall thickness, for the life"},
+        {"/analyses/random_response/wear/wall_loss_fraction", "the fraction of the wall whose loss ends the life"},
+        {"/analyses/stability/modes", "the bending modes screened for fluidelastic instability"},
+        {"/analyses/stability/support_nodes", "the fe tube's loose supports in its modes: \"pinned\" or \"free\""},
+        {"/analyses/stability/search_up_to_m_per_s", "the highest gap velocity searched for the critical one (0: the coefficient tables' end)"},
+        {"/analyses/model_ratio/window_start_s", "the ratio of the short to the finite-length film force is averaged after this time"},
+        {"/analyses/model_ratio/threshold_fraction", "samples count where |finite| is at least this fraction of its peak"},
+        {"/analyses/model_ratio/history_every", "keep every n-th sample of both film forces in /model_ratio_history (0: none)"},
+        {"/analyses/frequency_response/method", "\"stepped_sine\" or \"shooting\" (periodic orbits continued along the branch)"},
+        {"/analyses/frequency_response/excitation_index", "the harmonic excitation entry whose frequency is stepped"},
+        {"/analyses/frequency_response/band_Hz", "the band [f_lo, f_hi]"},
+        {"/analyses/frequency_response/num", "evenly spaced frequencies over the band"},
+        {"/analyses/frequency_response/sweep", "stepped sine: \"up\" or \"down\" the band (each stays on its branch)"},
+        {"/analyses/frequency_response/block_cycles", "stepped sine: cycles per block of the steady-state test"},
+        {"/analyses/frequency_response/steady_blocks", "stepped sine: steady when the last steady_blocks + 1 blocks' amplitudes agree"},
+        {"/analyses/frequency_response/steady_rtol", "stepped sine: how closely those amplitudes agree"},
+        {"/analyses/frequency_response/min_cycles", "stepped sine: cycles at least, at each frequency"},
+        {"/analyses/frequency_response/max_cycles", "stepped sine: cycles at most, at each frequency"},
+        {"/analyses/frequency_response/refine_levels", "stepped sine: bisections of the intervals holding the peak and the half-power crossings"},
+        {"/analyses/frequency_response/shooting/newton_tol", "shooting: Newton's tolerance on x(T) - x(0), in typical-scale units"},
+        {"/analyses/frequency_response/shooting/max_newton", "shooting: Newton iterations at most, per orbit"},
+        {"/analyses/frequency_response/shooting/fd_step", "shooting: the forward differences' step, in typical-scale units"},
+        {"/analyses/frequency_response/shooting/max_arclength_step", "shooting: the continuation's largest arclength step"},
+        {"/analyses/frequency_response/shooting/max_branch_points", "shooting: branch points at most"},
+        {"/analyses/frequency_response/shooting/half_period_symmetry", "shooting: use the half-period map where the support and forcing allow it"},
+    };
+    return m;
+}
+
 bool key_pattern_matches(const std::string& pattern, const std::string& path) {
     std::size_t i = 0, j = 0;
     while (i < pattern.size() && j < path.size()) {
@@ -178,6 +244,12 @@ std::string run_key_meaning(const std::string& path) {
         const std::string m = run_key_meaning(to + rest);
         if (!m.empty()) return m;
     }
+    return "";
+}
+
+std::string sweep_key_meaning(const std::string& path) {
+    for (const KeyMeaning& k : sweep_key_meanings())
+        if (key_pattern_matches(k.pattern, path)) return k.meaning;
     return "";
 }
 
