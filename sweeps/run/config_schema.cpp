@@ -203,10 +203,9 @@ double inside(const Range& r) {
 // (output.spectrum) declares them then; so does one that asks for a key (has()) before reading
 // it (a 6-DOF tube's dofs.x). The object holds one key no reader knows (`probe`), so that it
 // is not empty; the parser refuses it after reading the rest (or, where the key is a number,
-// after declaring it). Where a variant stops at
-// a required number it lacks (flow.fluidelastic's time_lag coefficients), the number is given
-// one inside its range and the variant parsed again, so that the keys after it are declared
-// too. Variants of variants down to kDepth.
+// after declaring it). Where a variant stops at a required number it lacks (flow.fluidelastic's
+// time_lag coefficients), the number is given one inside its range and the variant parsed
+// again, so that the keys after it are declared too. Variants of variants down to kDepth.
 template <class Parse>
 Recorded explore(const std::vector<json>& seeds, Parse parse) {
     constexpr int kDepth = 3, kRequiredFills = 8;
@@ -223,7 +222,7 @@ Recorded explore(const std::vector<json>& seeds, Parse parse) {
         std::set<std::pair<std::string, std::string>> tried;
         std::vector<std::tuple<json, std::vector<KeyDeclaration>, int>> todo{{seed, first.outer, 0}};
         for (std::size_t at = 0; at < todo.size(); ++at) {
-            const auto [doc, decls, depth] = todo[at];
+            const auto [doc, decls, depth] = todo[at];  // a copy: todo grows below
             for (const KeyDeclaration& d : decls) {
                 std::vector<json> values;
                 if (d.kind == "choice")

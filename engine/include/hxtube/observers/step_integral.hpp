@@ -34,8 +34,9 @@ public:
         double step = 0;
         if (count_ > 0) {
             const double h = t - t_[0];
-            step = count_ == 2 && smooth_ == 2 ? parabola_step_integral(parabola_through(t_[1], f_[1], t_[0], f_[0], t, f), h, f_[0], f)
-                                : 0.5 * h * (f + f_[0]);
+            step = count_ == 2 && smooth_ == 2
+                       ? parabola_step_integral(parabola_through(t_[1], f_[1], t_[0], f_[0], t, f), h, f_[0], f)
+                       : 0.5 * h * (f + f_[0]);
         }
         count_ = std::min(count_ + 1, 2);
         t_[1] = t_[0]; f_[1] = f_[0];
