@@ -195,7 +195,7 @@ TEST_CASE("random response, rattling tube: at rtol 1e-6 its wear work rate and i
         {"support", {{"clearance_m", 1e-4}}},
         {"excitation", {{{"type", "random"}, {"direction", "yz"}, {"seed", 1}, {"yz_correlation", 0.0},
                          {"psd", {{"frequency_Hz", {20.0, 200.0}}, {"N2_per_Hz", {0.08, 0.08}}}}}}},
-        {"integration", {{"dt_s", 5e-4}, {"rtol", 1e-6}}}};
+        {"integration", {{"dt_s", 5e-4}, {"rtol", 1e-6}, {"event_time_tol_s", 1e-7}}}};  // the shipped config's
     const RunSpec spec = parse_run_config(j).spec;
     RandomResponseOptions o;
     o.transient_s = 0.5;
@@ -206,6 +206,7 @@ TEST_CASE("random response, rattling tube: at rtol 1e-6 its wear work rate and i
     RunSpec fine = spec;
     fine.integration.scheme = Scheme::dopri5_events;
     fine.integration.rtol = 1e-9;
+    fine.integration.event_time_tol_s = 1e-9;
     const RandomResponse ref = random_response(fine, o);
     REQUIRE(r.status == StepStatus::ok);
     REQUIRE(ref.status == StepStatus::ok);

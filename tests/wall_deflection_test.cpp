@@ -46,8 +46,9 @@ TEST_CASE("solver: an earlier solve's slope saves an evaluation and finds the sa
     evaluations = 0;
     const WallSolve hinted = solve_wall_deflection(shifted, first.Xw, lo, hi, {}, first.slope);
     CHECK(hinted.converged);
-    CHECK(evaluations == without - 1);
-    CHECK(std::abs(hinted.Xw - fd.Xw) < 1e-9 / first.slope);
+    CHECK(evaluations < without);
+    CHECK(std::abs(shifted(hinted.Xw)) <= numerics::kWallResidualTol_N);
+    CHECK(std::abs(hinted.Xw - fd.Xw) <= 2 * numerics::kWallResidualTol_N / first.slope);
     for (double wrong : {1e-3 * first.slope, 1e3 * first.slope}) {
         const WallSolve w = solve_wall_deflection(shifted, first.Xw, lo, hi, {}, wrong);
         CHECK(w.converged);

@@ -205,7 +205,8 @@ double inside(const Range& r) {
 // is not empty; the parser refuses it after reading the rest (or, where the key is a number,
 // after declaring it). Where a variant stops at a required number it lacks (flow.fluidelastic's
 // time_lag coefficients), the number is given one inside its range and the variant parsed
-// again, so that the keys after it are declared too. Variants of variants down to kDepth.
+// again, so that the keys after it are declared too. Variants of variants down to kDepth, each
+// (key, value) tried once per seed.
 template <class Parse>
 Recorded explore(const std::vector<json>& seeds, Parse parse) {
     constexpr int kDepth = 3, kRequiredFills = 8;
