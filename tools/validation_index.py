@@ -12,8 +12,8 @@ import pathlib
 import re
 import sys
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
-PAGES = ROOT / "docs" / "reference"
+from generated_pages import PAGES, ROOT, publish  # tools/, the scripts' own folder, is on sys.path
+
 # Which page a test file's checks belong to; a file named in neither is the product's.
 PHYSICS = ["squeeze_film", "contact", "wall_deflection", "support", "paper_cases", "fmod", "fe_tube",
            "centreline", "tube_6dof", "fluidelastic", "cross_flow_spectrum", "random_response",
@@ -121,17 +121,7 @@ def main() -> int:
     ap.add_argument("--check", action="store_true", help="fail if a checked-in page differs")
     args = ap.parse_args()
     want = pages()
-    if args.check:
-        stale = [p for p, text in want.items() if not p.exists() or p.read_text() != text]
-        for p in stale:
-            print(f"{p.relative_to(ROOT)} is not what tests/ say: run /usr/bin/python3 tools/validation_index.py",
-                  file=sys.stderr)
-        return 1 if stale else 0
-    PAGES.mkdir(parents=True, exist_ok=True)
-    for p, text in want.items():
-        p.write_text(text)
-        print(p.relative_to(ROOT))
-    return 0
+    return publish(want, args.check, "tests/ say", "validation_index.py")
 
 
 if __name__ == "__main__":
