@@ -251,9 +251,11 @@ void Support::newton_wall_balance(FilmBalance& out, const FilmContext& c, const 
     const double lo = e - Cr * (1.0 - numerics::kClosure), hi = e + Cr * (1.0 - numerics::kClosure);
     // From an earlier stage's acceleration, the predictor, or with the effective centre at the
     // hole centre.
-    const double hinted = w.mem.hinted && !w.bdf2 && w.h > 0 ? w.h * w.h * w.mem.hint_ddot : NAN;
     double guess = w.predicted > lo && w.predicted < hi ? 0.0 : e - w.predicted;
-    if (w.predicted + hinted > lo && w.predicted + hinted < hi) guess = hinted;
+    if (w.mem.hinted && !w.bdf2 && w.h > 0) {
+        const double q = w.h * w.h * w.mem.hint_ddot;
+        if (w.predicted + q > lo && w.predicted + q < hi) guess = q;
+    }
     out.solve = solve_wall_deflection(residual, guess, lo - w.predicted, hi - w.predicted, newton_,
                                       w.mem.hinted ? w.mem.hint_slope : 0.0);
     out.forces = last_q == out.solve.Xw ? last : predicted_trial(c, w, out.solve.Xw);
