@@ -42,7 +42,7 @@ def commands_page(binary: str) -> str:
     top = hxtube(binary, "--help")
     out = ["# Reference: commands", "", NOTE, "",
            "Every command of `build/hxtube` with its options, as its `--help` prints them. Exit codes:",
-           "0 ok, 1 a numerical or I/O failure, 2 bad input (README.md, \"Using it\").", "",
+           "0 ok, 1 a numerical or I/O failure, 2 bad input (docs/guides/run.md).", "",
            "```text", top.rstrip(), "```", ""]
     for name in subcommands(top):
         text = hxtube(binary, name, "--help")

@@ -1,8 +1,9 @@
 #!/usr/bin/python3
-"""Runs every shell block of README.md and docs/*.md as written, on cut-down configs, and fails
-on any non-zero exit: the documented commands are the ones that work.
+"""Runs every shell and Python block of README.md, docs/*.md and docs/guides/*.md as written, on
+cut-down configs, and fails on any non-zero exit: the documented commands are the ones that work.
 
-Each ```sh block runs as one bash script (`set -eo pipefail`), a page's blocks in their order
+Each ```sh block runs as one bash script (`set -eo pipefail`), each ```python block as one
+Python script (/usr/bin/python3, the package from build/python), a page's blocks in their order
 in a fresh folder of the page's own (as a reader follows one page), which holds build/, tools/
 and python/ of this tree (linked) and configs/ cut down (every run short, every axis to its two
 ends and middle (a fit needs three), random responses to a second of batches; the keys and
@@ -24,7 +25,7 @@ import tempfile
 import time
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-BLOCK = re.compile(r"(?:<!-- docs: not run \((?P<reason>[^)]*)\) -->\n)?```sh\n(?P<body>.*?)```", re.S)
+BLOCK = re.compile(r"(?:<!-- docs: not run \((?P<reason>[^)]*)\) -->\n)?```(?P<lang>sh|python)\n(?P<body>.*?)```", re.S)
 RUN_S = 0.02            # a run's duration at most
 RANDOM_BATCHES = 4      # a random response's batches
 RANDOM_BATCH_S = 0.25
@@ -83,21 +84,22 @@ def blocks(files):
         text = f.read_text()
         for m in BLOCK.finditer(text):
             line = text.count("\n", 0, m.start("body"))
-            yield f.relative_to(ROOT), line, m.group("reason"), m.group("body")
+            yield f.relative_to(ROOT), line, m.group("reason"), m.group("lang"), m.group("body")
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--keep", help="run in this (new) folder and keep it")
-    ap.add_argument("--only", nargs="*", help="these files (default: README.md and docs/*.md)")
+    ap.add_argument("--only", nargs="*", help="these files (default: README.md, docs/*.md, docs/guides/*.md)")
     a = ap.parse_args()
-    files = [ROOT / f for f in a.only] if a.only else [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+    files = [ROOT / f for f in a.only] if a.only else [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md")),
+                                                       *sorted((ROOT / "docs" / "guides").glob("*.md"))]
     top = pathlib.Path(a.keep) if a.keep else pathlib.Path(tempfile.mkdtemp(prefix="hxtube_docs_"))
     top.mkdir(parents=True, exist_ok=True)
     env = {**os.environ, "OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
            "OMPI_MCA_rmaps_base_oversubscribe": "1", "PYTHONPATH": str(ROOT / "build" / "python")}
     failed, skipped, ran = [], [], 0
-    for f, line, reason, body in blocks(files):
+    for f, line, reason, lang, body in blocks(files):
         where_text = f"{f}:{line}"
         where = top / str(f).replace("/", "_")
         if not where.exists():
@@ -107,8 +109,8 @@ def main():
             skipped.append(f"{where_text}: {reason}")
             continue
         start = time.perf_counter()
-        r = subprocess.run(["bash", "-eo", "pipefail", "-c", body], cwd=where, env=env, capture_output=True, text=True,
-                           timeout=600)
+        command = ["bash", "-eo", "pipefail", "-c", body] if lang == "sh" else ["/usr/bin/python3", "-c", body]
+        r = subprocess.run(command, cwd=where, env=env, capture_output=True, text=True, timeout=600)
         ran += 1
         took = time.perf_counter() - start
         print(f"{'ok  ' if r.returncode == 0 else 'FAIL'} {where_text} ({took:.1f} s)", flush=True)
