@@ -1,4 +1,4 @@
-// `tube.model = "6dof"`: the paper's 6-DOF tube, eq. (21) (docs/MODEL.md): every DOF from a
+// `tube.model = "6dof"`: the paper's 6-DOF tube, eq. (21) (docs/CONTACT.md): every DOF from a
 // simply supported span, then any DOF's own values; rotations take rotational units.
 #include "hxtube/tubes/tube_6dof_model.hpp"
 #include "tube_model_reader.hpp"

@@ -103,7 +103,7 @@ TEST_CASE("ark4_imex_events: the tube and its film-deflected wall converge toget
 
 TEST_CASE("ark4_imex_events: a diametral orbit through the centre of a wet hole converges to dopri5_events' limit") {
     // The tube crosses the centre along y with the wall deflected, so that every crossing flips
-    // the wall's memory within one step (docs/MODEL.md): the stages' rates must follow it.
+    // the wall's memory within one step (docs/SCHEMES.md): the stages' rates must follow it.
     RunSpec s = wet_orbit();
     s.initial << 0.12e-3, 0.0, -0.3, 0.0;
     s.integration.duration_s = 4e-3;
@@ -125,7 +125,7 @@ TEST_CASE("ark4_imex_events: issue 12's film-inertia point, where every scheme c
     // Case 1's): a stiff contact under a dense, nearly inviscid film, where the memory's
     // differenced wall acceleration had RK4 and dopri5_events 15x apart. Three impacts in
     // 2 ms, the tube crossing the centre between them with the wall deflected and ringing:
-    // with the paper's cap on the whole film force the crossing cut the force (docs/MODEL.md,
+    // with the paper's cap on the whole film force the crossing cut the force (docs/CONTACT.md,
     // "the film's two halves") and the schemes parted there by 1 % of the later peaks.
     RunSpec s = test::case1();
     s.support.K_N_per_m = 2.75e8;
@@ -164,7 +164,7 @@ TEST_CASE("ark4_imex_events: a carried wall that reaches its suction cap and lea
     // over the stop, left the wall at 6 mm/s instead of at rest, and the later impacts gained
     // energy: 18523 N at the default rtol against 9707.2 N converged. The IMEX step now
     // reports a wall's cap turning on or off in any stage as a switch, which the integrator
-    // locates (docs/MODEL.md, "A switch inside a step").
+    // locates (docs/SCHEMES.md, "A switch inside a step").
     RunSpec s = test::draw_set(1636).spec;
     s.film.convective_inertia = ConvectiveInertia::lagrangian;
     auto peak = [&](double rtol) { return peak_Fn(s, Scheme::ark4_imex_events, s.integration.dt_s, rtol); };

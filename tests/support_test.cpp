@@ -108,7 +108,7 @@ TEST_CASE("with no fluid, no contact damping and no friction, tube plus contact 
     for (int z : tr.zone) contacted = contacted || z != 0;
     CHECK(contacted);
     MESSAGE("relative energy drift over 20 ms: " << drift);
-    CHECK(drift < 1e-6);  // the bound stated in docs/MODEL.md
+    CHECK(drift < 1e-6);  // the bound stated in docs/SCHEMES.md
 }
 
 TEST_CASE("stick-slip: a tangential pull below mu_s |Fn| sticks, above it slides") {
@@ -430,7 +430,7 @@ TEST_CASE("the contact exit: the carried film balance, or the asperities unloadi
     REQUIRE(b.size() == a.size());
     CHECK(a[0] - b[0] == test::approx(0.23e-3).epsilon(0.05));
     for (std::size_t i = 0; i < a.size(); ++i) CHECK(b[i] <= a[i]);
-    // Case 1's fast impacts leave before it matters: its metrics agree to 1e-6 (docs/MODEL.md).
+    // Case 1's fast impacts leave before it matters: its metrics agree to 1e-6 (docs/CONTACT.md).
     const RunResult c1 = with_exit("configs/case1.json", "film_balance");
     const RunResult c1u = with_exit("configs/case1.json", "unloaded");
     CHECK(c1u.metrics.max_normal_force_N == test::approx(c1.metrics.max_normal_force_N).epsilon(1e-6));

@@ -168,7 +168,7 @@ HXTUBE_HOT_INLINE std::pair<double, double> Support::film_normal(const FilmConte
 // not capped; the tube feels both, the near wall, whose deflection eq. (9) balances, only the
 // near half. Against the wall (share 1) this is the paper's cap and balance on the whole force;
 // at the centre (1/2) both halves are alike, so that a crossing's flip keeps the force on the
-// tube and the wall's balance (docs/MODEL.md, "the film's two halves"). The share is the tube
+// tube and the wall's balance (docs/CONTACT.md, "the film's two halves"). The share is the tube
 // centre's, fixed during the Newton iteration: from the effective centre e - Xw it would move
 // with the trial deflection, and in a violent motion that deflects the wall past the centre the
 // residual's kink there would pass for a root.

@@ -25,7 +25,7 @@ enum class ContactTangentialFilm { continuous, paper_frozen };
 // lets go, so the whole friction force appears in one step.
 enum class ContactZoneGap { film, geometric };
 
-// When a contact ends (docs/MODEL.md, zones). "film_balance": when the film balance carried
+// When a contact ends (docs/CONTACT.md, zones). "film_balance": when the film balance carried
 // through the contact holds the wall clear of the asperities again (the entry test read
 // backwards). "unloaded": when the asperities stop pressing (the Hunt-Crossley force is no
 // longer compressive), the film then starting from the wall where the contact left it, at zero
@@ -45,7 +45,7 @@ struct FmodCoefficients {
 struct FrictionParams {
     double mu0 = 0.4;                   // plateau kinetic coefficient, eq. (4)
     double full_angle_deg = 40.0;       // impact angle where mu_k reaches mu0, eq. (4)
-    double static_over_kinetic = 1.0;   // mu_s / mu_k; not in the paper (docs/MODEL.md)
+    double static_over_kinetic = 1.0;   // mu_s / mu_k; not in the paper (docs/CONTACT.md)
     double stick_velocity_m_per_s = 1e-4;  // v_c of the Karnopp band; not in the paper
 };
 

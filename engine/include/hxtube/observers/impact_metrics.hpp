@@ -54,7 +54,7 @@ struct ImpactMetricsOptions {
 // last step by the parabola through three samples in place of the trapezoid (O(h^3) instead of
 // O(h^2)), and a sampled local maximum by the cubic through the four samples around it (O(h^4);
 // the parabola's O(h^3) where four do not lie in the law). Both matter for the adaptive
-// schemes, whose long steps leave few samples on a peak (docs/MODEL.md, "Between the samples").
+// schemes, whose long steps leave few samples on a peak (docs/CONTACT.md, "Between the samples").
 class SampledSignal {
 public:
     // `same_law`: the force law has not changed since the previous sample.

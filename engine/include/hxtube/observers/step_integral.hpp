@@ -2,7 +2,7 @@
 // trapezoid, refined where the samples lie inside one force law by the parabola through the
 // last three (O(h^3) a step instead of O(h^2)). The adaptive schemes' long steps leave few
 // samples on an impact, where the trapezoid's error would follow the step's square and so the
-// square root of the tolerance (docs/MODEL.md, "Between the samples").
+// square root of the tolerance (docs/CONTACT.md, "Between the samples").
 #pragma once
 
 #include <algorithm>

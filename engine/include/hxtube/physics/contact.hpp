@@ -9,7 +9,7 @@
 namespace hxtube {
 
 // eq. (2) with |Xw| in the damping term: identical under compression, but does not feed energy
-// in while the wall is pulled toward the tube (Xw < 0), see docs/MODEL.md.
+// in while the wall is pulled toward the tube (Xw < 0), see docs/CONTACT.md.
 inline double hunt_crossley(double K, double beta, double Xw, double Xw_dot) {
     return -K * Xw - 1.5 * beta * K * (Xw < 0 ? -Xw : Xw) * Xw_dot;
 }

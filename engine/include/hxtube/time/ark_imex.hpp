@@ -1,5 +1,5 @@
 // Additive Runge-Kutta ARK4(3)6L[2]SA (Kennedy & Carpenter, Appl. Numer. Math. 44, 2003): the
-// tube explicitly, the support walls implicitly, in one step (docs/MODEL.md, "The wall as an
+// tube explicitly, the support walls implicitly, in one step (docs/SCHEMES.md, "The wall as an
 // integrated state").
 //
 // The wall balance eq. (9) is a stiff ODE in the film deflection X (its relaxation K / C_film
@@ -14,7 +14,7 @@
 // the controller sees the wall's real error, not an estimate from the memory. The step reports
 // a wall's suction cap turning on or off in any stage or at its end (StepTrial::stage_switch),
 // which the integrator locates: a wall that reaches its cap and leaves it within one step
-// loses its inertia and stops there, which the error estimate does not see (docs/MODEL.md, "A
+// loses its inertia and stops there, which the error estimate does not see (docs/SCHEMES.md, "A
 // switch inside a step").
 //
 // The first stage is the evaluation at the step's start (ESDIRK: explicit). That evaluation

@@ -79,7 +79,7 @@ StepStatus accepted(const System& sys, const Trajectory<System>& tr) {
 
 // How long before a run's start the wall is taken to have been undeformed. The paper does not
 // say how the wall starts; a fixed time, not the step, makes every scheme and step solve the
-// same initial-value problem, so that they converge to one answer (docs/MODEL.md).
+// same initial-value problem, so that they converge to one answer (docs/SCHEMES.md).
 inline constexpr double kStartWallAge_s = 1e-6;
 
 // The initial state with the wall as `wall` says: undeformed kStartWallAge_s before, or the

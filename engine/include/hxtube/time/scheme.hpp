@@ -22,7 +22,7 @@ enum class Scheme {
 };
 
 // The default: the IMEX scheme, whose error estimate sees the walls' error as well as the
-// tube's, so that it holds where the other schemes' do not (docs/MODEL.md, "Why it is the default").
+// tube's, so that it holds where the other schemes' do not (docs/SCHEMES.md, "Why it is the default").
 struct IntegrationParams {
     Scheme scheme = Scheme::ark4_imex_events;
     double dt_s = 8e-6;          // the step; the largest step of the adaptive scheme

@@ -20,7 +20,7 @@ struct Tube6DofParams {
     std::array<bool, 6> held{};
 };
 
-// The support at the middle of a simply supported span (docs/MODEL.md, "6-DOF tube"): each DOF
+// The support at the middle of a simply supported span (docs/CONTACT.md, "6-DOF tube"): each DOF
 // is the first mode of the span that moves it, normalised to unit amplitude there. `zeta` is
 // the damping ratio of every DOF (the paper's "additional constant damping factor").
 Tube6DofParams simply_supported_midspan(const TubeSection& section, double span_m, double zeta);
