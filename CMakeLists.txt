@@ -23,7 +23,7 @@ add_compile_options(-fPIC)
 # AddressSanitizer and UndefinedBehaviorSanitizer for the whole build (tools/run_tests.sh runs
 # the suite a second time with them). UBSan's checks of arithmetic and control flow, not the
 # pointer checks (alignment, null, object-size, pointer-overflow, vptr), which ASan or a crash
-# already catch and which double the compile time (docs/STABILITY.md, "Sanitizers and fuzzing").
+# already catch and which double the compile time (docs/RELIABILITY.md, "Sanitizers and fuzzing").
 set(HXTUBE_UBSAN_CHECKS signed-integer-overflow,shift,bounds,float-cast-overflow,integer-divide-by-zero,vla-bound,return,unreachable,bool,enum,builtin)
 option(HXTUBE_SANITIZE "Build with -fsanitize=address and UBSan's arithmetic checks" OFF)
 if(HXTUBE_SANITIZE)
@@ -169,7 +169,7 @@ add_test(NAME docs_cli_reference_test COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DI
 # Every relative link in README.md and docs/ leads to a file.
 add_test(NAME docs_links_test COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_doc_links.py)
 
-# libFuzzer target for the config parsers (needs clang): docs/STABILITY.md.
+# libFuzzer target for the config parsers (needs clang): docs/RELIABILITY.md.
 option(HXTUBE_FUZZ "Build the libFuzzer config-parser target (clang only)" OFF)
 if(HXTUBE_FUZZ)
   # The engine files the parsers reach (the link map of run_config's symbols): the rest of the

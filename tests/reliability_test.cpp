@@ -1,4 +1,4 @@
-// The reliability suite (issue 11, docs/STABILITY.md "Faults and hostile input"): inputs are
+// The reliability suite (issue 11, docs/RELIABILITY.md "Faults and hostile input"): inputs are
 // generated, not listed. Config mutants, damaged and foreign results files and journals,
 // hostile --where strings, a full disk and kill -9 at random moments, each asserting what a
 // user relies on: no signal, no hang, exit 2 naming the key for bad input with nothing written,

@@ -1,5 +1,5 @@
 // The randomised stress test's sets run by RK4 and dopri5_events, each with its error
-// estimate: how far the schemes agree, and one set's refinement ladder (docs/STABILITY.md, "The
+// estimate: how far the schemes agree, and one set's refinement ladder (docs/ACCURACY.md, "The
 // schemes against each other").
 #include <doctest/doctest.h>
 
@@ -103,7 +103,7 @@ TEST_CASE("randomised stress, the schemes against each other: RK4 and dopri5_eve
 namespace {
 
 // HXTUBE_STRESS_SET picks a set whose ladder is printed rather than set 989's asserted
-// (docs/STABILITY.md); HXTUBE_STRESS_INERTIA=lagrangian runs it with the Lagrangian convective inertia.
+// (docs/ACCURACY.md); HXTUBE_STRESS_INERTIA=lagrangian runs it with the Lagrangian convective inertia.
 const char* const kStressSet = std::getenv("HXTUBE_STRESS_SET");
 
 ImpactMetrics run_refined(const RunSpec& spec, Scheme scheme, double dt_factor, double rtol) {
@@ -169,7 +169,7 @@ TEST_CASE("HXTUBE_STRESS_SET: that stress set's refinement ladder printed, and a
                        << run_refined(spec, Scheme::ark4_imex_events, 1.0, rtol).max_normal_force_N << " N");
 }
 
-// HXTUBE_STRESS_REFERENCE_N sets the number of sets (docs/STABILITY.md); without it the
+// HXTUBE_STRESS_REFERENCE_N sets the number of sets (docs/ACCURACY.md); without it the
 // references' steps are skipped under the sanitizers (test::sanitized): numbers, not memory.
 const char* const kReferenceSets = std::getenv("HXTUBE_STRESS_REFERENCE_N");
 

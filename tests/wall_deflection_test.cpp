@@ -96,7 +96,7 @@ TEST_CASE("the wall balance resolves the film's inertia at femtosecond steps: it
     // with X'' = q / h^2. Differencing the deflection itself left X'' no finer than X0's last
     // bit over h^2 (measured so: 15377, 15385, 1.1e5, 6.2e8 m/s^2 at h = 1e-10 .. 1e-16 s), and
     // the film's inertia force as noisy; at rtol 1e-10 that stopped the adaptive schemes near
-    // the suction cap and contact entry (docs/STABILITY.md, "The tightest tolerance").
+    // the suction cap and contact entry (docs/ACCURACY.md, "The tightest tolerance").
     SupportParams s;
     FluidParams f;
     FilmParams film;

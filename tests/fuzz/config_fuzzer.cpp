@@ -1,6 +1,6 @@
 // libFuzzer target: any byte string through the JSON and run-config parsers must either parse
 // or raise ConfigError; anything else (a crash, another exception, a sanitizer report) is a bug.
-// Build and run: docs/STABILITY.md.
+// Build and run: docs/RELIABILITY.md.
 #include <cstddef>
 #include <cstdint>
 #include <string>

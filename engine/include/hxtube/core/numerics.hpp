@@ -31,7 +31,7 @@ inline constexpr double kSingularMobility = 1e-12;
 
 // --- Time loops (integrate.hpp) ---
 // The tightest relative tolerance the adaptive scheme accepts. Below it some runs' step counts
-// grow as 1/rtol (a first-order error source, docs/STABILITY.md "The tightest tolerance"); the
+// grow as 1/rtol (a first-order error source, docs/ACCURACY.md "The tightest tolerance"); the
 // wall rates' rounding that first set the floor is gone (Support::film_balance's increments).
 inline constexpr double kMinRtol = 1e-10;
 // The end of an interval is reached when within this relative distance (rounding of t).
