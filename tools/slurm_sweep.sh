@@ -2,7 +2,7 @@
 # Slurm batch script for an hxtube sweep across nodes. Submit from any folder:
 #   sbatch [--nodes N --cpus-per-task C] /path/to/hxtube/tools/slurm_sweep.sh SWEEP.json OUT.h5 [--mpi M]
 # Relative paths are the submit folder's. One rank per node with a thread per core is the
-# usual best: fewer ranks keep rank 0's scheduling traffic low (docs/PERFORMANCE.md).
+# usual best: fewer ranks keep rank 0's scheduling traffic low (docs/PARALLEL.md).
 #   --mpi pmix|pmi2|...  how srun starts the ranks (srun --mpi; `srun --mpi=list` shows the
 #                        site's); default pmix, what Debian's Open MPI speaks
 #   --mpi mpirun         Open MPI's own launcher inside the allocation, for sites whose srun is

@@ -23,7 +23,7 @@ const std::vector<ColumnOf<WearLife>>& wear_life_columns() {
                         [](const L& x) { return x.volume_rate_m3_per_s; }),
         float_column<L>("wear_depth_rate_m_per_s", "m/s",
                         "mean depth rate of a flat scar across the support's land until the wall-loss limit "
-                        "(docs/RANDOM.md)",
+                        "(docs/WEAR.md)",
                         [](const L& x) { return x.depth_rate_m_per_s; }),
         float_column<L>("years_to_wall_loss", "year",
                         "years until the scar is wear.wall_loss_fraction of the wall deep; null without wear",

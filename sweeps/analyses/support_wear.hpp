@@ -14,7 +14,7 @@ namespace hxtube {
 // The analysis' "wear" object (coefficient_per_Pa, wall_thickness_m, wall_loss_fraction).
 ArchardWearParams read_wear(ConfigNode& analysis);
 
-// The life at a support: its tube's radius and its land's width (the flat scar of docs/RANDOM.md).
+// The life at a support: its tube's radius and its land's width (the flat scar of docs/WEAR.md).
 WearLife support_wear(const ArchardWearParams& p, double wear_work_rate_W, const SupportParams& s);
 
 // wear_volume_rate_m3_per_s, wear_depth_rate_m_per_s, years_to_wall_loss.

@@ -1,6 +1,6 @@
 // The stationary response of a tube to random forces: statistics with 95 % confidence
 // intervals, run in batches until the named targets are known to a relative tolerance
-// (docs/RANDOM.md).
+// (docs/WEAR.md).
 //
 // Estimator: non-overlapping batch means. Every statistic is a ratio of two sums over batches,
 // sum a_i / sum b_i (a time mean has b_i = the batch's length; a mean per impact has b_i = the

@@ -6,7 +6,7 @@
 // onto fewer modes) or the processes themselves (a point load's one, G applied at each
 // evaluation), stored sample by sample: an evaluation is one interpolation of four adjacent
 // columns, where each process was interpolated on its own and its modal gains added (82 of each
-// a stage in the multi-span example, docs/RANDOM.md).
+// a stage in the multi-span example, docs/WEAR.md).
 #pragma once
 
 #include <Eigen/Core>

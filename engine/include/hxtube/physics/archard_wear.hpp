@@ -1,13 +1,13 @@
 // Archard's law in its work-rate form: the volume a support wears off a tube per unit time is
 // a wear coefficient times the wear work rate, V' = K W' (Pettigrew & Taylor 2003; Frick et al.
-// 1984), and the depth that volume makes in a documented scar geometry (docs/RANDOM.md).
+// 1984), and the depth that volume makes in a documented scar geometry (docs/WEAR.md).
 #pragma once
 
 namespace hxtube {
 
 struct ArchardWearParams {
     // m^3 per J = 1/Pa. Of order 1e-14 for steam-generator tube alloys against support steels
-    // (docs/RANDOM.md gives the measured range and its spread).
+    // (docs/WEAR.md gives the measured range and its spread).
     double coefficient_per_Pa = 20e-15;
     double wall_thickness_m = 1.02e-3;  // the Case 3 tube's (15.88 x 1.02 mm)
     double wall_loss_fraction = 0.4;    // the usual plugging limit: 40 % through-wall
