@@ -20,7 +20,7 @@ std::vector<ColumnOf<ImpactMetrics>>& metric_columns() {
                         [](const M& m) { return m.max_penetration_m; }),
         float_column<M>("centre_pass_deflection_m", "m",
                         "largest film deflection |Xw| at a step passing the hole's centre off it (> 0: a fixed "
-                        "step's result depends on the step there; docs/STABILITY.md)",
+                        "step's result depends on the step there; docs/ACCURACY.md)",
                         [](const M& m) { return m.centre_pass_deflection_m; }),
         float_column<M>("normal_force_at_roughness_entry_N", "N",
                         "compressive normal force when the tube centre first reaches Cr - hs - hr",

@@ -75,7 +75,7 @@ TEST_CASE("randomised stress, the schemes against each other: RK4 and dopri5_eve
                      << within << ", within 3x in " << within3 << "; rk4's centre_pass_deflection above 0.01 Cr in "
                      << flagged << ", " << flagged_beyond3 << " of them beyond 3x; rk4's refinement stalled at dt/4 in "
                      << stalled << "; beyond 3x and neither: " << unexplained);
-    // Measured on all 10000 sets (docs/STABILITY.md): 0.5 % with a failed run; the gap within
+    // Measured on all 10000 sets (docs/ACCURACY.md): 0.5 % with a failed run; the gap within
     // the estimates' sum in 51 %, within 3x in 95.9 %. Of the suite's sets beyond 3x, most of the
     // worst pass the hole's centre with the wall deflected by 10-80 % of the clearance, where the
     // memory's flip makes the answer depend on how the step falls against the pass; the rest

@@ -1,33 +1,60 @@
 #!/usr/bin/python3
-"""Fails on a relative link in README.md or docs/ (any depth) whose target file does not exist:
-the pages move as the docs grow, and a link left behind should not pass.
+"""Fails on a reference in the docs or the sources that leads nowhere: a relative link in
+README.md or docs/ (any depth) whose file does not exist, or a named section of a page
+(`docs/MODEL.md, "the initial wall"`, in docs, code comments, configs or descriptions) whose
+text that page no longer holds. The pages move and split as the docs grow; a reference left
+behind should not pass.
 
 usage: /usr/bin/python3 tools/check_doc_links.py
 """
 import pathlib
 import re
+import subprocess
 import sys
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 LINK = re.compile(r"\]\(([^)\s]+)\)")
+# PAGE.md, "Section" / PAGE.md ("Section") / PAGE.md "Section", quotes possibly JSON-escaped.
+SECTION = re.compile(r"\b([A-Z][A-Z0-9_]*\.md)\)?,?\s*\(?\\?[\"“]([A-Za-z0-9][^\"”\\]{2,99})\\?[\"”]")
+SOURCES = (".md", ".cpp", ".hpp", ".py", ".sh", ".json", ".txt")
 
 
-def broken(page: pathlib.Path):
+def normal(text: str) -> str:
+    return " ".join(re.sub(r"[*`_]", "", text).lower().split())
+
+
+def broken_links(page: pathlib.Path):
     for n, line in enumerate(page.read_text().splitlines(), 1):
         for target in LINK.findall(line):
             if re.match(r"[a-z]+:", target) or target.startswith("#"):
                 continue
-            path = target.split("#", 1)[0]
-            if not (page.parent / path).exists():
+            if not (page.parent / target.split("#", 1)[0]).exists():
                 yield f"{page.relative_to(ROOT)}:{n}: {target}"
 
 
+def broken_sections(pages: dict):
+    files = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
+    for f in files:
+        if (not f.endswith(SOURCES) or f.startswith(("docs/reference/", "tests/data/")) or f == "tools/check_doc_links.py"
+                or not (ROOT / f).exists()):
+            continue
+        text = (ROOT / f).read_text(errors="replace")
+        # A comment's lines joined, so that a section name broken across them reads whole.
+        joined = re.sub(r"\s*\n\s*(?://+|#+|\*)?\s*", " ", text)
+        for page, section in SECTION.findall(joined):
+            if page not in pages:
+                yield f"{f}: {page} (no such page) \"{section}\""
+            elif normal(section).rstrip(".:;,") not in pages[page]:
+                yield f"{f}: {page} has no \"{section}\""
+
+
 def main():
-    pages = [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md"))]
-    bad = [b for p in pages for b in broken(p)]
+    docs = [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md"))]
+    pages = {p.name: normal(p.read_text()) for p in docs if p.stem.upper() == p.stem}
+    bad = [b for p in docs for b in broken_links(p)] + list(broken_sections(pages))
     for b in bad:
         print(b)
-    print(f"{len(pages)} pages, {len(bad)} broken links")
+    print(f"{len(docs)} pages, {len(bad)} broken links or section references")
     sys.exit(1 if bad else 0)
 
 

@@ -134,7 +134,7 @@ const std::vector<KeyMeaning>& run_key_meanings() {
         {"/integration/scheme", "the integration scheme (docs/SCHEMES.md): ark4_imex_events (the default), dopri5_events, or fixed RK4 steps"},
         {"/integration/dt_s", "time step; an adaptive scheme's largest step (default 8e-6 s for the adaptive schemes, 1e-6 s for RK4), below the duration"},
         {"/integration/duration_s", "simulated time"},
-        {"/integration/rtol", "adaptive schemes (an error for the others): local error per step, relative to each state component's largest magnitude and, for the wall deflection, to the clearance (toward 1e-10 some runs' step counts grow as 1/rtol, docs/STABILITY.md)"},
+        {"/integration/rtol", "adaptive schemes (an error for the others): local error per step, relative to each state component's largest magnitude and, for the wall deflection, to the clearance (toward 1e-10 some runs' step counts grow as 1/rtol, docs/ACCURACY.md)"},
         {"/integration/event_time_tol_s", "adaptive schemes: how closely a switch of the force law is located, at most dt_s"},
         // Metrics and output.
         {"/metrics/window_start_s", "metrics ignore earlier times; within the duration"},
@@ -143,7 +143,7 @@ const std::vector<KeyMeaning>& run_key_meanings() {
         {"/output/history_every", "keep every n-th step"},
         {"/output/node_histories", "fe tube: record these nodes' six displacements (/nodes/<node>)"},
         {"/output/impact_force_bins", "bins of the impact peak forces' histogram (impact_forces group)"},
-        {"/output/spectrum/segment_s", "Welch segment of each support node's displacement PSD (spectrum group; docs/RANDOM.md), within the metrics window"},
+        {"/output/spectrum/segment_s", "Welch segment of each support node's displacement PSD (spectrum group; docs/WEAR.md), within the metrics window"},
         {"/output/spectrum/sample_rate_Hz", "the PSD's uniform sample rate (it reaches half of it)"},
     };
     return m;

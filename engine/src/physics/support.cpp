@@ -352,7 +352,7 @@ SupportEval Support::evaluate(const Eigen::Vector2d& x, const Eigen::Vector2d& v
     // the factor is linear in the cosine, continuous in the state (docs/MODEL.md, "the wall
     // memory at a centre crossing"). A pass off the centre that the steps resolve turns the
     // normal gradually and carries the deflection round instead: the two part when the wall is
-    // deflected far (docs/STABILITY.md).
+    // deflected far (docs/ACCURACY.md).
     SupportMemory wall = mem;
     const double carry = std::min(1.0, 1.0 + 2.0 * mem.n.dot(k.n));
     if (carry < 1.0) {

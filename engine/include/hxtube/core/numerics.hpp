@@ -72,7 +72,7 @@ inline constexpr double kMinPeakRefineStep_s = 1e-9;
 // (docs/STABILITY.md, "A wall left behind").
 inline constexpr double kShiftedHoleEndRel = 1e-4;
 // A step that turns the support's normal past 90 degrees passes the hole's centre; it misses
-// the centre (a pass whose fixed-step result depends on the step, docs/STABILITY.md) when the
+// the centre (a pass whose fixed-step result depends on the step, docs/ACCURACY.md) when the
 // line of its motion clears the centre by more than this fraction of the step's travel: any
 // miss, however small, is resolved by short enough steps (the adaptive scheme's), and only a
 // diametral orbit, which clears it by rounding at most, flips at every step.

@@ -1,5 +1,5 @@
 // Physical parameters of one loose support and the fluid in its clearance (SI units).
-// Defaults are the paper's Section 5 values; see docs/MODEL.md for every open choice.
+// Defaults are the paper's Section 5 values; docs/MODEL.md, CONTACT.md and SCHEMES.md name every open choice.
 #pragma once
 
 #include <cmath>

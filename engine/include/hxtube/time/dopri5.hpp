@@ -1,7 +1,7 @@
 // Dormand-Prince 5(4), first-same-as-last: the embedded Runge-Kutta stepper of the adaptive
 // scheme (AdaptiveIntegrator), with its componentwise local error estimate. The fluid inertia
 // is the exact added mass of every stage; the support memory is frozen over a step as for Rk4
-// (docs/PERFORMANCE.md, "Adaptive scheme").
+// (docs/SCHEMES.md, "The schemes").
 #pragma once
 
 #include "hxtube/time/step_trial.hpp"
