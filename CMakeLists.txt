@@ -166,7 +166,8 @@ add_test(NAME slurm_script_test COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm_scr
 add_test(NAME docs_reference_test COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/validation_index.py --check)
 add_test(NAME docs_cli_reference_test COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/reference_docs.py --check
          --binary $<TARGET_FILE:hxtube>)
-# Every relative link in README.md and docs/ leads to a file.
+# Every relative link in README.md and docs/ leads to a file, every section a page is cited for
+# is in it, and every number VALIDATION.md quotes is in the page it cites.
 add_test(NAME docs_links_test COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_doc_links.py)
 
 # libFuzzer target for the config parsers (needs clang): docs/RELIABILITY.md.

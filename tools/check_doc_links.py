@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 """Fails on a reference in the docs or the sources that leads nowhere: a relative link in
-README.md or docs/ (any depth) whose file does not exist, or a named section of a page
+README.md or docs/ (any depth) whose file does not exist, a named section of a page
 (`docs/MODEL.md, "the initial wall"`, in docs, code comments, configs or descriptions) whose
-text that page no longer holds. The pages move and split as the docs grow; a reference left
-behind should not pass.
+text that page no longer holds, or a number VALIDATION.md quotes in a table's "result" column
+that the page its row names ("where") does not hold. The pages move and split as the docs grow,
+and their numbers are measured again; a reference left behind should not pass.
 
 usage: /usr/bin/python3 tools/check_doc_links.py
 """
@@ -48,13 +49,36 @@ def broken_sections(pages: dict):
                 yield f"{f}: {page} has no \"{section}\""
 
 
+def unsourced_numbers(pages: dict):
+    """Numbers in VALIDATION.md's "result" cells that the row's page (its first docs/X.md) lacks."""
+    raw = {name: (ROOT / "docs" / name).read_text() for name in pages if (ROOT / "docs" / name).exists()}
+    header = None
+    for n, line in enumerate((ROOT / "docs" / "VALIDATION.md").read_text().splitlines(), 1):
+        cells = [c.strip() for c in line.strip().strip("|").split("|")] if line.startswith("|") else None
+        if cells is None or set(line) <= set("|- "):
+            header = header if cells is not None else None
+            continue
+        if header is None:
+            header = cells
+            continue
+        if "result (paper, ours)" not in header or "where" not in header:
+            continue
+        row = dict(zip(header, cells))
+        page = re.search(r"docs/([A-Z_]+\.md)", row.get("where", ""))
+        if not page or page.group(1) not in raw:
+            continue
+        for number in re.findall(r"(?<![\w.])\d+(?:\.\d+)?(?:e[-+]?\d+)?", row.get("result (paper, ours)", "")):
+            if not re.search(r"(?<![\d.])" + re.escape(number) + r"(?![\d])", raw[page.group(1)]):
+                yield f"docs/VALIDATION.md:{n}: {number} is not in docs/{page.group(1)}"
+
+
 def main():
     docs = [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md"))]
     pages = {p.name: normal(p.read_text()) for p in docs if p.stem.upper() == p.stem}
-    bad = [b for p in docs for b in broken_links(p)] + list(broken_sections(pages))
+    bad = [b for p in docs for b in broken_links(p)] + list(broken_sections(pages)) + list(unsourced_numbers(pages))
     for b in bad:
         print(b)
-    print(f"{len(docs)} pages, {len(bad)} broken links or section references")
+    print(f"{len(docs)} pages, {len(bad)} broken links, section references or quoted numbers")
     sys.exit(1 if bad else 0)
 
 
