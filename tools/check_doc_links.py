@@ -61,13 +61,14 @@ def unsourced_numbers(pages: dict):
         if header is None:
             header = cells
             continue
-        if "result (paper, ours)" not in header or "where" not in header:
+        result = next((h for h in header if h.startswith("result")), None)
+        if result is None or "where" not in header:
             continue
         row = dict(zip(header, cells))
         page = re.search(r"docs/([A-Z_]+\.md)", row.get("where", ""))
         if not page or page.group(1) not in raw:
             continue
-        for number in re.findall(r"(?<![\w.])\d+(?:\.\d+)?(?:e[-+]?\d+)?", row.get("result (paper, ours)", "")):
+        for number in re.findall(r"(?<![\w.])\d+(?:\.\d+)?(?:e[-+]?\d+)?", row.get(result, "")):
             if not re.search(r"(?<![\d.])" + re.escape(number) + r"(?![\d])", raw[page.group(1)]):
                 yield f"docs/VALIDATION.md:{n}: {number} is not in docs/{page.group(1)}"
 
