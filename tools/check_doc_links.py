@@ -50,14 +50,18 @@ def broken_sections(pages: dict):
 
 
 def unsourced_numbers(pages: dict):
-    """Numbers in VALIDATION.md's "result" cells that the row's page (its first docs/X.md) lacks."""
+    """Numbers in VALIDATION.md's "result" cells that the row's page (its first docs/X.md) lacks
+    anywhere: a measured value that changed is caught, a small count that happens to occur
+    elsewhere on the page is not."""
     raw = {name: (ROOT / "docs" / name).read_text() for name in pages if (ROOT / "docs" / name).exists()}
     header = None
     for n, line in enumerate((ROOT / "docs" / "VALIDATION.md").read_text().splitlines(), 1):
-        cells = [c.strip() for c in line.strip().strip("|").split("|")] if line.startswith("|") else None
-        if cells is None or set(line) <= set("|- "):
-            header = header if cells is not None else None
+        if not line.startswith("|"):  # between tables
+            header = None
             continue
+        if set(line) <= set("|- "):  # a header's rule
+            continue
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
         if header is None:
             header = cells
             continue
