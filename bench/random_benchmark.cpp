@@ -56,6 +56,8 @@ nlohmann::json one_case(const std::string& name, const RunSpec& spec, double dur
             {"us_per_step", 1e6 * cpu / static_cast<double>(r.steps)},
             {"evaluations_per_step", static_cast<double>(r.evaluations) / static_cast<double>(r.steps)},
             {"ns_per_evaluation", 1e9 * cpu / static_cast<double>(r.evaluations)},
+            {"rejected_per_step", static_cast<double>(r.rejected) / static_cast<double>(r.steps)},
+            {"events_per_simulated_s", static_cast<double>(r.events) / r.simulated_s},
             {"wear_work_rate_W", w},
             {"reference_W", w_ref},
             {"reference_rtol", fine.integration.rtol},

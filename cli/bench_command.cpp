@@ -282,10 +282,12 @@ void register_bench_random(CLI::App* bench) {
         }
         for (const auto& c : out["cases"])
             fmt::print("{}: {:.1f} simulated s in {:.2f} CPU s = {:.1f} per CPU s, {} steps ({:.2f} us each, {:.1f} "
-                       "force evaluations of {:.0f} ns), wear work rate error {:.2g} against rtol {:g}\n",
+                       "force evaluations of {:.0f} ns; {:.3f} rejected trials a step, {:.0f} switches a simulated s), "
+                       "wear work rate error {:.2g} against rtol {:g}\n",
                        c["case"].get<std::string>(), c["simulated_s"].get<double>(), c["cpu_s"].get<double>(),
                        c["simulated_s_per_cpu_s"].get<double>(), c["steps"].get<long>(), c["us_per_step"].get<double>(),
                        c["evaluations_per_step"].get<double>(), c["ns_per_evaluation"].get<double>(),
+                       c["rejected_per_step"].get<double>(), c["events_per_simulated_s"].get<double>(),
                        c["relative_error"].get<double>(), c["reference_rtol"].get<double>());
         const auto& f = out["fig7"];
         fmt::print("built-in Fig. 7 sweep: {} points on {} threads in {:.2f} s\n", f["points"].get<long>(),

@@ -216,6 +216,29 @@ TEST_CASE("random response, rattling tube: at rtol 1e-6 its wear work rate and i
     CHECK(r.stats.rms_displacement_radial_m.mean == test::approx(ref.stats.rms_displacement_radial_m.mean).epsilon(1e-4));
 }
 
+TEST_CASE("random response, rattling tube: its counts are the integration's, every impact's start and end a located switch") {
+    const nlohmann::json j = {
+        {"tube", {{"damping_N_s_per_m", 2.6}}},
+        {"support", {{"clearance_m", 1e-4}}},
+        {"excitation", {{{"type", "random"}, {"direction", "yz"}, {"seed", 1}, {"yz_correlation", 0.0},
+                         {"psd", {{"frequency_Hz", {20.0, 200.0}}, {"N2_per_Hz", {0.08, 0.08}}}}}}},
+        {"integration", {{"dt_s", 5e-4}, {"rtol", 1e-6}}}};
+    RandomResponseOptions o;
+    o.transient_s = 0.5;
+    o.batch_s = 0.5;
+    o.max_duration_s = 2.5;
+    o.target_rel_ci95 = 1e-12;
+    const RandomResponse r = random_response(parse_run_config(j).spec, o);
+    REQUIRE(r.status == StepStatus::ok);
+    const auto impacts = static_cast<std::int64_t>(r.impact_peaks_N.front().size());  // in the batches
+    REQUIRE(impacts > 10);
+    CHECK(r.events >= 2 * impacts);
+    CHECK(r.rejected > 0);  // the error control rejects some trials
+    CHECK(r.rejected < r.steps);
+    // Every trial is a step's, a rejected one's or a bisection's: six evaluations each.
+    CHECK(r.evaluations >= 6 * (r.steps + r.rejected));
+}
+
 TEST_CASE("Student's t quantile t(0.975)") {
     CHECK(student_t975(1) == test::approx(12.7062).epsilon(1e-5));
     CHECK(student_t975(2) == test::approx(4.30265).epsilon(1e-5));

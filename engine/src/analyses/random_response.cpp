@@ -212,11 +212,18 @@ RandomStatistics statistics(const std::vector<Batch>& base, std::size_t merge) {
     return out;
 }
 
+// One integration call's counts, added to the run's.
+void count(RandomResponse& out, const IntegrateResult& r) {
+    out.steps += r.steps;
+    out.evaluations += r.evaluations;
+    out.rejected += r.rejected;
+    out.events += r.events;
+}
+
 RandomResponse run_batches(TubeSimulation& sim, std::size_t supports, const RandomResponseOptions& o) {
     RandomResponse out;
     IntegrateResult r = sim.advance_to(o.transient_s, [](const TubeSample&) {});
-    out.steps += r.steps;
-    out.evaluations += r.evaluations;
+    count(out, r);
     out.status = r.status;
     std::vector<BatchObserver> obs(supports);
     std::vector<ResponseSpectrumObserver> spectra;
@@ -230,8 +237,7 @@ RandomResponse run_batches(TubeSimulation& sim, std::size_t supports, const Rand
     while (out.status == StepStatus::ok && sim.t() + o.batch_s <= o.max_duration_s * (1 + 1e-12)) {
         for (BatchObserver& x : obs) x.begin_batch();
         r = sim.advance_to(sim.t() + o.batch_s, observe);
-        out.steps += r.steps;
-        out.evaluations += r.evaluations;
+        count(out, r);
         out.status = r.status;
         if (r.status != StepStatus::ok) {
             for (BatchObserver& x : obs) x.batches.pop_back();  // a partial batch is not one

@@ -59,6 +59,7 @@ struct RandomResponse {
     StepStatus status = StepStatus::ok;
     std::int64_t steps = 0;
     std::int64_t evaluations = 0;  // force evaluations, the rejected and event-locating trials' too
+    std::int64_t rejected = 0, events = 0;  // adaptive trials rejected, switches located
     // Every support's: the peak force of each impact of the batches, and (if asked) the PSD.
     std::vector<std::vector<double>> impact_peaks_N;
     std::vector<ResponseSpectrum> spectra;

@@ -38,6 +38,9 @@ struct IntegrateResult {
     double t_end = 0;
     std::int64_t steps = 0;
     std::int64_t evaluations = 0;  // force evaluations
+    // Adaptive steps only: trials that missed the tolerance or failed, and switches of the force
+    // law located (each by its bisection's trials, which `evaluations` counts).
+    std::int64_t rejected = 0, events = 0;
     // The largest StepTrial::h_rate that three accepted fixed steps in a row reached (0 for the
     // adaptive scheme, whose error control sets the step): above numerics::kRk4StabilityLimit
     // errors grew.
@@ -226,6 +229,7 @@ public:
     template <class Observer>
     IntegrateResult advance_to(const System& sys, Trajectory<System>& tr, double t1, Observer&& observe) {
         IntegrateResult res;
+        const AdaptiveCounters before = n_;
         scale_ = scale_.cwiseMax(tr.x.cwiseAbs());
         auto try_step = [&](double h) {
             Trial s = stepper_.attempt(sys, tr.t, tr.x, tr.ev, tr.mem, h);
@@ -280,6 +284,8 @@ public:
         }
         if (res.status == StepStatus::step_limit) res.status = step_limit_cause(sys, tr.ev);
         res.t_end = tr.t;
+        res.rejected = n_.rejected - before.rejected;
+        res.events = n_.events - before.events;
         return res;
     }
 
