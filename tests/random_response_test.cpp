@@ -186,17 +186,26 @@ TEST_CASE("random response: it stops when the target's interval is narrow enough
     CHECK(r.batches >= o.min_batches);
 }
 
+namespace {
+
 // The wear example's tube rattling in its wet 100 um hole (configs/turbulence_wear.json, flow
-// level 4): its statistics are integrals over impacts that the adaptive steps cross in a few
-// samples each, where a trapezoid's error would follow the step's square.
-TEST_CASE("random response, rattling tube: at rtol 1e-6 its wear work rate and impulse are the converged ones within 1e-3") {
+// level 4, its integration settings).
+RunSpec rattling_tube() {
     const nlohmann::json j = {
         {"tube", {{"damping_N_s_per_m", 2.6}}},
         {"support", {{"clearance_m", 1e-4}}},
         {"excitation", {{{"type", "random"}, {"direction", "yz"}, {"seed", 1}, {"yz_correlation", 0.0},
                          {"psd", {{"frequency_Hz", {20.0, 200.0}}, {"N2_per_Hz", {0.08, 0.08}}}}}}},
-        {"integration", {{"dt_s", 5e-4}, {"rtol", 1e-6}, {"event_time_tol_s", 1e-7}}}};  // the shipped config's
-    const RunSpec spec = parse_run_config(j).spec;
+        {"integration", {{"dt_s", 5e-4}, {"rtol", 1e-6}, {"event_time_tol_s", 1e-7}}}};
+    return parse_run_config(j).spec;
+}
+
+}  // namespace
+
+// Its statistics are integrals over impacts that the adaptive steps cross in a few samples
+// each, where a trapezoid's error would follow the step's square.
+TEST_CASE("random response, rattling tube: at rtol 1e-6 its wear work rate and impulse are the converged ones within 1e-3") {
+    const RunSpec spec = rattling_tube();
     RandomResponseOptions o;
     o.transient_s = 0.5;
     o.batch_s = 0.5;
@@ -217,18 +226,12 @@ TEST_CASE("random response, rattling tube: at rtol 1e-6 its wear work rate and i
 }
 
 TEST_CASE("random response, rattling tube: its counts are the integration's, every impact's start and end a located switch") {
-    const nlohmann::json j = {
-        {"tube", {{"damping_N_s_per_m", 2.6}}},
-        {"support", {{"clearance_m", 1e-4}}},
-        {"excitation", {{{"type", "random"}, {"direction", "yz"}, {"seed", 1}, {"yz_correlation", 0.0},
-                         {"psd", {{"frequency_Hz", {20.0, 200.0}}, {"N2_per_Hz", {0.08, 0.08}}}}}}},
-        {"integration", {{"dt_s", 5e-4}, {"rtol", 1e-6}}}};
     RandomResponseOptions o;
     o.transient_s = 0.5;
     o.batch_s = 0.5;
     o.max_duration_s = 2.5;
     o.target_rel_ci95 = 1e-12;
-    const RandomResponse r = random_response(parse_run_config(j).spec, o);
+    const RandomResponse r = random_response(rattling_tube(), o);
     REQUIRE(r.status == StepStatus::ok);
     const auto impacts = static_cast<std::int64_t>(r.impact_peaks_N.front().size());  // in the batches
     REQUIRE(impacts > 10);
