@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Runs every shell and Python block of README.md, docs/*.md and docs/guides/*.md as written, on
+"""Runs every shell and Python block of README.md and the pages under docs/ as written, on
 cut-down configs, and fails on any non-zero exit: the documented commands are the ones that work.
 
 Each ```sh block runs as one bash script (`set -eo pipefail`), each ```python block as one
@@ -90,10 +90,9 @@ def blocks(files):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--keep", help="run in this (new) folder and keep it")
-    ap.add_argument("--only", nargs="*", help="these files (default: README.md, docs/*.md, docs/guides/*.md)")
+    ap.add_argument("--only", nargs="*", help="these files (default: README.md and every page under docs/)")
     a = ap.parse_args()
-    files = [ROOT / f for f in a.only] if a.only else [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md")),
-                                                       *sorted((ROOT / "docs" / "guides").glob("*.md"))]
+    files = [ROOT / f for f in a.only] if a.only else [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md"))]
     top = pathlib.Path(a.keep) if a.keep else pathlib.Path(tempfile.mkdtemp(prefix="hxtube_docs_"))
     top.mkdir(parents=True, exist_ok=True)
     env = {**os.environ, "OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",

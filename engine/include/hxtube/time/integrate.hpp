@@ -234,7 +234,6 @@ public:
         auto try_step = [&](double h) {
             Trial s = stepper_.attempt(sys, tr.t, tr.x, tr.ev, tr.mem, h);
             n_.evaluations += s.evaluations;
-            res.evaluations += s.evaluations;
             last_error_ = scaled_error(sys, s, tr.x, scale_, o_.rtol);
             return s;
         };
@@ -284,6 +283,7 @@ public:
         }
         if (res.status == StepStatus::step_limit) res.status = step_limit_cause(sys, tr.ev);
         res.t_end = tr.t;
+        res.evaluations = n_.evaluations - before.evaluations;
         res.rejected = n_.rejected - before.rejected;
         res.events = n_.events - before.events;
         return res;
